@@ -1,0 +1,89 @@
+cmake_minimum_required(VERSION 3.20)
+project(asphalt_dem VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Backends compiled into the engine (run-time choice among them: `dem run --backend`).
+set(DEM_BACKENDS "Serial;OpenMP" CACHE STRING "Kokkos execution spaces the engine dispatches to")
+option(DEM_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
+option(DEM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(DEM_BUILD_PERF "Build the Google Benchmark programs" ON)
+
+# Kokkos: the OpenMP build made by scripts/bootstrap.sh lives in a cache prefix that
+# survives `rm -rf build`; Debian's Serial-only package is the fallback.
+if(NOT DEFINED Kokkos_ROOT AND NOT DEFINED ENV{Kokkos_ROOT})
+  if(DEFINED ENV{ASPHALT_DEM_CACHE})
+    set(Kokkos_ROOT "$ENV{ASPHALT_DEM_CACHE}/kokkos-openmp")
+  else()
+    set(Kokkos_ROOT "$ENV{HOME}/.cache/asphalt-dem/kokkos-openmp")
+  endif()
+endif()
+find_package(Kokkos REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+foreach(backend IN LISTS DEM_BACKENDS)
+  string(TOUPPER ${backend} BACKEND_UPPER)
+  if(NOT Kokkos_ENABLE_${BACKEND_UPPER} AND NOT Kokkos_DEVICES MATCHES "${BACKEND_UPPER}")
+    message(WARNING "Kokkos at ${Kokkos_DIR} has no ${backend} backend: dropping it from DEM_BACKENDS")
+    list(REMOVE_ITEM DEM_BACKENDS ${backend})
+  endif()
+endforeach()
+if(NOT DEM_BACKENDS)
+  message(FATAL_ERROR "no usable Kokkos backend among the requested DEM_BACKENDS")
+endif()
+message(STATUS "asphalt-dem backends: ${DEM_BACKENDS} (Kokkos ${Kokkos_VERSION})")
+if(NOT "OpenMP" IN_LIST DEM_BACKENDS AND NOT "Cuda" IN_LIST DEM_BACKENDS)
+  message(WARNING "#### asphalt-dem is built WITHOUT a parallel backend: runs use one thread ####")
+endif()
+
+# Bit-identical results need no fused multiply-add contraction (ARCHITECTURE.md, Kernels).
+add_library(dem_flags INTERFACE)
+target_compile_options(dem_flags INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off -Wall -Wextra>)
+if(DEM_NATIVE AND NOT "Cuda" IN_LIST DEM_BACKENDS)
+  target_compile_options(dem_flags INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang>:-march=native>)
+endif()
+foreach(backend IN LISTS DEM_BACKENDS)
+  string(TOUPPER ${backend} BACKEND_UPPER)
+  target_compile_definitions(dem_flags INTERFACE DEM_BACKEND_${BACKEND_UPPER}=1)
+endforeach()
+
+# The default scene is embedded in the binary so `dem run` needs no argument.
+file(READ ${CMAKE_SOURCE_DIR}/configs/default.toml DEM_DEFAULT_SCENE_TOML)
+configure_file(src/scene/default_scene.cpp.in ${CMAKE_BINARY_DIR}/generated/default_scene.cpp @ONLY)
+find_package(Git QUIET)
+set(DEM_GIT_DESCRIBE "unknown")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                  OUTPUT_VARIABLE DEM_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/dem_version.hpp @ONLY)
+
+add_library(dem_kernels INTERFACE)
+target_include_directories(dem_kernels INTERFACE ${CMAKE_SOURCE_DIR})
+target_link_libraries(dem_kernels INTERFACE Kokkos::kokkos dem_flags)
+
+file(GLOB_RECURSE DEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+add_library(dem_core STATIC ${DEM_SOURCES} ${CMAKE_BINARY_DIR}/generated/default_scene.cpp)
+target_include_directories(dem_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(dem_core PUBLIC dem_kernels tomlplusplus::tomlplusplus fmt::fmt Eigen3::Eigen
+                      HDF5::HDF5)
+target_compile_definitions(dem_core PUBLIC DEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(dem drivers/dem.cpp)
+target_link_libraries(dem PRIVATE dem_core CLI11::CLI11)
+
+if(DEM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DEM_BUILD_PERF)
+  add_subdirectory(perf)
+endif()

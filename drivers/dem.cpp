@@ -1,0 +1,104 @@
+// The `dem` command line: parses arguments and calls the library (src/). Exit status:
+// 0 success, 2 bad input (scene file, flag), 3 run stopped by a numerical instability,
+// 1 any other failure.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+
+#include "engine/backend.hpp"
+#include "kernels/types.hpp"
+#include "engine/kokkos_runtime.hpp"
+#include "run/run_scene.hpp"
+#include "scene/load_scene.hpp"
+#include "scene/scene_error.hpp"
+#include "scene/show_scene.hpp"
+
+namespace {
+
+dem::Scene load(const std::string& path, const std::vector<std::string>& overrides) {
+  return path.empty() ? dem::load_default_scene(overrides) : dem::load_scene_file(path, overrides);
+}
+
+int info() {
+  fmt::print("asphalt-dem {}\n", dem::engine_version());
+  fmt::print("Kokkos {}\n", dem::kokkos_version());
+  std::string names;
+  for (dem::Backend b : dem::enabled_backends()) names += (names.empty() ? "" : ", ") + dem::backend_name(b);
+  fmt::print("backends: {} (default {})\n", names, dem::backend_name(dem::default_backend()));
+  for (dem::Backend b : dem::enabled_backends())
+    fmt::print("  {}: {} thread(s)\n", dem::backend_name(b), dem::backend_concurrency(b));
+  fmt::print("precision: {}\n", sizeof(dem::Real) == 8 ? "double" : "float");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"asphalt-dem: discrete element engine for bituminous materials"};
+  app.require_subcommand(1);
+  int threads = 0;
+  app.add_option("--threads", threads, "threads of the OpenMP backend (default: OMP_NUM_THREADS or all cores)")
+      ->check(CLI::NonNegativeNumber);
+
+  auto* cmd_info = app.add_subcommand("info", "engine and Kokkos versions, backends, threads");
+  std::string scene_path, out_dir, backend;
+  std::vector<std::string> overrides;
+  auto* cmd_run = app.add_subcommand("run", "run a scene (the embedded default scene without SCENE)");
+  cmd_run->add_option("scene", scene_path, "scene file (TOML)")->check(CLI::ExistingFile);
+  cmd_run->add_option("--out", out_dir, "output directory (default: runs/<run.name>)");
+  cmd_run->add_option("--set", overrides, "override a scene key: key.path=value (repeatable)");
+  cmd_run->add_option("--backend", backend, "serial | openmp | cuda (overrides run.backend)");
+  cmd_run->add_option("--threads", threads, "threads of the OpenMP backend")->check(CLI::NonNegativeNumber);
+  auto* cmd_check = app.add_subcommand("check", "validate a scene file and exit");
+  cmd_check->add_option("scene", scene_path, "scene file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd_check->add_option("--set", overrides, "override a scene key: key.path=value");
+  auto* cmd_show = app.add_subcommand("show", "print the resolved scene with defaults and units");
+  cmd_show->add_option("scene", scene_path, "scene file (TOML; default: the embedded scene)")->check(CLI::ExistingFile);
+  cmd_show->add_option("--set", overrides, "override a scene key: key.path=value");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  try {
+    if (*cmd_check) {
+      const dem::Scene scene = load(scene_path, overrides);
+      fmt::print("{}: ok ({} walls)\n", scene.source, scene.walls.size());
+      return 0;
+    }
+    if (*cmd_show) {
+      fmt::print("{}", dem::show_scene(load(scene_path, overrides)));
+      return 0;
+    }
+    // Validate the scene before Kokkos starts or any output directory is touched.
+    std::optional<dem::Scene> scene;
+    if (*cmd_run) {
+      if (!backend.empty()) overrides.push_back("run.backend=\"" + backend + "\"");
+      scene = load(scene_path, overrides);
+      dem::parse_backend(scene->run.backend);
+    }
+    dem::KokkosRuntime runtime(threads);
+    if (*cmd_info) return info();
+    dem::RunOptions opt;
+    opt.out_dir = out_dir.empty() ? "runs/" + scene->run.name : out_dir;
+    const dem::RunOutcome outcome = dem::run_scene(*scene, opt);
+    if (outcome.exit_code != 0) std::fprintf(stderr, "dem: %s\n", outcome.message.c_str());
+    fmt::print("output: {}/summary.json, {}/history.h5\n", opt.out_dir, opt.out_dir);
+    return outcome.exit_code;
+  } catch (const dem::SceneError& e) {
+    std::fprintf(stderr, "dem: scene error: %s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "dem: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dem: error: %s\n", e.what());
+    return 1;
+  }
+}

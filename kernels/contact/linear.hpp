@@ -1,0 +1,96 @@
+// Linear contact law (SPEC 5.1): secant normal force Fn = Kn U, incremental shear force
+// dFs = -Ks Vs dt kept in the current contact plane, Coulomb slip |Fs| <= mu |Fn|.
+// Optional viscous dashpots (fraction of critical damping) reproduce the LAMMPS
+// gran/hooke/history peer scene; they are zero in the study's scenes.
+//
+// Contact-law policy interface (every law provides the same members, so the kernels' loops
+// in kernels/contact/pair_forces.hpp and kernels/integrate.hpp are written once):
+//   struct History                      per-contact state arrays (sized to capacity)
+//   History allocate(int capacity)      allocation, zero state
+//   reset(h, k) / copy(from, a, to, b)  state of a new contact / carried over at a rebuild
+//   bool engaged(h, k, U)               whether the pair exerts force (touching, or bonded)
+//   V3 force(h, k, g, dt)               force on the second entity; updates history k
+//   Real stored_energy(h, k, U)         elastic energy held by the contact
+//   Real normal_stiffness(), shear_stiffness()   instantaneous stiffness (timestep, SPEC 4)
+#pragma once
+
+#include "kernels/contact/geometry.hpp"
+
+namespace dem {
+
+struct LinearLaw {
+  Real kn = 0;      // N/m, contact normal stiffness
+  Real ks = 0;      // N/m, contact shear stiffness
+  Real mu = 0;      // Coulomb friction coefficient
+  Real zeta_n = 0;  // normal dashpot, fraction of critical
+  Real zeta_s = 0;  // shear dashpot, fraction of critical
+
+  struct History {
+    Vec3View shear;  // N, elastic shear force on the second entity
+  };
+
+  static History allocate(int capacity) { return {Vec3View("linear_shear", capacity)}; }
+
+  KOKKOS_INLINE_FUNCTION static void reset(const History& h, int k) {
+    h.shear(k, 0) = h.shear(k, 1) = h.shear(k, 2) = 0;
+  }
+  KOKKOS_INLINE_FUNCTION static void copy(const History& from, int a, const History& to, int b) {
+    to.shear(b, 0) = from.shear(a, 0);
+    to.shear(b, 1) = from.shear(a, 1);
+    to.shear(b, 2) = from.shear(a, 2);
+  }
+  KOKKOS_INLINE_FUNCTION bool engaged(const History&, int, Real overlap) const {
+    return overlap > 0;
+  }
+  KOKKOS_INLINE_FUNCTION Real normal_stiffness() const { return kn; }
+  KOKKOS_INLINE_FUNCTION Real shear_stiffness() const { return ks; }
+
+  KOKKOS_INLINE_FUNCTION V3 force(const History& h, int k, const ContactGeometry& g,
+                                  Real dt) const {
+    const V3 n = g.n;
+    // Carry the stored shear force into the current contact plane: project, restore its
+    // magnitude (a rigid rotation of the pair must not change |Fs|), then rotate it about
+    // n by the pair's mean spin.
+    V3 fs = load3(h.shear, k);
+    const Real before = norm2(fs);
+    fs = fs - dot(fs, n) * n;
+    const Real after = norm2(fs);
+    if (after > 0) fs = dsqrt(before / after) * fs;
+    const Real twist = dot(g.spin, n) * dt;
+    if (twist != 0 && after > 0) {
+      const Real keep = norm(fs);
+      fs = fs + twist * cross(n, fs);
+      fs = (keep / norm(fs)) * fs;
+    }
+    const Real vn = dot(g.vrel, n);
+    const V3 vs = g.vrel - vn * n;
+    fs = fs - (ks * dt) * vs;
+
+    Real fn = kn * g.overlap;  // repulsive, on the second entity along +n
+    if (zeta_n > 0) fn -= 2 * zeta_n * dsqrt(g.m_eff * kn) * vn;
+    V3 fs_total = fs;
+    if (zeta_s > 0 && ks > 0) fs_total = fs - (2 * zeta_s * dsqrt(g.m_eff * ks)) * vs;
+
+    const Real limit = mu * dabs(fn);
+    const Real ft2 = norm2(fs_total);
+    if (ft2 > limit * limit) {
+      // Slip: scale the total shear onto the Coulomb limit and keep the elastic part
+      // consistent with it (as LAMMPS gran/hooke/history does).
+      const Real scale = ft2 > 0 ? limit / dsqrt(ft2) : Real(0);
+      const V3 viscous = fs_total - fs;
+      fs_total = scale * fs_total;
+      fs = fs_total - viscous;
+      if (zeta_s <= 0) fs = fs_total;
+    }
+    store3(h.shear, k, fs);
+    return fn * n + fs_total;
+  }
+
+  KOKKOS_INLINE_FUNCTION Real stored_energy(const History& h, int k, Real overlap) const {
+    Real e = overlap > 0 ? Real(0.5) * kn * overlap * overlap : Real(0);
+    if (ks > 0) e += Real(0.5) * norm2(load3(h.shear, k)) / ks;
+    return e;
+  }
+};
+
+}  // namespace dem

@@ -1,0 +1,80 @@
+// Persistent ball-ball contact set: the Verlet pair list plus per-pair results and the
+// contact law's history. History survives a rebuild by matching each new pair (i, j)
+// against the previous list (sorted, so a binary search in i's old segment), never by
+// recomputing it (ARCHITECTURE.md, Storage). Arrays grow by capacity, never overflow.
+#pragma once
+
+#include "kernels/neighbour_list.hpp"
+
+namespace dem {
+
+struct PairResults {
+  Vec3View force;   // N, force on the second ball of each pair
+  Vec3View torque;  // N, n x force (moments follow with each ball's lever arm)
+  RealView overlap; // m, <= 0 when apart
+};
+
+template <class Law>
+struct ContactSet {
+  PairList pairs;
+  ReverseIndex reverse;
+  PairResults results;
+  typename Law::History history;
+  int capacity = 0;
+
+  void reserve(int count) {
+    if (count <= capacity) return;
+    const int cap = count + count / 4 + 64;
+    results.force = Vec3View("pair_force", cap);
+    results.torque = Vec3View("pair_torque", cap);
+    results.overlap = RealView("pair_overlap", cap);
+    history = Law::allocate(cap);
+    capacity = cap;
+  }
+};
+
+// Copies history from `old_set` into `fresh` for the pairs present in both; new pairs start
+// from the law's reset state.
+template <class Exec, class Law>
+void carry_history(const Exec& exec, const ContactSet<Law>& old_set, ContactSet<Law>& fresh) {
+  const int count = fresh.pairs.count;
+  auto first = fresh.pairs.first;
+  auto second = fresh.pairs.second;
+  auto new_hist = fresh.history;
+  auto new_overlap = fresh.results.overlap;
+  auto old_hist = old_set.history;
+  auto old_overlap = old_set.results.overlap;
+  auto old_offset = old_set.pairs.offset;
+  auto old_second = old_set.pairs.second;
+  const bool have_old = old_set.pairs.count > 0;
+  const int old_n = have_old ? static_cast<int>(old_offset.extent(0)) - 1 : 0;
+  Kokkos::parallel_for(
+      "carry_history", Kokkos::RangePolicy<Exec>(exec, 0, count), KOKKOS_LAMBDA(const int k) {
+        const int i = first(k);
+        const int j = second(k);
+        int found = -1;
+        if (have_old && i < old_n) {
+          int lo = old_offset(i), hi = old_offset(i + 1) - 1;
+          while (lo <= hi) {
+            const int mid = (lo + hi) / 2;
+            const int s = old_second(mid);
+            if (s == j) {
+              found = mid;
+              break;
+            }
+            if (s < j) lo = mid + 1;
+            else hi = mid - 1;
+          }
+        }
+        if (found >= 0) {
+          Law::copy(old_hist, found, new_hist, k);
+          new_overlap(k) = old_overlap(found);
+        } else {
+          Law::reset(new_hist, k);
+          new_overlap(k) = 0;
+        }
+      });
+  exec.fence();
+}
+
+}  // namespace dem

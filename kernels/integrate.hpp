@@ -1,0 +1,108 @@
+// Per-ball step (SPEC 3, steps 2-3): gather the pair forces in a fixed order, add the wall
+// contacts and gravity, apply local damping and advance with centred differences
+//   v(t+dt/2) = v(t-dt/2) + (F/m + g) dt,  w(t+dt/2) = w(t-dt/2) + (M/I) dt,
+//   x(t+dt)   = x(t) + v(t+dt/2) dt.
+// Fused so a step costs one pass over the balls; returns the largest squared displacement
+// since the last neighbour build (the rebuild trigger).
+#pragma once
+
+#include "kernels/box.hpp"
+#include "kernels/contact_set.hpp"
+#include "kernels/walls.hpp"
+
+namespace dem {
+
+// Contact law of each wall (its own stiffness and friction).
+template <class Law>
+struct WallLaws {
+  Law l[kMaxWalls];
+};
+
+// Per-ball state of the ball-wall contacts.
+template <class Law>
+struct WallContactState {
+  typename Law::History history[kMaxWalls];  // per ball, one array per wall
+  Vec3View force[kMaxWalls];                 // N, force of each ball on each wall
+};
+
+struct MotionParams {
+  Real dt = 0;
+  Real gravity[3] = {0, 0, 0};
+  Real alpha = 0;  // local damping coefficient
+};
+
+// Local non-viscous damping: each component reduced by alpha |F_c| sign(v_c).
+KOKKOS_INLINE_FUNCTION Real damp(Real f, Real v, Real alpha) {
+  return f - alpha * dabs(f) * dsign(v);
+}
+
+template <class Exec, class Law, class WallLaw>
+double integrate(const Exec& exec, const ParticleViews& p, const ContactSet<Law>& set,
+                 const WallSet& walls, const WallLaws<WallLaw>& laws,
+                 const WallContactState<WallLaw>& wall_state, const Box& box,
+                 const MotionParams& mp) {
+  auto offset = set.pairs.offset;
+  auto rev_offset = set.reverse.offset;
+  auto rev_pairs = set.reverse.pairs;
+  auto force = set.results.force;
+  auto torque = set.results.torque;
+  auto overlap = set.results.overlap;
+  const int nwalls = walls.count;
+  double max_disp2 = 0;
+  Kokkos::parallel_reduce(
+      "integrate", Kokkos::RangePolicy<Exec>(exec, 0, p.n),
+      KOKKOS_LAMBDA(const int b, double& disp2) {
+        const Real rb = p.radius(b);
+        V3 f{0, 0, 0}, m{0, 0, 0};
+        for (int k = offset(b); k < offset(b + 1); ++k) {
+          f = f - load3(force, k);
+          m = m - (rb - Real(0.5) * overlap(k)) * load3(torque, k);
+        }
+        for (int q = rev_offset(b); q < rev_offset(b + 1); ++q) {
+          const int k = rev_pairs(q);
+          f = f + load3(force, k);
+          m = m - (rb - Real(0.5) * overlap(k)) * load3(torque, k);
+        }
+        const V3 xb = load3(p.x, b);
+        V3 vb = load3(p.v, b), wb = load3(p.w, b);
+        const Real mb = p.mass(b);
+        for (int w = 0; w < nwalls; ++w) {
+          const WallContact c = wall_contact(walls.wall[w], xb, rb);
+          if (!c.touching) {
+            WallLaw::reset(wall_state.history[w], b);
+            store3(wall_state.force[w], b, V3{0, 0, 0});
+            continue;
+          }
+          ContactGeometry g;
+          g.n = c.n;
+          g.overlap = c.overlap;
+          g.li = rb - Real(0.5) * c.overlap;
+          g.lj = 0;
+          g.vrel = contact_point_velocity(vb, wb, g.li, c.wall_velocity, V3{0, 0, 0}, 0, c.n);
+          g.spin = Real(0.5) * wb;
+          g.m_eff = mb;
+          const V3 fw = laws.l[w].force(wall_state.history[w], b, g, mp.dt);
+          store3(wall_state.force[w], b, fw);
+          f = f - fw;
+          m = m - g.li * cross(c.n, fw);
+        }
+        f = f + mb * V3{mp.gravity[0], mp.gravity[1], mp.gravity[2]};
+        store3(p.f, b, f);
+        store3(p.m, b, m);
+        const Real dtm = mp.dt / mb, dti = mp.dt / p.inertia(b);
+        vb = vb + dtm * V3{damp(f.x, vb.x, mp.alpha), damp(f.y, vb.y, mp.alpha),
+                           damp(f.z, vb.z, mp.alpha)};
+        wb = wb + dti * V3{damp(m.x, wb.x, mp.alpha), damp(m.y, wb.y, mp.alpha),
+                           damp(m.z, wb.z, mp.alpha)};
+        store3(p.v, b, vb);
+        store3(p.w, b, wb);
+        const V3 xn = xb + mp.dt * vb;
+        store3(p.x, b, V3{box.wrap(0, xn.x), box.wrap(1, xn.y), box.wrap(2, xn.z)});
+        const double d2 = norm2(box.delta(load3(p.x_ref, b), xn));
+        if (d2 > disp2) disp2 = d2;
+      },
+      Kokkos::Max<double>(max_disp2));
+  return max_disp2;
+}
+
+}  // namespace dem

@@ -1,0 +1,161 @@
+// Verlet half list (i < j) over the 27 neighbouring cells: all pairs closer than
+// r_i + r_j + skin. Pairs come out sorted by (i, j): per-ball segments in ball order, each
+// segment sorted by j. Two passes (count, fill) keep it deterministic and atomic-free.
+#pragma once
+
+#include "kernels/binning.hpp"
+
+namespace dem {
+
+struct PairList {
+  int count = 0;
+  IntView offset;  // CSR by first ball, size n + 1
+  IntView first;   // i of each pair
+  IntView second;  // j of each pair (j > i)
+};
+
+// Distinct neighbour cells along one axis (fewer than 3 when the grid is that small).
+struct AxisStencil {
+  int c[3];
+  int n;
+};
+
+KOKKOS_INLINE_FUNCTION AxisStencil axis_stencil(const CellGrid& g, int axis, int centre) {
+  AxisStencil s{{0, 0, 0}, 0};
+  for (int d = -1; d <= 1; ++d) {
+    int c = centre + d;
+    if (g.periodic[axis]) {
+      c = g.clamp_axis(axis, c);
+    } else if (c < 0 || c >= g.n[axis]) {
+      continue;
+    }
+    bool seen = false;
+    for (int q = 0; q < s.n; ++q) seen = seen || s.c[q] == c;
+    if (!seen) s.c[s.n++] = c;
+  }
+  return s;
+}
+
+// Calls visit(j) for every j > i within the list cut-off of i.
+template <class Visit>
+KOKKOS_INLINE_FUNCTION void for_each_neighbour(const ParticleViews& p, const Box& box,
+                                               const CellGrid& g, const Bins& bins, Real skin,
+                                               int i, const Visit& visit) {
+  const V3 xi = load3(p.x, i);
+  const Real ri = p.radius(i);
+  const int c0 = bins.cell_of(i);
+  const int cx = c0 % g.n[0], cy = (c0 / g.n[0]) % g.n[1], cz = c0 / (g.n[0] * g.n[1]);
+  const AxisStencil sx = axis_stencil(g, 0, cx), sy = axis_stencil(g, 1, cy),
+                    sz = axis_stencil(g, 2, cz);
+  for (int a = 0; a < sz.n; ++a)
+    for (int b = 0; b < sy.n; ++b)
+      for (int c = 0; c < sx.n; ++c) {
+        const int cell = g.index(sx.c[c], sy.c[b], sz.c[a]);
+        for (int k = bins.offset(cell); k < bins.offset(cell + 1); ++k) {
+          const int j = bins.balls(k);
+          if (j <= i) continue;
+          const Real cut = ri + p.radius(j) + skin;
+          if (norm2(box.delta(xi, load3(p.x, j))) < cut * cut) visit(j);
+        }
+      }
+}
+
+template <class Exec>
+PairList build_pair_list(const Exec& exec, const ParticleViews& p, const Box& box,
+                         const CellGrid& grid, const Bins& bins, Real skin) {
+  using Policy = Kokkos::RangePolicy<Exec>;
+  const int n = p.n;
+  PairList list;
+  list.offset = IntView("pair_offset", n + 1);
+  IntView counts("pair_counts", n);
+  Kokkos::parallel_for(
+      "pairs_count", Policy(exec, 0, n), KOKKOS_LAMBDA(const int i) {
+        int c = 0;
+        for_each_neighbour(p, box, grid, bins, skin, i, [&](int) { ++c; });
+        counts(i) = c;
+      });
+  auto offset = list.offset;
+  Kokkos::parallel_scan(
+      "pairs_scan", Policy(exec, 0, n + 1),
+      KOKKOS_LAMBDA(const int i, int& running, const bool final) {
+        const int c = i < n ? counts(i) : 0;
+        if (final) offset(i) = running;
+        running += c;
+      });
+  auto last = Kokkos::subview(offset, n);
+  auto host_last = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), last);
+  list.count = host_last();
+  list.first = IntView("pair_first", list.count);
+  list.second = IntView("pair_second", list.count);
+  auto first = list.first;
+  auto second = list.second;
+  Kokkos::parallel_for(
+      "pairs_fill", Policy(exec, 0, n), KOKKOS_LAMBDA(const int i) {
+        int k = offset(i);
+        for_each_neighbour(p, box, grid, bins, skin, i, [&](int j) {
+          first(k) = i;
+          second(k) = j;
+          ++k;
+        });
+        for (int a = offset(i) + 1; a < offset(i + 1); ++a) {
+          const int key = second(a);
+          int q = a - 1;
+          while (q >= offset(i) && second(q) > key) {
+            second(q + 1) = second(q);
+            --q;
+          }
+          second(q + 1) = key;
+        }
+      });
+  exec.fence();
+  return list;
+}
+
+// For each ball, the pairs in which it is the second member, in ascending pair order:
+// the per-ball gather sums them in this fixed order.
+struct ReverseIndex {
+  IntView offset;  // size n + 1
+  IntView pairs;
+};
+
+template <class Exec>
+ReverseIndex build_reverse_index(const Exec& exec, int n, const PairList& list) {
+  using Policy = Kokkos::RangePolicy<Exec>;
+  ReverseIndex r{IntView("rev_offset", n + 1), IntView("rev_pairs", list.count)};
+  IntView counts("rev_counts", n);
+  auto second = list.second;
+  Kokkos::parallel_for(
+      "rev_count", Policy(exec, 0, list.count),
+      KOKKOS_LAMBDA(const int k) { Kokkos::atomic_fetch_add(&counts(second(k)), 1); });
+  auto offset = r.offset;
+  Kokkos::parallel_scan(
+      "rev_scan", Policy(exec, 0, n + 1),
+      KOKKOS_LAMBDA(const int i, int& running, const bool final) {
+        const int c = i < n ? counts(i) : 0;
+        if (final) offset(i) = running;
+        running += c;
+      });
+  Kokkos::deep_copy(exec, counts, 0);
+  auto pairs = r.pairs;
+  Kokkos::parallel_for(
+      "rev_fill", Policy(exec, 0, list.count), KOKKOS_LAMBDA(const int k) {
+        const int j = second(k);
+        pairs(offset(j) + Kokkos::atomic_fetch_add(&counts(j), 1)) = k;
+      });
+  Kokkos::parallel_for(
+      "rev_sort", Policy(exec, 0, n), KOKKOS_LAMBDA(const int j) {
+        for (int a = offset(j) + 1; a < offset(j + 1); ++a) {
+          const int key = pairs(a);
+          int q = a - 1;
+          while (q >= offset(j) && pairs(q) > key) {
+            pairs(q + 1) = pairs(q);
+            --q;
+          }
+          pairs(q + 1) = key;
+        }
+      });
+  exec.fence();
+  return r;
+}
+
+}  // namespace dem

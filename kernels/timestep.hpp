@@ -1,0 +1,89 @@
+// Critical timestep of a mass-spring system (SPEC 4, Eq. 3.10-3.11): per ball
+// t_crit = min( sqrt(m / k_tran), sqrt(I / k_rot) ) with k_tran the sum of normal + shear
+// stiffnesses of its contacts and k_rot the sum of Ks l^2; the minimum over balls.
+// A ball without contacts is counted as touching one ball like itself. The conservative
+// variant (used while a pack is being grown) assumes the kissing number of contacts,
+// since contacts appear faster than a periodic re-estimate would see them.
+#pragma once
+
+#include "kernels/contact_set.hpp"
+#include "kernels/box.hpp"
+#include "kernels/integrate.hpp"
+
+namespace dem {
+
+struct CriticalStep {
+  double t_crit = 0;  // s
+  int ball = -1;      // a limiting ball (ties broken arbitrarily)
+};
+
+inline constexpr int kKissingNumber = 12;
+
+template <class Exec, class Law, class WallLaw>
+CriticalStep critical_timestep(const Exec& exec, const ParticleViews& p,
+                               const ContactSet<Law>& set, const Law& law, const Box& box,
+                               const WallSet& walls, const WallLaws<WallLaw>& laws,
+                               bool conservative) {
+  auto offset = set.pairs.offset;
+  auto rev_offset = set.reverse.offset;
+  auto rev_pairs = set.reverse.pairs;
+  auto first = set.pairs.first;
+  auto second = set.pairs.second;
+  const Real kn = law.normal_stiffness(), ks = law.shear_stiffness();
+  Real wall_k = 0, wall_ks = 0;
+  for (int w = 0; w < walls.count; ++w) {
+    if (!walls.wall[w].active) continue;
+    wall_k += laws.l[w].normal_stiffness() + laws.l[w].shear_stiffness();
+    wall_ks += laws.l[w].shear_stiffness();
+  }
+  const bool have_pairs = set.pairs.count > 0;
+  using Loc = Kokkos::MinLoc<double, int>;
+  typename Loc::value_type best;
+  Kokkos::parallel_reduce(
+      "critical_timestep", Kokkos::RangePolicy<Exec>(exec, 0, p.n),
+      KOKKOS_LAMBDA(const int b, typename Loc::value_type& acc) {
+        const Real rb = p.radius(b);
+        const V3 xb = load3(p.x, b);
+        double kt = 0, kr = 0;
+        int contacts = 0;
+        if (have_pairs) {
+          // Overlaps are recomputed here so the estimate never touches contact state.
+          auto add = [&](int other) {
+            const Real u = rb + p.radius(other) - norm(box.delta(xb, load3(p.x, other)));
+            if (u <= 0) return;
+            const Real l = rb - Real(0.5) * u;
+            kt += kn + ks, kr += ks * l * l, ++contacts;
+          };
+          for (int k = offset(b); k < offset(b + 1); ++k) add(second(k));
+          for (int q = rev_offset(b); q < rev_offset(b + 1); ++q) add(first(rev_pairs(q)));
+        }
+        for (int w = 0; w < walls.count; ++w)
+          if (wall_contact(walls.wall[w], xb, rb).touching) {
+            const Real wks = laws.l[w].shear_stiffness();
+            kt += laws.l[w].normal_stiffness() + wks, kr += wks * rb * rb, ++contacts;
+          }
+        if (conservative) {
+          kt = kKissingNumber * (kn + ks) + wall_k;
+          kr = (kKissingNumber * ks + wall_ks) * rb * rb;
+        } else if (contacts == 0) {
+          kt = kn + ks;
+          kr = ks * rb * rb;
+        }
+        double t = kt > 0 ? dsqrt(p.mass(b) / kt) : 1e300;
+        if (kr > 0) {
+          const double tr = dsqrt(p.inertia(b) / kr);
+          if (tr < t) t = tr;
+        }
+        if (t < acc.val || (t == acc.val && b < acc.loc)) {
+          acc.val = t;
+          acc.loc = b;
+        }
+      },
+      Loc(best));
+  CriticalStep out;
+  out.t_crit = best.val;
+  out.ball = best.loc;
+  return out;
+}
+
+}  // namespace dem

@@ -1,0 +1,28 @@
+// Scalar and View types shared by every kernel. Real is the precision of state and forces;
+// reductions always accumulate in double (kernels/reduce.hpp).
+#pragma once
+
+#include <Kokkos_Core.hpp>
+
+namespace dem {
+
+#ifdef DEM_SINGLE_PRECISION
+using Real = float;
+#else
+using Real = double;
+#endif
+
+// All compiled backends of one build share one memory space: HostSpace for Serial/OpenMP
+// builds, the device space for a CUDA build.
+#if defined(DEM_BACKEND_CUDA)
+using MemSpace = Kokkos::CudaSpace;
+#else
+using MemSpace = Kokkos::HostSpace;
+#endif
+
+using RealView = Kokkos::View<Real*, MemSpace>;
+using Vec3View = Kokkos::View<Real* [3], Kokkos::LayoutLeft, MemSpace>;
+using IntView = Kokkos::View<int*, MemSpace>;
+using DoubleView = Kokkos::View<double*, MemSpace>;
+
+}  // namespace dem

@@ -1,0 +1,1 @@
+# Benchmarks: added below.

@@ -1,0 +1,157 @@
+// The DEM engine: storage, the calculation cycle of SPEC section 3 and the walls. It knows
+// nothing of protocols; those drive it through this interface (src/protocol/).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/backend.hpp"
+#include "kernels/contact/linear.hpp"
+#include "kernels/contact_set.hpp"
+#include "kernels/integrate.hpp"
+#include "kernels/timestep.hpp"
+
+namespace dem {
+
+using Vec3 = std::array<double, 3>;
+
+struct BallInput {
+  std::vector<Vec3> x;       // m
+  std::vector<double> r;     // m
+  std::vector<Vec3> v = {};  // m/s (optional)
+};
+
+struct WallState {
+  std::string name;
+  WallType type = kPlaten;
+  Vec3 point{0, 0, 0};   // m
+  Vec3 normal{0, 0, 1};  // inward unit normal (platen)
+  double radius = 0;     // m
+  double height = 0;     // m (cylinder)
+  Vec3 velocity{0, 0, 0};     // m/s (platen)
+  double radial_velocity = 0; // m/s (cylinder)
+  LinearLaw law;         // ball-wall contact law (contact-level stiffness)
+  bool active = true;
+};
+
+struct EngineSettings {
+  Backend backend = default_backend();
+  double density = 2630.0;  // kg/m^3, including density scaling
+  LinearLaw ball_law;       // ball-ball contact law (contact-level stiffness)
+  double skin = 0;          // m, Verlet skin
+  std::array<bool, 3> periodic{false, false, false};
+  Vec3 box_lo{0, 0, 0}, box_hi{0, 0, 0};  // m (periodic axes)
+  Vec3 strain_rate{0, 0, 0};              // 1/s, box deformation of periodic axes
+  Vec3 gravity{0, 0, 0};                  // m/s^2
+  double local_damping = 0;
+};
+
+struct WallLoad {
+  Vec3 force{0, 0, 0};  // N, total force of the balls on the wall
+  double normal = 0;    // N, compressive normal load (platen: along -n; cylinder: outward)
+  double stress = 0;    // Pa, normal load / area (SPEC 6)
+  int contacts = 0;
+};
+
+struct Measurements {
+  double kinetic_energy = 0;     // J, translational + rotational
+  double stored_energy = 0;      // J, elastic energy in contacts (balls and walls)
+  double mean_unbalanced = 0;    // N, mean |net force| per ball
+  double mean_contact_force = 0; // N, mean |contact force| (ball-ball and ball-wall)
+  double unbalanced_ratio = 0;   // mean_unbalanced / mean_contact_force
+  int contacts = 0;              // touching ball-ball contacts
+  double coordination = 0;       // 2 contacts / balls
+  std::vector<WallLoad> walls;   // same order as walls()
+};
+
+class Engine {
+ public:
+  Engine(const EngineSettings& settings, const BallInput& balls, std::vector<WallState> walls);
+
+  // Runs `steps` calculation cycles (SPEC 3).
+  void cycle(std::int64_t steps);
+
+  CriticalStep critical_timestep(bool conservative);
+  void set_timestep(double dt) { dt_ = dt; }
+  double timestep() const { return dt_; }
+
+  void set_friction(double mu) { settings_.ball_law.mu = mu; }
+  const LinearLaw& ball_law() const { return settings_.ball_law; }
+  void set_ball_law(const LinearLaw& law) { settings_.ball_law = law; }
+  void set_local_damping(double alpha) { settings_.local_damping = alpha; }
+  double local_damping() const { return settings_.local_damping; }
+  void set_strain_rate(const Vec3& rate) { settings_.strain_rate = rate; }
+
+  // Multiplies every radius by `factor` (masses follow); the next step rebuilds as needed.
+  void scale_radii(double factor);
+  void set_radii(const std::vector<double>& r);
+  // Replicates the balls of a fully periodic box nx x ny x nz times (contact history is
+  // not replicated: the copies start without shear history).
+  void replicate(int nx, int ny, int nz);
+  void force_rebuild() { rebuild_pending_ = true; }
+
+  std::vector<WallState>& walls() { return walls_; }
+  const std::vector<WallState>& walls() const { return walls_; }
+  int wall_index(const std::string& name) const;  // -1 when absent
+  void remove_wall(const std::string& name);      // the wall stops acting from the next step
+
+  Measurements measure();
+
+  int ball_count() const { return particles_.n; }
+  std::int64_t step_count() const { return step_; }
+  double time() const { return time_; }
+  std::int64_t neighbour_builds() const { return builds_; }
+  int pair_count() const { return set_.pairs.count; }
+  Backend backend() const { return settings_.backend; }
+  Vec3 box_lo() const;
+  Vec3 box_length() const;
+
+  // Host copies for output and tests.
+  std::vector<Vec3> positions() const;
+  std::vector<Vec3> velocities() const;
+  std::vector<Vec3> angular_velocities() const;
+  std::vector<double> radii() const;
+  std::vector<double> masses() const;
+  void set_velocities(const std::vector<Vec3>& v);
+  void set_angular_velocities(const std::vector<Vec3>& w);
+  void set_positions(const std::vector<Vec3>& x);
+  // Touching ball-ball contacts: (i, j), force on j, elastic shear force on j.
+  struct ContactRecord {
+    int i, j;
+    Vec3 force, shear;
+    double overlap;
+  };
+  std::vector<ContactRecord> contacts() const;
+
+  const ParticleViews& particles() const { return particles_; }
+
+ private:
+  template <class Exec>
+  void cycle_impl(const Exec& exec, std::int64_t steps);
+  template <class Exec>
+  void rebuild(const Exec& exec);
+  template <class Exec>
+  void deform_box(const Exec& exec);
+  void update_masses();
+  WallSet device_walls() const;
+  WallLaws<LinearLaw> wall_laws() const;
+  Box box() const { return box_; }
+
+  EngineSettings settings_;
+  ParticleViews particles_;
+  ContactSet<LinearLaw> set_, spare_;
+  WallContactState<LinearLaw> wall_state_;
+  std::vector<WallState> walls_;
+  Box box_;
+  double dt_ = 0;
+  double time_ = 0;
+  std::int64_t step_ = 0;
+  std::int64_t builds_ = 0;
+  bool rebuild_pending_ = true;
+  double growth_since_build_ = 0;  // m, largest radius increase since the last build
+  double max_radius_ = 0;
+};
+
+}  // namespace dem

@@ -1,0 +1,106 @@
+#include "output/hdf5_handle.hpp"
+
+#include <stdexcept>
+#include <utility>
+
+namespace dem::h5 {
+
+namespace {
+
+herr_t close_id(hid_t id, Kind kind) noexcept {
+  switch (kind) {
+    case Kind::file:
+      return H5Fclose(id);
+    case Kind::group:
+      return H5Gclose(id);
+    case Kind::dataset:
+      return H5Dclose(id);
+    case Kind::dataspace:
+      return H5Sclose(id);
+    case Kind::datatype:
+      return H5Tclose(id);
+    case Kind::property_list:
+      return H5Pclose(id);
+    case Kind::attribute:
+      return H5Aclose(id);
+  }
+  return -1;
+}
+
+// The first error pushed is the most specific one (it carries errno and the file name).
+herr_t keep_innermost(unsigned n, const H5E_error2_t* err, void* out) {
+  if (n == 0 && err->desc != nullptr) *static_cast<std::string*>(out) = err->desc;
+  return 0;
+}
+
+}  // namespace
+
+Handle::Handle(Handle&& other) noexcept
+    : id_(std::exchange(other.id_, H5I_INVALID_HID)), kind_(other.kind_) {}
+
+Handle& Handle::operator=(Handle&& other) noexcept {
+  if (this != &other) {
+    if (id_ >= 0) close_id(id_, kind_);
+    id_ = std::exchange(other.id_, H5I_INVALID_HID);
+    kind_ = other.kind_;
+  }
+  return *this;
+}
+
+Handle::~Handle() {
+  if (id_ >= 0) close_id(id_, kind_);
+}
+
+void Handle::close(std::string_view file) {
+  if (id_ < 0) return;
+  const herr_t status = close_id(std::exchange(id_, H5I_INVALID_HID), kind_);
+  check(status, "close", file);
+}
+
+void fail(std::string_view op, std::string_view file) {
+  std::string detail;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, keep_innermost, &detail);
+  std::string msg = "HDF5: " + std::string(op) + " failed (file '" + std::string(file) + "')";
+  if (!detail.empty()) msg += ": " + detail;
+  throw std::runtime_error(msg);
+}
+
+Handle check_id(hid_t id, Kind kind, std::string_view op, std::string_view file) {
+  if (id < 0) fail(op, file);
+  return Handle(id, kind);
+}
+
+void check(herr_t status, std::string_view op, std::string_view file) {
+  if (status < 0) fail(op, file);
+}
+
+bool check_tri(htri_t result, std::string_view op, std::string_view file) {
+  if (result < 0) fail(op, file);
+  return result > 0;
+}
+
+void silence_error_printing() noexcept { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+Handle file_access_plist(std::string_view file) {
+  Handle fapl =
+      check_id(H5Pcreate(H5P_FILE_ACCESS), Kind::property_list, "H5Pcreate(file access)", file);
+#if H5_VERSION_GE(1, 10, 7)
+  check(H5Pset_file_locking(fapl.get(), false, true), "H5Pset_file_locking", file);
+#endif
+  return fapl;
+}
+
+Handle create_file(const std::string& path) {
+  silence_error_printing();
+  const Handle fapl = file_access_plist(path);
+  return check_id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), Kind::file,
+                  "create file", path);
+}
+
+Handle open_file_read(const std::string& path) {
+  silence_error_printing();
+  const Handle fapl = file_access_plist(path);
+  return check_id(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get()), Kind::file, "open file", path);
+}
+
+}  // namespace dem::h5

@@ -1,0 +1,110 @@
+#include "protocol/compress.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace dem {
+
+AxialStrainGauge::AxialStrainGauge(const Engine& engine) { length0_ = length(engine); }
+
+double AxialStrainGauge::length(const Engine& engine) const {
+  const int top = engine.wall_index("top"), bottom = engine.wall_index("bottom");
+  if (top >= 0 && bottom >= 0) {
+    const auto& t = engine.walls()[top];
+    const auto& b = engine.walls()[bottom];
+    double d = 0;
+    for (int a = 0; a < 3; ++a) d += (t.point[a] - b.point[a]) * b.normal[a];
+    return std::abs(d);
+  }
+  return engine.box_length()[2];
+}
+
+double AxialStrainGauge::strain(const Engine& engine) const {
+  return length0_ > 0 ? (length(engine) - length0_) / length0_ : 0.0;
+}
+
+namespace {
+
+void check_finite(const Engine& engine, const Measurements& m) {
+  auto fail = [&](const std::string& what) {
+    throw UnstableRun(fmt::format(
+        "numerical instability at step {} (t = {:.6g} s): {} is not finite; the timestep "
+        "{:.6g} s is probably too large for the contact stiffness (lower timestep.safety or "
+        "timestep.fixed, or raise material.density_scale)",
+        engine.step_count(), engine.time(), what, engine.timestep()));
+  };
+  if (!std::isfinite(m.kinetic_energy)) fail("the kinetic energy");
+  if (!std::isfinite(m.stored_energy)) fail("the contact energy");
+  if (!std::isfinite(m.mean_unbalanced)) fail("the unbalanced force");
+  for (std::size_t w = 0; w < m.walls.size(); ++w)
+    if (!std::isfinite(m.walls[w].stress)) fail("the stress on wall '" + engine.walls()[w].name + "'");
+}
+
+}  // namespace
+
+MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorder& record) {
+  const RunSettings& run = scene.run;
+  for (std::size_t w = 0; w < scene.walls.size(); ++w) {
+    engine.walls()[w].velocity = scene.walls[w].velocity;
+    engine.walls()[w].radial_velocity = scene.walls[w].radial_velocity;
+  }
+  engine.set_strain_rate(scene.domain.strain_rate);
+  const AxialStrainGauge gauge(engine);
+  MainStageReport report;
+  report.timestep = choose_timestep(engine, scene.timestep, false);
+  const std::int64_t start_step = engine.step_count();
+  const double start_time = engine.time();
+  const std::int64_t max_steps = run.steps > 0 ? run.steps : INT64_MAX;
+
+  auto measure_and_record = [&] {
+    const Measurements m = engine.measure();
+    check_finite(engine, m);
+    record(engine, m, gauge.strain(engine));
+  };
+  for (const WallSettings& w : scene.walls)
+    if (w.remove_at_step == 0) engine.remove_wall(w.name);
+  measure_and_record();
+  // Stop checks every few steps keep strain/time limits sharp without a host sync per step.
+  constexpr std::int64_t kCheckEvery = 10;
+  std::int64_t done = 0;
+  while (true) {
+    std::string reason;
+    if (done >= max_steps) reason = fmt::format("run.steps = {} reached", run.steps);
+    if (run.time > 0 && engine.time() - start_time >= run.time)
+      reason = fmt::format("run.time = {:.6g} s reached", run.time);
+    if (run.max_axial_strain > 0 && gauge.available() &&
+        std::abs(gauge.strain(engine)) >= run.max_axial_strain)
+      reason = fmt::format("|axial strain| >= run.max_axial_strain = {}", run.max_axial_strain);
+    if (!reason.empty()) {
+      report.stop_reason = reason;
+      break;
+    }
+    std::int64_t chunk = std::min(kCheckEvery, max_steps - done);
+    const std::int64_t to_record = run.history_every - done % run.history_every;
+    chunk = std::min(chunk, to_record);
+    for (std::size_t w = 0; w < scene.walls.size(); ++w) {
+      const std::int64_t at = scene.walls[w].remove_at_step;
+      if (at > done) chunk = std::min(chunk, at - done);
+    }
+    if (scene.timestep.update_every > 0) {
+      const std::int64_t to_update =
+          scene.timestep.update_every - done % scene.timestep.update_every;
+      chunk = std::min(chunk, to_update);
+    }
+    engine.cycle(chunk);
+    done += chunk;
+    for (std::size_t w = 0; w < scene.walls.size(); ++w)
+      if (scene.walls[w].remove_at_step == done) engine.remove_wall(scene.walls[w].name);
+    if (scene.timestep.update_every > 0 && done % scene.timestep.update_every == 0)
+      report.timestep = choose_timestep(engine, scene.timestep, false);
+    if (done % run.history_every == 0) measure_and_record();
+  }
+  if (done % run.history_every != 0) measure_and_record();
+  report.steps = engine.step_count() - start_step;
+  report.simulated_time = engine.time() - start_time;
+  report.axial_strain = gauge.strain(engine);
+  return report;
+}
+
+}  // namespace dem

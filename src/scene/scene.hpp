@@ -1,0 +1,108 @@
+// Scene: the validated, fully resolved description of one run (SPEC sections 2-6).
+// Every field has its SI unit in the comment; defaults here are the documented defaults
+// (docs/scene-reference.md). Produced by load_scene() from a TOML file; consumed by the
+// engine and the protocols. Host-only.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dem {
+
+using Vec3d = std::array<double, 3>;
+
+struct RunSettings {
+  std::string name = "run";
+  std::string protocol = "compress";  // "compress" (walls/box move as prescribed) or "cycle"
+  std::int64_t steps = 0;             // steps of the main stage (0: use time)
+  double time = 0.0;                  // s, simulated time of the main stage (0: use steps)
+  double max_axial_strain = 0.0;      // stop when |platen strain| reaches this (0: off)
+  std::int64_t history_every = 100;   // steps between history records
+  std::string backend = "default";    // "default" | "serial" | "openmp" | "cuda"
+  std::uint64_t seed = 1;             // random seed (packing)
+};
+
+struct MaterialSettings {
+  double radius = 0.94e-3;      // m, ball radius (mean when radius_spread > 0)
+  double radius_spread = 0.0;   // relative half-width of a uniform radius distribution
+  double density = 2630.0;      // kg/m^3, grain density before scaling
+  double density_scale = 1.0;   // SPEC 4: mass multiplier (dt grows with sqrt)
+  double kn = 1.0e7;            // N/m, ball normal stiffness (series) or contact value
+  double ks = 1.0e7;            // N/m, ball shear stiffness (series) or contact value
+  double friction = 0.5;        // Coulomb coefficient at ball-ball contacts
+};
+
+struct ContactSettings {
+  std::string model = "linear";          // SPEC 5.1
+  std::string stiffness = "series";      // "series": K = kA kB/(kA+kB); "contact": given values
+  double normal_damping = 0.0;           // viscous dashpot, fraction of critical (0 = none)
+  double shear_damping = 0.0;            // viscous dashpot, fraction of critical (0 = none)
+};
+
+struct MotionSettings {
+  Vec3d gravity{0.0, 0.0, 0.0};  // m/s^2
+  double local_damping = 0.7;    // SPEC 3 alpha (0 disables)
+};
+
+struct TimestepSettings {
+  double safety = 0.8;            // dt = safety * t_crit (SPEC 4)
+  double fixed = 0.0;             // s; > 0 uses this dt instead of the estimate
+  std::int64_t update_every = 0;  // steps between re-estimates (0: estimate once per stage)
+};
+
+struct NeighbourSettings {
+  double skin = 0.1;  // Verlet skin as a fraction of the mean ball diameter
+};
+
+struct DomainSettings {
+  std::array<bool, 3> periodic{false, false, false};
+  Vec3d lo{0.0, 0.0, 0.0};           // m, box lower corner (periodic axes only)
+  Vec3d hi{0.0, 0.0, 0.0};           // m, box upper corner (periodic axes only)
+  Vec3d strain_rate{0.0, 0.0, 0.0};  // 1/s, affine deformation of periodic axes
+};
+
+struct PackSettings {
+  std::string region = "cylinder";  // "cylinder" (between the platens) or "box" (domain)
+  double porosity = 0.36;           // target porosity n: N = 3V(1-n)/(4 pi R^3) (SPEC 7, Eq. 4.1)
+  std::int64_t count = 0;           // > 0 overrides the porosity-derived count
+  double height = 29.2e-3;          // m, cylinder region height (H:D = 2:1 by default)
+  double diameter = 14.6e-3;        // m, cylinder region diameter
+  double initial_radius_fraction = 0.5;  // place at this fraction of the radius (SPEC 7.3)
+  std::int64_t grow_steps = 2000;   // steps to expand the radii to full size
+  std::int64_t settle_steps = 2000; // frictionless settling steps after expansion
+  double local_damping = 0.7;       // SPEC 3 alpha while growing and settling
+  std::array<int, 3> tile{1, 1, 1}; // replicate a periodic box pack nx x ny x nz times
+};
+
+struct WallSettings {
+  std::string name;                 // unique, e.g. "top", "bottom", "lateral"
+  std::string type = "platen";      // "platen" (finite disc) or "cylinder" (inward facing)
+  Vec3d point{0.0, 0.0, 0.0};       // m, platen centre / a point on the cylinder axis
+  Vec3d normal{0.0, 0.0, 1.0};      // platen normal, pointing into the sample
+  double radius = 0.0;              // m, platen disc radius / cylinder radius
+  double height = 0.0;              // m, cylinder length along z from point (0: unbounded)
+  double kn = 2.0e8;                // N/m, wall normal stiffness
+  double ks = 0.0;                  // N/m, wall shear stiffness
+  double friction = 0.0;            // Coulomb coefficient at ball-wall contacts
+  Vec3d velocity{0.0, 0.0, 0.0};    // m/s, platen translation velocity
+  double radial_velocity = 0.0;     // m/s, cylinder radius rate (positive = opening)
+  std::int64_t remove_at_step = -1; // delete the wall at this step of the main stage (-1: never)
+};
+
+struct Scene {
+  std::string source;  // file path or "<embedded default>"
+  RunSettings run;
+  MaterialSettings material;
+  ContactSettings contact;
+  MotionSettings motion;
+  TimestepSettings timestep;
+  NeighbourSettings neighbour;
+  DomainSettings domain;
+  PackSettings pack;
+  std::vector<WallSettings> walls;
+};
+
+}  // namespace dem

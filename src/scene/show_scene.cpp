@@ -1,0 +1,168 @@
+// Scene printing: one `key = value  # unit, meaning` line per Scene field, in the order and
+// with the names that load_scene reads (docs/scene-reference.md has the same table).
+#include "scene/show_scene.hpp"
+
+#include <fmt/format.h>
+
+#include <iterator>
+#include <string_view>
+
+namespace dem {
+namespace {
+
+// Shortest text that reads back to the same double; "20000000" would read back as a TOML
+// integer, so integer-valued reals get a ".0" (nan and inf are TOML floats already).
+std::string real(double v) {
+  std::string s = fmt::format("{}", v);
+  if (s.find_first_of(".eEni") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string vec(const Vec3d& v) {
+  return "[" + real(v[0]) + ", " + real(v[1]) + ", " + real(v[2]) + "]";
+}
+
+std::string flags(const std::array<bool, 3>& v) {
+  return fmt::format("[{}, {}, {}]", v[0], v[1], v[2]);
+}
+
+std::string counts(const std::array<int, 3>& v) {
+  return fmt::format("[{}, {}, {}]", v[0], v[1], v[2]);
+}
+
+// A TOML basic string: quotes, backslashes and control characters escaped.
+std::string text(std::string_view s) {
+  std::string out = "\"";
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (u < 0x20 || u == 0x7f) {
+      out += fmt::format("\\u{:04X}", static_cast<unsigned>(u));
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+class Printer {
+ public:
+  void header(std::string_view line) { out_ += fmt::format("\n{}\n", line); }
+  // Comments start in one column so that the units read as a table.
+  void key(std::string_view name, const std::string& value, std::string_view comment) {
+    fmt::format_to(std::back_inserter(out_), "{:<40}  # {}\n", fmt::format("{} = {}", name, value),
+                   comment);
+  }
+  template <class Int>
+  void key(std::string_view name, Int value, std::string_view comment) {
+    key(name, fmt::format("{}", value), comment);
+  }
+  void comment(std::string_view line) { out_ += fmt::format("# {}\n", line); }
+  std::string take() { return std::move(out_); }
+
+ private:
+  std::string out_;
+};
+
+void show_wall(Printer& p, const WallSettings& w) {
+  const bool platen = w.type != "cylinder";  // the loader's key set for each type
+  p.header("[[wall]]");
+  p.key("name", text(w.name), "-, unique wall name");
+  p.key("type", text(w.type), "-, \"platen\" (finite disc) | \"cylinder\" (inward facing)");
+  p.key("point", vec(w.point), platen ? "m, platen centre" : "m, a point on the cylinder axis");
+  if (platen) p.key("normal", vec(w.normal), "-, unit platen normal, pointing into the sample");
+  p.key("radius", real(w.radius), platen ? "m, platen disc radius" : "m, cylinder radius");
+  if (!platen)
+    p.key("height", real(w.height), "m, cylinder length along z from point (0: unbounded)");
+  p.key("kn", real(w.kn), "N/m, wall normal stiffness");
+  p.key("ks", real(w.ks), "N/m, wall shear stiffness");
+  p.key("friction", real(w.friction), "-, Coulomb coefficient at ball-wall contacts");
+  if (platen) p.key("velocity", vec(w.velocity), "m/s, platen translation velocity (main stage)");
+  if (!platen)
+    p.key("radial_velocity", real(w.radial_velocity),
+          "m/s, cylinder radius rate, positive = opening (main stage)");
+  p.key("remove_at_step", w.remove_at_step, "steps, delete at this main-stage step (-1: never)");
+}
+
+}  // namespace
+
+std::string show_scene(const Scene& s) {
+  Printer p;
+  p.comment(fmt::format("Scene from {}, fully resolved: every key, defaults included.",
+                        s.source.empty() ? "(unknown source)" : s.source));
+  p.comment("Units SI; `# unit, meaning` per key; reference: docs/scene-reference.md.");
+
+  p.header("[run]");
+  p.key("name", text(s.run.name), "-, run name");
+  p.key("protocol", text(s.run.protocol), "-, \"compress\" (walls/box as prescribed) | \"cycle\"");
+  p.key("steps", s.run.steps, "steps, length of the main stage (0: use time)");
+  p.key("time", real(s.run.time), "s, simulated time of the main stage (0: use steps)");
+  p.key("max_axial_strain", real(s.run.max_axial_strain),
+        "-, stop when |platen strain| reaches this (0: off)");
+  p.key("history_every", s.run.history_every, "steps, between history records");
+  p.key("backend", text(s.run.backend), "-, \"default\" | \"serial\" | \"openmp\" | \"cuda\"");
+  p.key("seed", s.run.seed, "-, random seed (packing)");
+
+  p.header("[material]");
+  p.key("radius", real(s.material.radius), "m, ball radius (mean when radius_spread > 0)");
+  p.key("radius_spread", real(s.material.radius_spread),
+        "-, relative half-width of a uniform radius distribution");
+  p.key("density", real(s.material.density), "kg/m^3, grain density before scaling");
+  p.key("density_scale", real(s.material.density_scale),
+        "-, mass multiplier (dt grows with its sqrt)");
+  p.key("kn", real(s.material.kn), "N/m, ball normal stiffness");
+  p.key("ks", real(s.material.ks), "N/m, ball shear stiffness");
+  p.key("friction", real(s.material.friction), "-, Coulomb coefficient at ball-ball contacts");
+
+  p.header("[contact]");
+  p.key("model", text(s.contact.model), "-, contact law: \"linear\"");
+  p.key("stiffness", text(s.contact.stiffness),
+        "-, \"series\": K = kA kB/(kA+kB) | \"contact\": material values");
+  p.key("normal_damping", real(s.contact.normal_damping),
+        "-, viscous dashpot, fraction of critical (0: none)");
+  p.key("shear_damping", real(s.contact.shear_damping),
+        "-, viscous dashpot, fraction of critical (0: none)");
+
+  p.header("[motion]");
+  p.key("gravity", vec(s.motion.gravity), "m/s^2, gravitational acceleration");
+  p.key("local_damping", real(s.motion.local_damping), "-, local damping alpha (0: off)");
+
+  p.header("[timestep]");
+  p.key("safety", real(s.timestep.safety), "-, dt = safety * t_crit");
+  p.key("fixed", real(s.timestep.fixed), "s, > 0 uses this dt instead of the estimate");
+  p.key("update_every", s.timestep.update_every,
+        "steps, between dt re-estimates (0: once per stage)");
+
+  p.header("[neighbour]");
+  p.key("skin", real(s.neighbour.skin), "-, Verlet skin as a fraction of the mean diameter");
+
+  p.header("[domain]");
+  p.key("periodic", flags(s.domain.periodic), "-, periodic x, y, z");
+  p.key("lo", vec(s.domain.lo), "m, box lower corner (periodic axes only)");
+  p.key("hi", vec(s.domain.hi), "m, box upper corner (periodic axes only)");
+  p.key("strain_rate", vec(s.domain.strain_rate), "1/s, affine deformation of periodic axes");
+
+  p.header("[pack]");
+  p.key("region", text(s.pack.region), "-, \"cylinder\" (between the platens) | \"box\" (domain)");
+  p.key("porosity", real(s.pack.porosity), "-, target porosity n");
+  p.key("count", s.pack.count, "balls, > 0 overrides the porosity-derived count");
+  p.key("height", real(s.pack.height), "m, cylinder region height");
+  p.key("diameter", real(s.pack.diameter), "m, cylinder region diameter");
+  p.key("initial_radius_fraction", real(s.pack.initial_radius_fraction),
+        "-, place balls at this fraction of their radius");
+  p.key("grow_steps", s.pack.grow_steps, "steps, to expand the radii to full size");
+  p.key("settle_steps", s.pack.settle_steps, "steps, frictionless settling after expansion");
+  p.key("local_damping", real(s.pack.local_damping), "-, local damping while growing and settling");
+  p.key("tile", counts(s.pack.tile), "-, replicate a periodic box pack nx, ny, nz times");
+
+  for (const WallSettings& w : s.walls) show_wall(p, w);
+  return p.take();
+}
+
+}  // namespace dem

@@ -1,0 +1,319 @@
+// Scene loading, validation, overrides and printing (src/scene/, docs/scene-reference.md).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "scene/default_scene.hpp"
+#include "scene/load_scene.hpp"
+#include "scene/scene_error.hpp"
+#include "scene/show_scene.hpp"
+
+namespace dem {
+namespace {
+
+// A small valid scene: one platen, a stop criterion; tests edit it with overrides.
+constexpr const char* kMinimal = R"(
+[run]
+steps = 10
+
+[[wall]]
+name = "bottom"
+radius = 0.01
+
+[[wall]]
+name = "lateral"
+type = "cylinder"
+radius = 0.01
+)";
+
+void expect_vec_eq(const Vec3d& a, const Vec3d& b, const char* what) {
+  for (int i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(a[i], b[i]) << what << "[" << i << "]";
+}
+
+// Field-by-field comparison (Scene has no operator==): every field of scene.hpp is listed,
+// so a field that show_scene or load_scene forgets makes the round trip tests fail.
+void expect_same_scene(const Scene& a, const Scene& b) {
+  EXPECT_EQ(a.run.name, b.run.name);
+  EXPECT_EQ(a.run.protocol, b.run.protocol);
+  EXPECT_EQ(a.run.steps, b.run.steps);
+  EXPECT_DOUBLE_EQ(a.run.time, b.run.time);
+  EXPECT_DOUBLE_EQ(a.run.max_axial_strain, b.run.max_axial_strain);
+  EXPECT_EQ(a.run.history_every, b.run.history_every);
+  EXPECT_EQ(a.run.backend, b.run.backend);
+  EXPECT_EQ(a.run.seed, b.run.seed);
+
+  EXPECT_DOUBLE_EQ(a.material.radius, b.material.radius);
+  EXPECT_DOUBLE_EQ(a.material.radius_spread, b.material.radius_spread);
+  EXPECT_DOUBLE_EQ(a.material.density, b.material.density);
+  EXPECT_DOUBLE_EQ(a.material.density_scale, b.material.density_scale);
+  EXPECT_DOUBLE_EQ(a.material.kn, b.material.kn);
+  EXPECT_DOUBLE_EQ(a.material.ks, b.material.ks);
+  EXPECT_DOUBLE_EQ(a.material.friction, b.material.friction);
+
+  EXPECT_EQ(a.contact.model, b.contact.model);
+  EXPECT_EQ(a.contact.stiffness, b.contact.stiffness);
+  EXPECT_DOUBLE_EQ(a.contact.normal_damping, b.contact.normal_damping);
+  EXPECT_DOUBLE_EQ(a.contact.shear_damping, b.contact.shear_damping);
+
+  expect_vec_eq(a.motion.gravity, b.motion.gravity, "motion.gravity");
+  EXPECT_DOUBLE_EQ(a.motion.local_damping, b.motion.local_damping);
+
+  EXPECT_DOUBLE_EQ(a.timestep.safety, b.timestep.safety);
+  EXPECT_DOUBLE_EQ(a.timestep.fixed, b.timestep.fixed);
+  EXPECT_EQ(a.timestep.update_every, b.timestep.update_every);
+
+  EXPECT_DOUBLE_EQ(a.neighbour.skin, b.neighbour.skin);
+
+  EXPECT_EQ(a.domain.periodic, b.domain.periodic);
+  expect_vec_eq(a.domain.lo, b.domain.lo, "domain.lo");
+  expect_vec_eq(a.domain.hi, b.domain.hi, "domain.hi");
+  expect_vec_eq(a.domain.strain_rate, b.domain.strain_rate, "domain.strain_rate");
+
+  EXPECT_EQ(a.pack.region, b.pack.region);
+  EXPECT_DOUBLE_EQ(a.pack.porosity, b.pack.porosity);
+  EXPECT_EQ(a.pack.count, b.pack.count);
+  EXPECT_DOUBLE_EQ(a.pack.height, b.pack.height);
+  EXPECT_DOUBLE_EQ(a.pack.diameter, b.pack.diameter);
+  EXPECT_DOUBLE_EQ(a.pack.initial_radius_fraction, b.pack.initial_radius_fraction);
+  EXPECT_EQ(a.pack.grow_steps, b.pack.grow_steps);
+  EXPECT_EQ(a.pack.settle_steps, b.pack.settle_steps);
+  EXPECT_DOUBLE_EQ(a.pack.local_damping, b.pack.local_damping);
+  EXPECT_EQ(a.pack.tile, b.pack.tile);
+
+  ASSERT_EQ(a.walls.size(), b.walls.size());
+  for (std::size_t i = 0; i < a.walls.size(); ++i) {
+    const WallSettings& x = a.walls[i];
+    const WallSettings& y = b.walls[i];
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.type, y.type);
+    expect_vec_eq(x.point, y.point, "wall.point");
+    expect_vec_eq(x.normal, y.normal, "wall.normal");
+    EXPECT_DOUBLE_EQ(x.radius, y.radius);
+    EXPECT_DOUBLE_EQ(x.height, y.height);
+    EXPECT_DOUBLE_EQ(x.kn, y.kn);
+    EXPECT_DOUBLE_EQ(x.ks, y.ks);
+    EXPECT_DOUBLE_EQ(x.friction, y.friction);
+    expect_vec_eq(x.velocity, y.velocity, "wall.velocity");
+    EXPECT_DOUBLE_EQ(x.radial_velocity, y.radial_velocity);
+    EXPECT_EQ(x.remove_at_step, y.remove_at_step);
+  }
+}
+
+// Loading must throw a SceneError naming `key` and saying what was expected.
+void expect_scene_error(const std::string& toml, const std::string& key,
+                        const std::vector<std::string>& overrides = {}) {
+  try {
+    load_scene_text(toml, "test.toml", overrides);
+    ADD_FAILURE() << "no SceneError for key " << key;
+  } catch (const SceneError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(e.key, key) << what;
+    EXPECT_NE(what.find(key), std::string::npos) << what;
+    EXPECT_NE(what.find("expected"), std::string::npos) << what;
+    EXPECT_EQ(what.rfind("test.toml: ", 0), 0u) << what;
+  }
+}
+
+TEST(Scene, EmbeddedDefaultLoads) {
+  const Scene s = load_default_scene();
+  EXPECT_EQ(s.source, "<embedded default>");
+  EXPECT_EQ(s.run.name, "default-compression");
+  EXPECT_DOUBLE_EQ(s.material.kn, 2.0e7);
+  EXPECT_DOUBLE_EQ(s.material.radius_spread, 0.0);  // not in the file: the default
+  ASSERT_EQ(s.walls.size(), 3u);
+  EXPECT_EQ(s.walls[1].name, "top");
+  EXPECT_DOUBLE_EQ(s.walls[1].velocity[2], -0.1);
+  EXPECT_EQ(s.walls[2].type, "cylinder");
+  EXPECT_DOUBLE_EQ(s.walls[2].height, 29.2e-3);
+}
+
+TEST(Scene, FileSetsSourceAndMissingFileIsAnError) {
+  const auto path = std::filesystem::temp_directory_path() / "dem_test_scene.toml";
+  {
+    std::ofstream out(path);
+    out << kMinimal;
+  }
+  const Scene s = load_scene_file(path.string());
+  EXPECT_EQ(s.source, path.string());
+  std::filesystem::remove(path);
+  EXPECT_THROW(load_scene_file(path.string()), SceneError);
+}
+
+#if defined(DEM_CONFIGS_DIR) || defined(DEM_SOURCE_DIR)
+// Every shipped scene must load: a config that drifts from the loader fails here, not at run.
+TEST(Scene, ShippedConfigsLoad) {
+#ifdef DEM_CONFIGS_DIR
+  const std::filesystem::path dir = DEM_CONFIGS_DIR;
+#else
+  const std::filesystem::path dir = std::filesystem::path(DEM_SOURCE_DIR) / "configs";
+#endif
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    if (entry.path().extension() != ".toml") continue;
+    EXPECT_NO_THROW(load_scene_file(entry.path().string())) << entry.path();
+  }
+}
+#endif
+
+TEST(Scene, ShowLoadRoundTripOfDefault) {
+  const Scene a = load_default_scene();
+  const std::string text = show_scene(a);
+  EXPECT_NE(text.find("kn = 20000000.0"), std::string::npos) << text;  // a float, not an int
+  EXPECT_NE(text.find("# N/m, ball normal stiffness"), std::string::npos) << text;
+  const Scene b = load_scene_text(text, "shown.toml");
+  expect_same_scene(a, b);
+  EXPECT_EQ(b.source, "shown.toml");
+  // Printing is a fixed point once the source line is the same.
+  Scene c = b;
+  c.source = a.source;
+  EXPECT_EQ(show_scene(c), text);
+}
+
+TEST(Scene, ShowLoadRoundTripWithEveryFieldChanged) {
+  Scene a;
+  a.run = {"all \"fields\"", "cycle", 123, 0.25, 0.01, 7, "openmp", 42};
+  a.material = {1.1e-3, 0.2, 2700.5, 1e4, 3e7, 4e6, 0.35};
+  a.contact = {"linear", "contact", 0.05, 0.07};
+  a.motion = {{0.0, -0.5, -9.81}, 0.3};
+  a.timestep = {0.5, 1e-7, 50};
+  a.neighbour = {0.2};
+  a.domain = {{true, true, true}, {-1e-3, -2e-3, -3e-3}, {1e-2, 2e-2, 3e-2}, {0.0, 1e-3, -2e-3}};
+  a.pack = {"box", 0.4, 500, 1e-2, 5e-3, 0.6, 100, 200, {2, 3, 4}};
+  WallSettings platen;
+  platen.name = "plate";
+  platen.point = {1e-3, 2e-3, 3e-3};
+  platen.normal = {0.6, 0.0, 0.8};
+  platen.radius = 4e-3;
+  platen.kn = 1e9;
+  platen.ks = 1e6;
+  platen.friction = 0.1;
+  platen.velocity = {0.0, 1e-3, -0.1};
+  platen.remove_at_step = 1000;
+  WallSettings cylinder;
+  cylinder.name = "ring";
+  cylinder.type = "cylinder";
+  cylinder.radius = 5e-3;
+  cylinder.height = 6e-3;
+  cylinder.kn = 3e8;
+  cylinder.ks = 2e3;
+  cylinder.friction = 0.2;
+  cylinder.radial_velocity = -1e-4;
+  cylinder.remove_at_step = 0;
+  a.walls = {platen, cylinder};
+  expect_same_scene(a, load_scene_text(show_scene(a), "shown.toml"));
+}
+
+TEST(Scene, OverridesChangeValues) {
+  const Scene s =
+      load_default_scene({"material.friction=0.3", "run.steps=100", "wall[1].velocity=[0,0,-0.2]",
+                          "run.name=\"abc\"", "contact.normal_damping = 0.1",
+                          "run.backend=serial",  // a bare word is a string
+                          "wall[3].name=extra", "wall[3].radius=1e-3"});
+  EXPECT_DOUBLE_EQ(s.material.friction, 0.3);
+  EXPECT_EQ(s.run.steps, 100);
+  EXPECT_DOUBLE_EQ(s.walls[1].velocity[2], -0.2);
+  EXPECT_EQ(s.run.name, "abc");
+  EXPECT_DOUBLE_EQ(s.contact.normal_damping, 0.1);  // [contact] is not in the default file
+  EXPECT_EQ(s.run.backend, "serial");
+  ASSERT_EQ(s.walls.size(), 4u);  // wall[size] appends
+  EXPECT_EQ(s.walls[3].name, "extra");
+}
+
+TEST(Scene, OverrideCreatesMissingTables) {
+  // No [domain] and no [pack] in kMinimal: both are created by the overrides.
+  const Scene s = load_scene_text(kMinimal, "min.toml",
+                                  {"domain.periodic=[true,true,true]", "domain.hi=[1,1,1]",
+                                   "pack.region=box", "pack.tile=[2,2,1]"});
+  EXPECT_EQ(s.domain.periodic, (std::array<bool, 3>{true, true, true}));
+  EXPECT_DOUBLE_EQ(s.domain.hi[0], 1.0);
+  EXPECT_EQ(s.pack.region, "box");
+  EXPECT_EQ(s.pack.tile, (std::array<int, 3>{2, 2, 1}));
+}
+
+TEST(Scene, PlatenNormalIsNormalised) {
+  const Scene s = load_scene_text(kMinimal, "min.toml", {"wall[0].normal=[0,3,4]"});
+  EXPECT_DOUBLE_EQ(s.walls[0].normal[1], 0.6);
+  EXPECT_DOUBLE_EQ(s.walls[0].normal[2], 0.8);
+}
+
+TEST(SceneErrors, UnknownKeysAndTables) {
+  expect_scene_error(std::string(kMinimal) + "[material]\nfrictoin = 0.3\n", "material.frictoin");
+  expect_scene_error(std::string(kMinimal) + "[materials]\nfriction = 0.3\n", "materials");
+  expect_scene_error(kMinimal, "wall[1].velocity", {"wall[1].velocity=[1,0,0]"});  // platen key
+}
+
+TEST(SceneErrors, UnknownKeyListsAllowedKeys) {
+  try {
+    load_scene_text(kMinimal, "test.toml", {"material.frictoin=0.3"});
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("friction"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("radius_spread"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SceneErrors, WrongTypes) {
+  expect_scene_error(kMinimal, "run.steps", {"run.steps=1.5"});  // no real for a count
+  expect_scene_error(kMinimal, "material.kn", {"material.kn=\"stiff\""});
+  expect_scene_error(kMinimal, "domain.periodic", {"domain.periodic=[true,true]"});
+  expect_scene_error(kMinimal, "motion.gravity", {"motion.gravity=[0,0,\"down\"]"});
+  expect_scene_error(kMinimal, "material", {"material=3"});
+}
+
+TEST(SceneErrors, Ranges) {
+  expect_scene_error(kMinimal, "material.kn", {"material.kn=-1e7"});
+  expect_scene_error(kMinimal, "wall[0].ks", {"wall[0].ks=-1"});
+  expect_scene_error(kMinimal, "pack.porosity", {"pack.porosity=1.0"});
+  expect_scene_error(kMinimal, "material.friction", {"material.friction=-0.1"});
+  expect_scene_error(kMinimal, "wall[1].friction", {"wall[1].friction=-0.1"});
+  expect_scene_error(kMinimal, "material.radius", {"material.radius=nan"});
+  expect_scene_error(kMinimal, "motion.gravity", {"motion.gravity=[0,0,inf]"});
+  expect_scene_error(kMinimal, "motion.local_damping", {"motion.local_damping=1"});
+  expect_scene_error(kMinimal, "timestep.safety", {"timestep.safety=0"});
+  expect_scene_error(kMinimal, "run.history_every", {"run.history_every=0"});
+  expect_scene_error(kMinimal, "run.backend", {"run.backend=gpu"});
+  expect_scene_error(kMinimal, "pack.tile", {"pack.tile=[0,1,1]"});
+  expect_scene_error(kMinimal, "wall[0].normal", {"wall[0].normal=[0,0,0]"});
+  expect_scene_error(kMinimal, "wall[0].remove_at_step", {"wall[0].remove_at_step=-2"});
+  expect_scene_error(kMinimal, "wall[2].radius", {"wall[2].name=\"new\""});  // default 0
+  expect_scene_error(kMinimal, "run", {"run.steps=0"});                      // no stop criterion
+}
+
+TEST(SceneErrors, CrossChecks) {
+  expect_scene_error(kMinimal, "wall[1].name", {"wall[1].name=\"bottom\""});
+  expect_scene_error(kMinimal, "wall[0].name", {"wall[0].name=\"\""});
+  expect_scene_error(kMinimal, "pack.region", {"pack.region=box"});  // needs periodic x, y, z
+  expect_scene_error(kMinimal, "domain.hi", {"domain.periodic=[true,false,false]"});
+  expect_scene_error(kMinimal, "domain.strain_rate", {"domain.strain_rate=[0,0,1]"});
+}
+
+TEST(SceneErrors, BadOverrides) {
+  expect_scene_error(kMinimal, "material.friction", {"material.friction"});  // no '='
+  expect_scene_error(kMinimal, "wall[5]", {"wall[5].kn=1"});
+  expect_scene_error(kMinimal, "wall[x].kn=1", {"wall[x].kn=1"});
+  expect_scene_error(kMinimal, "wall", {"wall.kn=1"});
+  expect_scene_error(kMinimal, "run.steps", {"run.steps.x=1"});
+}
+
+TEST(SceneErrors, SyntaxErrorHasLine) {
+  try {
+    load_scene_text("[run]\nsteps = = 3\n", "bad.toml");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.line, 2);
+    EXPECT_GT(e.column, 0);
+    EXPECT_EQ(std::string(e.what()).rfind("bad.toml:2:", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("expected"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SceneErrors, WhatFormat) {
+  const SceneError e("configs/x.toml", "material.friction", "a number >= 0", "-0.3");
+  EXPECT_STREQ(e.what(), "configs/x.toml: material.friction: expected a number >= 0, got -0.3");
+}
+
+}  // namespace
+}  // namespace dem

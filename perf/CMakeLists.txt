@@ -1,1 +1,19 @@
 # Benchmarks: added below.
+
+# dem_bench: prepares a scene's pack exactly like `dem run`, optionally exports it as a
+# LAMMPS data file, then times Engine::cycle (perf/README.md).
+add_executable(dem_bench dem_bench.cpp bench_pack.cpp)
+target_link_libraries(dem_bench PRIVATE dem_core CLI11::CLI11)
+target_include_directories(dem_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# dem_bench_kernels: Google Benchmark cases on prepared periodic packs.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(dem_bench_kernels bench_kernels.cpp bench_pack.cpp)
+  target_link_libraries(dem_bench_kernels PRIVATE dem_core benchmark::benchmark)
+  target_include_directories(dem_bench_kernels PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(dem_bench_kernels PRIVATE
+                             DEM_BENCH_SCENE="${CMAKE_SOURCE_DIR}/configs/bench/periodic_1k.toml")
+else()
+  message(STATUS "Google Benchmark not found: dem_bench_kernels is not built")
+endif()

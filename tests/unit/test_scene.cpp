@@ -181,7 +181,7 @@ TEST(Scene, ShowLoadRoundTripWithEveryFieldChanged) {
   a.timestep = {0.5, 1e-7, 50};
   a.neighbour = {0.2};
   a.domain = {{true, true, true}, {-1e-3, -2e-3, -3e-3}, {1e-2, 2e-2, 3e-2}, {0.0, 1e-3, -2e-3}};
-  a.pack = {"box", 0.4, 500, 1e-2, 5e-3, 0.6, 100, 200, {2, 3, 4}};
+  a.pack = {"box", 0.4, 500, 1e-2, 5e-3, 0.6, 100, 200, 0.55, {2, 3, 4}};
   WallSettings platen;
   platen.name = "plate";
   platen.point = {1e-3, 2e-3, 3e-3};

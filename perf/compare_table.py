@@ -1,0 +1,89 @@
+#!/usr/bin/env python3
+"""Markdown table of perf/compare_lammps.sh results: medians over the repetitions.
+
+usage: compare_table.py compare.csv [prepare.csv]
+"""
+import csv
+import statistics as st
+import sys
+
+ORDER = {"1k": 0, "10k": 1, "100k": 2, "1M": 3}
+
+
+def mpps(v):
+    return f"{v / 1e6:.2f}M" if v == v else "-"
+
+
+def main():
+    rows = list(csv.DictReader(open(sys.argv[1])))
+    groups = {}
+    for r in rows:
+        key = (r["label"], r["code"], r["build"], int(r["threads"]))
+        groups.setdefault(key, []).append(r)
+
+    def med(label, code, build, threads, field="pps"):
+        g = groups.get((label, code, build, threads))
+        return st.median(float(x[field]) for x in g) if g else float("nan")
+
+    def spread(label, code, build, threads):
+        g = groups.get((label, code, build, threads))
+        if not g or len(g) < 2:
+            return ""
+        p = [float(x["pps"]) for x in g]
+        return f" ({min(p) / 1e6:.2f}-{max(p) / 1e6:.2f})"
+
+    labels = sorted({r["label"] for r in rows}, key=lambda s: ORDER.get(s, 99))
+    reps = max((len(g) for g in groups.values()), default=0)
+    have_b1 = any(k[1:] == ("ours", "baseline", 1) for k in groups)
+    cols = ["N", "ours 1T"] + (["ours 1T baseline"] if have_b1 else []) + [
+        "ours 2T", "ours 2T baseline", "LAMMPS 1 rank", "LAMMPS 2 ranks",
+        "ours 2T / LAMMPS 2 (native)", "ours 2T / LAMMPS 2 (baseline)",
+        "ours 1T / LAMMPS 1", "contacts/ball ours", "contacts/ball LAMMPS"]
+    print(f"Particle-steps per second, median of {reps} (min-max), round-robin in one invocation.\n")
+    print("| " + " | ".join(cols) + " |")
+    print("|" + "---|" * len(cols))
+    for lab in labels:
+        n = next(int(r["N"]) for r in rows if r["label"] == lab)
+        o1 = med(lab, "ours", "native", 1)
+        o2 = med(lab, "ours", "native", 2)
+        b2 = med(lab, "ours", "baseline", 2)
+        l1 = med(lab, "lammps", "-", 1)
+        l2 = med(lab, "lammps", "-", 2)
+        z_ours = st.median(float(r["contacts_per_ball"]) for r in rows
+                           if r["label"] == lab and r["code"] == "ours")
+        z_lmp = [float(r["contacts_per_ball"]) for r in rows
+                 if r["label"] == lab and r["code"] == "lammps"]
+        cells = [f"{n:,}", mpps(o1) + spread(lab, "ours", "native", 1)]
+        if have_b1:
+            cells.append(mpps(med(lab, "ours", "baseline", 1)) + spread(lab, "ours", "baseline", 1))
+        cells += [mpps(o2) + spread(lab, "ours", "native", 2),
+                  mpps(b2) + spread(lab, "ours", "baseline", 2),
+                  mpps(l1) + spread(lab, "lammps", "-", 1),
+                  mpps(l2) + spread(lab, "lammps", "-", 2),
+                  f"{o2 / l2:.2f}", f"{b2 / l2:.2f}", f"{o1 / l1:.2f}",
+                  f"{z_ours:.2f}", f"{st.median(z_lmp):.2f}" if z_lmp else "-"]
+        print("| " + " | ".join(cells) + " |")
+    loads = [float(r["loadavg1"]) for r in rows]
+    if loads:
+        print(f"\n1-minute load average before the runs: median {st.median(loads):.2f}, "
+              f"max {max(loads):.2f}.")
+    if len(sys.argv) > 2:
+        try:
+            prep = {}
+            for r in csv.DictReader(open(sys.argv[2])):
+                prep[r["label"]] = r  # the last preparation of each size
+            if prep:
+                print("\nPack preparation (dem_bench: random_pack + grow_and_settle incl. tiling), "
+                      "last run per size:\n")
+                print("| N | threads | seconds | solid fraction | coordination |")
+                print("|---|---|---|---|---|")
+                for lab in sorted(prep, key=lambda s: ORDER.get(s, 99)):
+                    r = prep[lab]
+                    print(f"| {int(r['N']):,} | {r['threads']} | {float(r['prepare_s']):.1f} | "
+                          f"{r['solid_fraction']} | {r['coordination']} |")
+        except FileNotFoundError:
+            pass
+
+
+if __name__ == "__main__":
+    main()

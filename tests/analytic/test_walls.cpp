@@ -1,0 +1,115 @@
+// Ball-wall contacts (SPEC 2, 6) against hand-computed overlaps and forces: platen face,
+// platen rim, cylinder; series stiffness; wall stress; wall motion and deletion.
+#include <gtest/gtest.h>
+
+#include "protocol/scene_setup.hpp"
+#include "support/physics_setup.hpp"
+
+namespace dem {
+namespace {
+
+using namespace dem::testing;
+
+constexpr double kR = 1e-3;
+
+TEST(Walls, PlatenFaceOverlapAndForce) {
+  const double kw = 2e8, u = 3e-6;
+  // Bottom platen at z = 0 facing +z; ball centre at z = R - u, off-axis but within the disc.
+  Engine e(plain_settings(1e6, 0, 0), BallInput{{{2e-3, 1e-3, kR - u}}, {kR}},
+           {platen("bottom", {0, 0, 0}, {0, 0, 1}, 5e-3, kw)});
+  e.set_timestep(1e-9);
+  e.cycle(1);
+  const Measurements m = e.measure();
+  ASSERT_EQ(m.walls[0].contacts, 1);
+  EXPECT_NEAR(m.walls[0].force[2], -kw * u, 1e-9 * kw * u);  // ball pushes the platen down
+  EXPECT_NEAR(m.walls[0].normal, kw * u, 1e-9 * kw * u);
+  EXPECT_NEAR(m.walls[0].stress, kw * u / (std::numbers::pi * 5e-3 * 5e-3), 1e-6);
+  // Force on the ball (before damping) equals kw u upwards.
+  auto f = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.particles().f);
+  EXPECT_NEAR(f(0, 2), kw * u, 1e-9 * kw * u);
+  EXPECT_NEAR(f(0, 0), 0.0, 1e-12);
+}
+
+TEST(Walls, PlatenRimUsesTheShortestLineToTheWall) {
+  // Disc radius 1 mm at z = 0; ball beyond the rim at rho = 1.5 mm, z = 0.5 mm.
+  const double kw = 1e7, rho = 1.5e-3, z = 0.5e-3;
+  const double dist = std::hypot(rho - 1e-3, z);
+  Engine e(plain_settings(1e6, 0, 0), BallInput{{{rho, 0, z}}, {kR}},
+           {platen("bottom", {0, 0, 0}, {0, 0, 1}, 1e-3, kw)});
+  e.set_timestep(1e-9);
+  e.cycle(1);
+  const Measurements m = e.measure();
+  ASSERT_EQ(m.walls[0].contacts, 1);
+  const double f = kw * (kR - dist);
+  EXPECT_NEAR(m.walls[0].force[0], -f * (rho - 1e-3) / dist, 1e-9 * f);
+  EXPECT_NEAR(m.walls[0].force[2], -f * z / dist, 1e-9 * f);
+}
+
+TEST(Walls, NoContactBehindOrBeyondAPlaten) {
+  Engine e(plain_settings(1e6, 0, 0), BallInput{{{0, 0, kR + 1e-6}, {3e-3, 0, 0.5e-3}}, {kR, kR}},
+           {platen("bottom", {0, 0, 0}, {0, 0, 1}, 1e-3, 1e7)});
+  e.set_timestep(1e-9);
+  e.cycle(1);
+  EXPECT_EQ(e.measure().walls[0].contacts, 0);
+}
+
+TEST(Walls, CylinderOverlapForceAndStress) {
+  const double kw = 5e7, rc = 5e-3, u = 4e-6, h = 10e-3;
+  // Ball against the inside of the cylinder at 45 degrees in the x-y plane.
+  const double rho = rc - kR + u;
+  Engine e(plain_settings(1e6, 0, 0),
+           BallInput{{{rho / std::sqrt(2.0), rho / std::sqrt(2.0), 5e-3}}, {kR}},
+           {cylinder("lateral", rc, h, kw)});
+  e.set_timestep(1e-9);
+  e.cycle(1);
+  const Measurements m = e.measure();
+  ASSERT_EQ(m.walls[0].contacts, 1);
+  EXPECT_NEAR(m.walls[0].force[0], kw * u / std::sqrt(2.0), 1e-9 * kw * u);
+  EXPECT_NEAR(m.walls[0].force[1], kw * u / std::sqrt(2.0), 1e-9 * kw * u);
+  EXPECT_NEAR(m.walls[0].stress, kw * u / (2 * std::numbers::pi * rc * h), 1e-6);
+}
+
+TEST(Walls, SeriesStiffnessOfBallAndWall) {
+  Scene scene;
+  scene.material.kn = 2e7;
+  scene.material.ks = 1e7;
+  WallSettings w;
+  w.name = "top";
+  w.kn = 2e8;
+  w.ks = 1e7;
+  scene.walls.push_back(w);
+  const auto walls = scene_walls(scene);
+  EXPECT_NEAR(walls[0].law.kn, 2e7 * 2e8 / 2.2e8, 1e-6);
+  EXPECT_NEAR(walls[0].law.ks, 0.5e7, 1e-6);
+  EXPECT_NEAR(ball_contact_law(scene).kn, 1e7, 1e-6);  // two equal balls: k / 2
+  scene.contact.stiffness = "contact";
+  EXPECT_EQ(scene_walls(scene)[0].law.kn, 2e8);
+  EXPECT_EQ(ball_contact_law(scene).kn, 2e7);
+}
+
+TEST(Walls, PrescribedMotionAndDeletion) {
+  WallState top = platen("top", {0, 0, 10e-3}, {0, 0, -1}, 5e-3, 1e7);
+  top.velocity = {0, 0, -0.1};
+  WallState cyl = cylinder("lateral", 5e-3, 10e-3, 1e7);
+  cyl.radial_velocity = 0.2;
+  Engine e(plain_settings(1e6, 0, 0), BallInput{{{0, 0, 5e-3}}, {kR}}, {top, cyl});
+  e.set_timestep(1e-6);
+  e.cycle(100);
+  EXPECT_NEAR(e.walls()[0].point[2], 10e-3 - 0.1 * 1e-4, 1e-12);
+  EXPECT_NEAR(e.walls()[1].radius, 5e-3 + 0.2 * 1e-4, 1e-12);
+  // A deleted wall stops acting: a ball pressed into it feels nothing afterwards.
+  Engine g(plain_settings(1e6, 0, 0), BallInput{{{0, 0, kR - 1e-6}}, {kR}},
+           {platen("bottom", {0, 0, 0}, {0, 0, 1}, 5e-3, 1e7)});
+  g.set_timestep(1e-9);
+  g.cycle(1);
+  EXPECT_EQ(g.measure().walls[0].contacts, 1);
+  g.remove_wall("bottom");
+  g.cycle(1);
+  EXPECT_EQ(g.measure().walls[0].contacts, 0);
+  auto f = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), g.particles().f);
+  EXPECT_EQ(f(0, 2), 0.0);
+  EXPECT_THROW(g.remove_wall("nope"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace dem

@@ -1,0 +1,137 @@
+// End-to-end determinism (ARCHITECTURE.md: results are bit-identical for any thread count
+// and backend): the smoke scenes run on the serial backend, on OpenMP with 1 thread and twice
+// with 2 threads; every history.h5 dataset must match bit for bit across all runs.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "e2e/e2e_common.hpp"
+#include "output/history_writer.hpp"
+
+namespace dem::e2e {
+namespace {
+
+using dem::HistoryWriter;
+
+struct Variant {
+  std::string tag;
+  std::vector<std::string> args;
+  std::string backend;  // expected in summary.json
+  int threads;          // expected in summary.json
+};
+
+const std::vector<Variant> kVariants = {
+    {"serial", {"--backend", "serial"}, "serial", 1},
+    {"openmp1", {"--backend", "openmp", "--threads", "1"}, "openmp", 1},
+    {"openmp2a", {"--backend", "openmp", "--threads", "2"}, "openmp", 2},
+    {"openmp2b", {"--backend", "openmp", "--threads", "2"}, "openmp", 2},
+};
+
+// The raw bytes of a dataset (doubles or int64), read without conversion.
+std::vector<unsigned char> raw_dataset(const std::string& h5, const std::string& name) {
+  std::vector<unsigned char> bytes;
+  try {
+    const std::vector<double> v = HistoryWriter::read_column(h5, name);
+    bytes.resize(v.size() * sizeof(double));
+    if (!v.empty()) std::memcpy(bytes.data(), v.data(), bytes.size());
+  } catch (const std::runtime_error&) {  // an integer dataset
+    const std::vector<std::int64_t> v = HistoryWriter::read_int_column(h5, name);
+    bytes.resize(v.size() * sizeof(std::int64_t));
+    if (!v.empty()) std::memcpy(bytes.data(), v.data(), bytes.size());
+  }
+  return bytes;
+}
+
+// Index of the first differing element of two equally long arrays of 8-byte values.
+std::size_t first_difference(const std::vector<unsigned char>& a,
+                             const std::vector<unsigned char>& b) {
+  for (std::size_t i = 0; i + 8 <= a.size(); i += 8)
+    if (std::memcmp(a.data() + i, b.data() + i, 8) != 0) return i / 8;
+  return a.size() / 8;
+}
+
+void expect_bit_identical_across_backends(const std::string& scene, const fs::path& dir) {
+  std::vector<fs::path> histories;
+  for (const Variant& v : kVariants) {
+    const fs::path out = dir / v.tag;
+    std::vector<std::string> args{"run", scene, "--out", out.string()};
+    args.insert(args.end(), v.args.begin(), v.args.end());
+    const DemResult r = run_dem(args);
+    ASSERT_EQ(r.status, 0) << r.describe();
+    const std::string s = read_text_file(out / "summary.json");
+    EXPECT_EQ(json_string(s, "backend"), v.backend) << v.tag;
+    EXPECT_EQ(json_number(s, "threads"), v.threads) << v.tag;
+    histories.push_back(out / "history.h5");
+  }
+
+  const std::string ref = histories[0].string();
+  const std::vector<std::string> names = HistoryWriter::list_datasets(ref);
+  ASSERT_FALSE(names.empty());
+  for (std::size_t k = 1; k < histories.size(); ++k) {
+    const std::string other = histories[k].string();
+    ASSERT_EQ(HistoryWriter::list_datasets(other), names) << kVariants[k].tag;
+    for (const std::string& name : names) {
+      const std::vector<unsigned char> a = raw_dataset(ref, name);
+      const std::vector<unsigned char> b = raw_dataset(other, name);
+      ASSERT_EQ(a.size(), b.size()) << name << ": " << kVariants[k].tag;
+      EXPECT_TRUE(a.empty() || std::memcmp(a.data(), b.data(), a.size()) == 0)
+          << name << " differs between " << kVariants[0].tag << " and " << kVariants[k].tag
+          << " (first at element " << first_difference(a, b) << ")";
+    }
+  }
+}
+
+TEST(Determinism, CompressSmokeIsBitIdenticalAcrossBackendsAndThreads) {
+  expect_bit_identical_across_backends(compress_smoke(), test_dir());
+}
+
+TEST(Determinism, PeriodicSmokeIsBitIdenticalAcrossBackendsAndThreads) {
+  expect_bit_identical_across_backends(periodic_smoke(), test_dir());
+}
+
+// Control for the comparisons above: another packing seed gives another history, so a
+// comparison that always passes (empty or constant datasets) would be caught here.
+TEST(Determinism, AnotherSeedGivesAnotherHistory) {
+  const fs::path dir = test_dir();
+  ASSERT_EQ(run_dem({"run", compress_smoke(), "--out", (dir / "seed1").string()}).status, 0);
+  ASSERT_EQ(
+      run_dem({"run", compress_smoke(), "--out", (dir / "seed2").string(), "--set", "run.seed=2"})
+          .status,
+      0);
+  const std::string a = (dir / "seed1" / "history.h5").string();
+  const std::string b = (dir / "seed2" / "history.h5").string();
+  for (const char* name : {"kinetic_energy", "walls/top/stress", "walls/lateral/force"}) {
+    const std::vector<unsigned char> x = raw_dataset(a, name), y = raw_dataset(b, name);
+    ASSERT_EQ(x.size(), y.size()) << name;
+    ASSERT_FALSE(x.empty()) << name;
+    EXPECT_NE(std::memcmp(x.data(), y.data(), x.size()), 0)
+        << name << " does not depend on the seed";
+  }
+}
+
+// A scene printed by `dem show` runs exactly like the file it was printed from.
+TEST(Determinism, ShownSceneRunsBitIdentically) {
+  const fs::path dir = test_dir();
+  for (const std::string& scene : {compress_smoke(), periodic_smoke()}) {
+    const DemResult shown = run_dem({"show", scene});
+    ASSERT_EQ(shown.status, 0) << shown.describe();
+    const fs::path copy = dir / (fs::path(scene).stem().string() + "_shown.toml");
+    write_text_file(copy, shown.out);
+    const fs::path a = dir / (copy.stem().string() + "_orig");
+    const fs::path b = dir / (copy.stem().string() + "_copy");
+    ASSERT_EQ(run_dem({"run", scene, "--out", a.string(), "--threads", "2"}).status, 0);
+    ASSERT_EQ(run_dem({"run", copy.string(), "--out", b.string(), "--threads", "2"}).status, 0);
+    const std::string ha = (a / "history.h5").string(), hb = (b / "history.h5").string();
+    const std::vector<std::string> names = HistoryWriter::list_datasets(ha);
+    ASSERT_EQ(HistoryWriter::list_datasets(hb), names);
+    for (const std::string& name : names)
+      EXPECT_TRUE(raw_dataset(ha, name) == raw_dataset(hb, name)) << scene << ": " << name;
+  }
+}
+
+}  // namespace
+}  // namespace dem::e2e

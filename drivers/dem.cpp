@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
 
   auto* cmd_info = app.add_subcommand("info", "engine and Kokkos versions, backends, threads");
+  cmd_info->add_option("--threads", threads, "threads of the OpenMP backend")->check(CLI::NonNegativeNumber);
   std::string scene_path, out_dir, backend;
   std::vector<std::string> overrides;
   auto* cmd_run = app.add_subcommand("run", "run a scene (the embedded default scene without SCENE)");

@@ -2,8 +2,9 @@
 // contacts and gravity, apply local damping and advance with centred differences
 //   v(t+dt/2) = v(t-dt/2) + (F/m + g) dt,  w(t+dt/2) = w(t-dt/2) + (M/I) dt,
 //   x(t+dt)   = x(t) + v(t+dt/2) dt.
-// Fused so a step costs one pass over the balls; returns the largest squared displacement
-// since the last neighbour build (the rebuild trigger).
+// Fused so a step costs one pass over the balls: the affine remap of a deforming periodic
+// box is applied here too (`box` is the box after this step's deformation). Returns the
+// largest squared displacement since the last neighbour build (the rebuild trigger).
 #pragma once
 
 #include "kernels/box.hpp"
@@ -28,7 +29,8 @@ struct WallContactState {
 struct MotionParams {
   Real dt = 0;
   Real gravity[3] = {0, 0, 0};
-  Real alpha = 0;  // local damping coefficient
+  Real alpha = 0;                 // local damping coefficient
+  Real remap[3] = {1, 1, 1};      // affine box deformation of this step (periodic axes)
 };
 
 // Local non-viscous damping: each component reduced by alpha |F_c| sign(v_c).
@@ -96,7 +98,10 @@ double integrate(const Exec& exec, const ParticleViews& p, const ContactSet<Law>
                            damp(m.z, wb.z, mp.alpha)};
         store3(p.v, b, vb);
         store3(p.w, b, wb);
-        const V3 xn = xb + mp.dt * vb;
+        V3 xn = xb + mp.dt * vb;
+        xn = V3{box.lo[0] + (xn.x - box.lo[0]) * mp.remap[0],
+                box.lo[1] + (xn.y - box.lo[1]) * mp.remap[1],
+                box.lo[2] + (xn.z - box.lo[2]) * mp.remap[2]};
         store3(p.x, b, V3{box.wrap(0, xn.x), box.wrap(1, xn.y), box.wrap(2, xn.z)});
         const double d2 = norm2(box.delta(load3(p.x_ref, b), xn));
         if (d2 > disp2) disp2 = d2;

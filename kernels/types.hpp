@@ -20,8 +20,16 @@ using MemSpace = Kokkos::CudaSpace;
 using MemSpace = Kokkos::HostSpace;
 #endif
 
+// 3-vectors: the three components of one item share a cache line on CPUs (pairs read the
+// other ball's state at random); on GPUs the component-major layout coalesces.
+#if defined(DEM_BACKEND_CUDA)
+using Vec3Layout = Kokkos::LayoutLeft;
+#else
+using Vec3Layout = Kokkos::LayoutRight;
+#endif
+
 using RealView = Kokkos::View<Real*, MemSpace>;
-using Vec3View = Kokkos::View<Real* [3], Kokkos::LayoutLeft, MemSpace>;
+using Vec3View = Kokkos::View<Real* [3], Vec3Layout, MemSpace>;
 using IntView = Kokkos::View<int*, MemSpace>;
 using DoubleView = Kokkos::View<double*, MemSpace>;
 

@@ -16,7 +16,7 @@ function(dem_test_suite label)
     DEM_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp")
   add_dependencies(dem_${label}_tests dem)
   gtest_discover_tests(dem_${label}_tests
-    PROPERTIES LABELS ${label} ENVIRONMENT "OMP_PROC_BIND=false;OMP_NUM_THREADS=2"
+    PROPERTIES LABELS ${label} ENVIRONMENT "OMP_PROC_BIND=false;OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive"
     DISCOVERY_TIMEOUT 60)
 endfunction()
 

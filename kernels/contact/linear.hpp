@@ -48,19 +48,16 @@ struct LinearLaw {
   KOKKOS_INLINE_FUNCTION V3 force(const History& h, int k, const ContactGeometry& g,
                                   Real dt) const {
     const V3 n = g.n;
-    // Carry the stored shear force into the current contact plane: project, restore its
-    // magnitude (a rigid rotation of the pair must not change |Fs|), then rotate it about
-    // n by the pair's mean spin.
+    // Carry the stored shear force into the current contact plane: project it, rotate it
+    // about n by the pair's mean spin, and restore its magnitude (a rigid rotation of the
+    // pair must not change |Fs|).
     V3 fs = load3(h.shear, k);
     const Real before = norm2(fs);
-    fs = fs - dot(fs, n) * n;
-    const Real after = norm2(fs);
-    if (after > 0) fs = dsqrt(before / after) * fs;
-    const Real twist = dot(g.spin, n) * dt;
-    if (twist != 0 && after > 0) {
-      const Real keep = norm(fs);
-      fs = fs + twist * cross(n, fs);
-      fs = (keep / norm(fs)) * fs;
+    if (before > 0) {
+      fs = fs - dot(fs, n) * n;
+      fs = fs + (dot(g.spin, n) * dt) * cross(n, fs);
+      const Real after = norm2(fs);
+      if (after > 0) fs = dsqrt(before / after) * fs;
     }
     const Real vn = dot(g.vrel, n);
     const V3 vs = g.vrel - vn * n;

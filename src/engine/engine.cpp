@@ -173,31 +173,15 @@ void Engine::rebuild(const Exec& exec) {
   rebuild_pending_ = false;
 }
 
-template <class Exec>
-void Engine::deform_box(const Exec& exec) {
-  Real scale[3] = {1, 1, 1};
-  bool any = false;
+Box Engine::deformed_box(MotionParams& mp) const {
+  Box next = box_;
   for (int a = 0; a < 3; ++a) {
+    mp.remap[a] = 1;
     if (!box_.periodic[a] || settings_.strain_rate[a] == 0) continue;
-    const double grown = box_.len[a] * (1.0 + settings_.strain_rate[a] * dt_);
-    scale[a] = static_cast<Real>(grown / box_.len[a]);
-    box_.len[a] = grown;
-    any = true;
+    next.len[a] = box_.len[a] * (1.0 + settings_.strain_rate[a] * dt_);
+    mp.remap[a] = static_cast<Real>(next.len[a] / box_.len[a]);
   }
-  if (!any) return;
-  const Box box = box_;
-  auto x = particles_.x;
-  auto x_ref = particles_.x_ref;
-  double d2 = 0;
-  Kokkos::parallel_reduce(
-      "deform_box", Kokkos::RangePolicy<Exec>(exec, 0, particles_.n),
-      KOKKOS_LAMBDA(const int i, double& m) {
-        for (int a = 0; a < 3; ++a) x(i, a) = box.lo[a] + (x(i, a) - box.lo[a]) * scale[a];
-        const double dd = norm2(box.delta(load3(x_ref, i), load3(x, i)));
-        if (dd > m) m = dd;
-      },
-      Kokkos::Max<double>(d2));
-  if (std::sqrt(d2) + growth_since_build_ > 0.5 * settings_.skin) rebuild_pending_ = true;
+  return next;
 }
 
 template <class Exec>
@@ -213,7 +197,9 @@ void Engine::cycle_impl(const Exec& exec, std::int64_t steps) {
     if (rebuild_pending_) rebuild(exec);
     compute_pair_forces(exec, settings_.ball_law, particles_, set_, box_, dt_);
     const WallSet ws = device_walls();
-    const double d2 = integrate(exec, particles_, set_, ws, laws, wall_state_, box_, mp);
+    const Box next = deformed_box(mp);
+    const double d2 = integrate(exec, particles_, set_, ws, laws, wall_state_, next, mp);
+    box_ = next;
     for (WallState& w : walls_) {
       if (!w.active) continue;
       for (int a = 0; a < 3; ++a) w.point[a] += w.velocity[a] * dt_;
@@ -222,7 +208,6 @@ void Engine::cycle_impl(const Exec& exec, std::int64_t steps) {
         throw std::runtime_error("cylinder wall '" + w.name + "' closed to zero radius");
     }
     if (std::sqrt(d2) + growth_since_build_ > half_skin) rebuild_pending_ = true;
-    deform_box(exec);
     ++step_;
     time_ += dt_;
   }

@@ -132,8 +132,8 @@ class Engine {
   void cycle_impl(const Exec& exec, std::int64_t steps);
   template <class Exec>
   void rebuild(const Exec& exec);
-  template <class Exec>
-  void deform_box(const Exec& exec);
+  // The box after this step's affine deformation; fills mp.remap.
+  Box deformed_box(MotionParams& mp) const;
   void update_masses();
   WallSet device_walls() const;
   WallLaws<LinearLaw> wall_laws() const;

@@ -20,7 +20,7 @@ TimestepChoice choose_timestep(Engine& engine, const TimestepSettings& settings,
     c.method = fmt::format("fixed timestep.fixed = {:.6g} s; critical estimate {:.6g} s ({})",
                            settings.fixed, c.t_crit, basis);
     if (c.dt > c.t_crit)
-      throw std::runtime_error(fmt::format(
+      throw std::invalid_argument(fmt::format(
           "timestep.fixed = {:.6g} s exceeds the critical timestep {:.6g} s ({}); lower "
           "timestep.fixed or raise material.density_scale",
           c.dt, c.t_crit, basis));

@@ -88,7 +88,6 @@ JsonValue timestep_json(const TimestepChoice& t) {
 
 RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   const Backend backend = parse_backend(scene.run.backend);
-  prepare_run_directory(opt.out_dir);
   const std::string history_path = opt.out_dir + "/history.h5";
   const std::string summary_path = opt.out_dir + "/summary.json";
   auto say = [&](const std::string& line) {
@@ -104,7 +103,9 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   say(fmt::format("pack: {} balls, solid fraction {:.4f}, coordination {:.3f}, {:.1f} s",
                   engine.ball_count(), pack.solid_fraction, pack.coordination,
                   pack.wall_time_s));
-
+  // A fixed timestep above the critical one is bad input: refuse it before any output.
+  choose_timestep(engine, scene.timestep, false);
+  prepare_run_directory(opt.out_dir);
   HistoryWriter history(history_path);
   declare_columns(history, engine);
   history.set_attribute("engine_version", engine_version());

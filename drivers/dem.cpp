@@ -1,16 +1,16 @@
 // The `dem` command line: parses arguments and calls the library (src/). Exit status:
 // 0 success, 2 bad input (scene file, flag), 3 run stopped by a numerical instability,
 // 1 any other failure.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
 
 #include "engine/backend.hpp"
-#include "kernels/types.hpp"
 #include "engine/kokkos_runtime.hpp"
+#include "kernels/types.hpp"
 #include "run/run_scene.hpp"
 #include "scene/load_scene.hpp"
 #include "scene/scene_error.hpp"
@@ -26,7 +26,8 @@ int info() {
   fmt::print("asphalt-dem {}\n", dem::engine_version());
   fmt::print("Kokkos {}\n", dem::kokkos_version());
   std::string names;
-  for (dem::Backend b : dem::enabled_backends()) names += (names.empty() ? "" : ", ") + dem::backend_name(b);
+  for (dem::Backend b : dem::enabled_backends())
+    names += (names.empty() ? "" : ", ") + dem::backend_name(b);
   fmt::print("backends: {} (default {})\n", names, dem::backend_name(dem::default_backend()));
   for (dem::Backend b : dem::enabled_backends())
     fmt::print("  {}: {} thread(s)\n", dem::backend_name(b), dem::backend_concurrency(b));
@@ -40,24 +41,31 @@ int main(int argc, char** argv) {
   CLI::App app{"asphalt-dem: discrete element engine for bituminous materials"};
   app.require_subcommand(1);
   int threads = 0;
-  app.add_option("--threads", threads, "threads of the OpenMP backend (default: OMP_NUM_THREADS or all cores)")
+  app.add_option("--threads", threads,
+                 "threads of the OpenMP backend (default: OMP_NUM_THREADS or all cores)")
       ->check(CLI::NonNegativeNumber);
 
   auto* cmd_info = app.add_subcommand("info", "engine and Kokkos versions, backends, threads");
-  cmd_info->add_option("--threads", threads, "threads of the OpenMP backend")->check(CLI::NonNegativeNumber);
+  cmd_info->add_option("--threads", threads, "threads of the OpenMP backend")
+      ->check(CLI::NonNegativeNumber);
   std::string scene_path, out_dir, backend;
   std::vector<std::string> overrides;
-  auto* cmd_run = app.add_subcommand("run", "run a scene (the embedded default scene without SCENE)");
+  auto* cmd_run =
+      app.add_subcommand("run", "run a scene (the embedded default scene without SCENE)");
   cmd_run->add_option("scene", scene_path, "scene file (TOML)")->check(CLI::ExistingFile);
   cmd_run->add_option("--out", out_dir, "output directory (default: runs/<run.name>)");
   cmd_run->add_option("--set", overrides, "override a scene key: key.path=value (repeatable)");
   cmd_run->add_option("--backend", backend, "serial | openmp | cuda (overrides run.backend)");
-  cmd_run->add_option("--threads", threads, "threads of the OpenMP backend")->check(CLI::NonNegativeNumber);
+  cmd_run->add_option("--threads", threads, "threads of the OpenMP backend")
+      ->check(CLI::NonNegativeNumber);
   auto* cmd_check = app.add_subcommand("check", "validate a scene file and exit");
-  cmd_check->add_option("scene", scene_path, "scene file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd_check->add_option("scene", scene_path, "scene file (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd_check->add_option("--set", overrides, "override a scene key: key.path=value");
   auto* cmd_show = app.add_subcommand("show", "print the resolved scene with defaults and units");
-  cmd_show->add_option("scene", scene_path, "scene file (TOML; default: the embedded scene)")->check(CLI::ExistingFile);
+  cmd_show->add_option("scene", scene_path, "scene file (TOML; default: the embedded scene)")
+      ->check(CLI::ExistingFile);
   cmd_show->add_option("--set", overrides, "override a scene key: key.path=value");
 
   try {

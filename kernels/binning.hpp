@@ -3,6 +3,7 @@
 #pragma once
 
 #include "kernels/box.hpp"
+#include "kernels/csr.hpp"
 #include "kernels/particles.hpp"
 
 namespace dem {
@@ -52,13 +53,7 @@ Bins bin_particles(const Exec& exec, const ParticleViews& p, const CellGrid& gri
         Kokkos::atomic_fetch_add(&fill(c), 1);
       });
   auto offset = b.offset;
-  Kokkos::parallel_scan(
-      "bin_scan", Policy(exec, 0, cells + 1),
-      KOKKOS_LAMBDA(const int c, int& running, const bool final) {
-        const int count = c < cells ? fill(c) : 0;
-        if (final) offset(c) = running;
-        running += count;
-      });
+  exclusive_scan(exec, cells, fill, offset);
   Kokkos::deep_copy(exec, fill, 0);
   auto balls = b.balls;
   Kokkos::parallel_for(
@@ -66,18 +61,7 @@ Bins bin_particles(const Exec& exec, const ParticleViews& p, const CellGrid& gri
         const int c = cell_of(i);
         balls(offset(c) + Kokkos::atomic_fetch_add(&fill(c), 1)) = i;
       });
-  Kokkos::parallel_for(
-      "bin_sort", Policy(exec, 0, cells), KOKKOS_LAMBDA(const int c) {
-        for (int a = offset(c) + 1; a < offset(c + 1); ++a) {
-          const int key = balls(a);
-          int q = a - 1;
-          while (q >= offset(c) && balls(q) > key) {
-            balls(q + 1) = balls(q);
-            --q;
-          }
-          balls(q + 1) = key;
-        }
-      });
+  sort_rows(exec, cells, offset, balls);
   exec.fence();
   return b;
 }

@@ -9,9 +9,9 @@
 namespace dem {
 
 struct PairResults {
-  Vec3View force;   // N, force on the second ball of each pair
-  Vec3View torque;  // N, n x force (moments follow with each ball's lever arm)
-  RealView overlap; // m, <= 0 when apart
+  Vec3View force;    // N, force on the second ball of each pair
+  Vec3View torque;   // N, n x force (moments follow with each ball's lever arm)
+  RealView overlap;  // m, <= 0 when apart
 };
 
 template <class Law>
@@ -62,8 +62,10 @@ void carry_history(const Exec& exec, const ContactSet<Law>& old_set, ContactSet<
               found = mid;
               break;
             }
-            if (s < j) lo = mid + 1;
-            else hi = mid - 1;
+            if (s < j)
+              lo = mid + 1;
+            else
+              hi = mid - 1;
           }
         }
         if (found >= 0) {

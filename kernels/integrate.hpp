@@ -29,8 +29,8 @@ struct WallContactState {
 struct MotionParams {
   Real dt = 0;
   Real gravity[3] = {0, 0, 0};
-  Real alpha = 0;                 // local damping coefficient
-  Real remap[3] = {1, 1, 1};      // affine box deformation of this step (periodic axes)
+  Real alpha = 0;             // local damping coefficient
+  Real remap[3] = {1, 1, 1};  // affine box deformation of this step (periodic axes)
 };
 
 // Local non-viscous damping: each component reduced by alpha |F_c| sign(v_c).

@@ -15,18 +15,19 @@ struct BallSums {
 
 template <class Exec>
 BallSums ball_sums(const Exec& exec, const ParticleViews& p) {
-  auto s = chunked_sum<3>(exec, p.n, KOKKOS_LAMBDA(const int b, double* acc) {
-    acc[0] += 0.5 * p.mass(b) * norm2(load3(p.v, b));
-    acc[1] += 0.5 * p.inertia(b) * norm2(load3(p.w, b));
-    acc[2] += norm(load3(p.f, b));
-  });
+  auto s = chunked_sum<3>(
+      exec, p.n, KOKKOS_LAMBDA(const int b, double* acc) {
+        acc[0] += 0.5 * p.mass(b) * norm2(load3(p.v, b));
+        acc[1] += 0.5 * p.inertia(b) * norm2(load3(p.w, b));
+        acc[2] += norm(load3(p.f, b));
+      });
   return {s[0], s[1], s[2]};
 }
 
 struct PairSums {
-  double touching = 0;     // engaged ball-ball contacts
-  double force_sum = 0;    // N, sum of |F| over them
-  double stored = 0;       // J, elastic energy held by the contacts
+  double touching = 0;   // engaged ball-ball contacts
+  double force_sum = 0;  // N, sum of |F| over them
+  double stored = 0;     // J, elastic energy held by the contacts
 };
 
 template <class Exec, class Law>
@@ -34,13 +35,14 @@ PairSums pair_sums(const Exec& exec, const Law& law, const ContactSet<Law>& set)
   auto overlap = set.results.overlap;
   auto force = set.results.force;
   auto hist = set.history;
-  auto s = chunked_sum<3>(exec, set.pairs.count, KOKKOS_LAMBDA(const int k, double* acc) {
-    const Real u = overlap(k);
-    if (!law.engaged(hist, k, u)) return;
-    acc[0] += 1.0;
-    acc[1] += norm(load3(force, k));
-    acc[2] += law.stored_energy(hist, k, u);
-  });
+  auto s = chunked_sum<3>(
+      exec, set.pairs.count, KOKKOS_LAMBDA(const int k, double* acc) {
+        const Real u = overlap(k);
+        if (!law.engaged(hist, k, u)) return;
+        acc[0] += 1.0;
+        acc[1] += norm(load3(force, k));
+        acc[2] += law.stored_energy(hist, k, u);
+      });
   return {s[0], s[1], s[2]};
 }
 
@@ -48,8 +50,8 @@ struct WallSums {
   double force[3] = {0, 0, 0};  // N, total force of the balls on the wall
   double radial = 0;            // N, sum of outward radial components (cylinder)
   double contacts = 0;
-  double stored = 0;            // J
-  double magnitude_sum = 0;     // N, sum of |F| over the wall's contacts
+  double stored = 0;         // J
+  double magnitude_sum = 0;  // N, sum of |F| over the wall's contacts
 };
 
 template <class Exec, class WallLaw>
@@ -57,16 +59,17 @@ WallSums wall_sums(const Exec& exec, const ParticleViews& p, const WallParams& w
                    const WallLaw& law, const WallContactState<WallLaw>& state, int wall) {
   auto f = state.force[wall];
   auto hist = state.history[wall];
-  auto s = chunked_sum<7>(exec, p.n, KOKKOS_LAMBDA(const int b, double* acc) {
-    const V3 fw = load3(f, b);
-    if (fw.x == 0 && fw.y == 0 && fw.z == 0) return;
-    const WallContact c = wall_contact(w, load3(p.x, b), p.radius(b));
-    acc[0] += fw.x, acc[1] += fw.y, acc[2] += fw.z;
-    acc[3] += dot(fw, c.n);
-    acc[4] += 1.0;
-    acc[5] += law.stored_energy(hist, b, c.overlap);
-    acc[6] += norm(fw);
-  });
+  auto s = chunked_sum<7>(
+      exec, p.n, KOKKOS_LAMBDA(const int b, double* acc) {
+        const V3 fw = load3(f, b);
+        if (fw.x == 0 && fw.y == 0 && fw.z == 0) return;
+        const WallContact c = wall_contact(w, load3(p.x, b), p.radius(b));
+        acc[0] += fw.x, acc[1] += fw.y, acc[2] += fw.z;
+        acc[3] += dot(fw, c.n);
+        acc[4] += 1.0;
+        acc[5] += law.stored_energy(hist, b, c.overlap);
+        acc[6] += norm(fw);
+      });
   WallSums out;
   for (int q = 0; q < 3; ++q) out.force[q] = s[q];
   out.radial = s[3], out.contacts = s[4], out.stored = s[5], out.magnitude_sum = s[6];

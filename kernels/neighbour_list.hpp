@@ -75,16 +75,7 @@ PairList build_pair_list(const Exec& exec, const ParticleViews& p, const Box& bo
         counts(i) = c;
       });
   auto offset = list.offset;
-  Kokkos::parallel_scan(
-      "pairs_scan", Policy(exec, 0, n + 1),
-      KOKKOS_LAMBDA(const int i, int& running, const bool final) {
-        const int c = i < n ? counts(i) : 0;
-        if (final) offset(i) = running;
-        running += c;
-      });
-  auto last = Kokkos::subview(offset, n);
-  auto host_last = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), last);
-  list.count = host_last();
+  list.count = exclusive_scan(exec, n, counts, offset);
   list.first = IntView("pair_first", list.count);
   list.second = IntView("pair_second", list.count);
   auto first = list.first;
@@ -97,15 +88,7 @@ PairList build_pair_list(const Exec& exec, const ParticleViews& p, const Box& bo
           second(k) = j;
           ++k;
         });
-        for (int a = offset(i) + 1; a < offset(i + 1); ++a) {
-          const int key = second(a);
-          int q = a - 1;
-          while (q >= offset(i) && second(q) > key) {
-            second(q + 1) = second(q);
-            --q;
-          }
-          second(q + 1) = key;
-        }
+        sort_segment(second, offset(i), offset(i + 1));
       });
   exec.fence();
   return list;
@@ -128,13 +111,7 @@ ReverseIndex build_reverse_index(const Exec& exec, int n, const PairList& list) 
       "rev_count", Policy(exec, 0, list.count),
       KOKKOS_LAMBDA(const int k) { Kokkos::atomic_fetch_add(&counts(second(k)), 1); });
   auto offset = r.offset;
-  Kokkos::parallel_scan(
-      "rev_scan", Policy(exec, 0, n + 1),
-      KOKKOS_LAMBDA(const int i, int& running, const bool final) {
-        const int c = i < n ? counts(i) : 0;
-        if (final) offset(i) = running;
-        running += c;
-      });
+  exclusive_scan(exec, n, counts, offset);
   Kokkos::deep_copy(exec, counts, 0);
   auto pairs = r.pairs;
   Kokkos::parallel_for(
@@ -142,18 +119,7 @@ ReverseIndex build_reverse_index(const Exec& exec, int n, const PairList& list) 
         const int j = second(k);
         pairs(offset(j) + Kokkos::atomic_fetch_add(&counts(j), 1)) = k;
       });
-  Kokkos::parallel_for(
-      "rev_sort", Policy(exec, 0, n), KOKKOS_LAMBDA(const int j) {
-        for (int a = offset(j) + 1; a < offset(j + 1); ++a) {
-          const int key = pairs(a);
-          int q = a - 1;
-          while (q >= offset(j) && pairs(q) > key) {
-            pairs(q + 1) = pairs(q);
-            --q;
-          }
-          pairs(q + 1) = key;
-        }
-      });
+  sort_rows(exec, n, offset, pairs);
   exec.fence();
   return r;
 }

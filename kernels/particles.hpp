@@ -11,15 +11,15 @@ namespace dem {
 struct ParticleViews {
   int n = 0;
   Kokkos::View<int*, MemSpace> gid;
-  Vec3View x;       // m, position (whole steps)
-  Vec3View v;       // m/s, velocity (half steps)
-  Vec3View w;       // rad/s, angular velocity (half steps)
-  Vec3View f;       // N, net force of the last step (before damping)
-  Vec3View m;       // N m, net moment of the last step (before damping)
-  Vec3View x_ref;   // m, position at the last neighbour-list build
-  RealView radius;  // m
-  RealView mass;    // kg (density scaling applied)
-  RealView inertia; // kg m^2, 2/5 m R^2 for a sphere
+  Vec3View x;        // m, position (whole steps)
+  Vec3View v;        // m/s, velocity (half steps)
+  Vec3View w;        // rad/s, angular velocity (half steps)
+  Vec3View f;        // N, net force of the last step (before damping)
+  Vec3View m;        // N m, net moment of the last step (before damping)
+  Vec3View x_ref;    // m, position at the last neighbour-list build
+  RealView radius;   // m
+  RealView mass;     // kg (density scaling applied)
+  RealView inertia;  // kg m^2, 2/5 m R^2 for a sphere
 
   void allocate(int count) {
     n = count;

@@ -6,8 +6,8 @@
 // since contacts appear faster than a periodic re-estimate would see them.
 #pragma once
 
-#include "kernels/contact_set.hpp"
 #include "kernels/box.hpp"
+#include "kernels/contact_set.hpp"
 #include "kernels/integrate.hpp"
 
 namespace dem {
@@ -20,10 +20,9 @@ struct CriticalStep {
 inline constexpr int kKissingNumber = 12;
 
 template <class Exec, class Law, class WallLaw>
-CriticalStep critical_timestep(const Exec& exec, const ParticleViews& p,
-                               const ContactSet<Law>& set, const Law& law, const Box& box,
-                               const WallSet& walls, const WallLaws<WallLaw>& laws,
-                               bool conservative) {
+CriticalStep critical_timestep(const Exec& exec, const ParticleViews& p, const ContactSet<Law>& set,
+                               const Law& law, const Box& box, const WallSet& walls,
+                               const WallLaws<WallLaw>& laws, bool conservative) {
   auto offset = set.pairs.offset;
   auto rev_offset = set.reverse.offset;
   auto rev_pairs = set.reverse.pairs;

@@ -15,12 +15,12 @@ enum WallType : int { kPlaten = 0, kCylinder = 1 };
 struct WallParams {
   int type = kPlaten;
   int active = 0;
-  Real p[3] = {0, 0, 0};  // platen centre; a point on the cylinder axis (its lower end)
-  Real n[3] = {0, 0, 1};  // platen unit normal, pointing into the sample
-  Real radius = 0;        // m, platen disc radius / cylinder radius
-  Real height = 0;        // m, cylinder length above p (0: unbounded)
-  Real vel[3] = {0, 0, 0};// m/s, platen translation velocity
-  Real radial_vel = 0;    // m/s, cylinder radius rate
+  Real p[3] = {0, 0, 0};    // platen centre; a point on the cylinder axis (its lower end)
+  Real n[3] = {0, 0, 1};    // platen unit normal, pointing into the sample
+  Real radius = 0;          // m, platen disc radius / cylinder radius
+  Real height = 0;          // m, cylinder length above p (0: unbounded)
+  Real vel[3] = {0, 0, 0};  // m/s, platen translation velocity
+  Real radial_vel = 0;      // m/s, cylinder radius rate
 };
 
 struct WallSet {

@@ -8,12 +8,12 @@
 namespace dem {
 
 struct ContactGeometry {
-  V3 n;           // unit normal, first -> second
-  Real overlap;   // m, U > 0 when touching
-  Real li, lj;    // m, centre-to-contact-point distances
-  V3 vrel;        // m/s, v_second - v_first at the contact point (rotations included)
-  V3 spin;        // rad/s, mean angular velocity (rotates the shear force about n)
-  Real m_eff;     // kg, reduced mass (viscous dashpots)
+  V3 n;          // unit normal, first -> second
+  Real overlap;  // m, U > 0 when touching
+  Real li, lj;   // m, centre-to-contact-point distances
+  V3 vrel;       // m/s, v_second - v_first at the contact point (rotations included)
+  V3 spin;       // rad/s, mean angular velocity (rotates the shear force about n)
+  Real m_eff;    // kg, reduced mass (viscous dashpots)
 };
 
 // v_rel = v_j - v_i - (l_i w_i + l_j w_j) x n  for contact point x_c = x_i + l_i n.

@@ -6,9 +6,12 @@ namespace dem {
 
 std::string backend_name(Backend b) {
   switch (b) {
-    case Backend::Serial: return "serial";
-    case Backend::OpenMP: return "openmp";
-    case Backend::Cuda: return "cuda";
+    case Backend::Serial:
+      return "serial";
+    case Backend::OpenMP:
+      return "openmp";
+    case Backend::Cuda:
+      return "cuda";
   }
   return "unknown";
 }
@@ -35,8 +38,8 @@ Backend parse_backend(const std::string& name) {
     if (backend_name(b) == name) return b;
   std::string list;
   for (Backend b : enabled_backends()) list += (list.empty() ? "" : ", ") + backend_name(b);
-  throw std::invalid_argument("backend '" + name + "' is not available in this build (expected one of: " +
-                              list + ")");
+  throw std::invalid_argument("backend '" + name +
+                              "' is not available in this build (expected one of: " + list + ")");
 }
 
 int backend_concurrency(Backend b) {

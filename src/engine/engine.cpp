@@ -33,8 +33,7 @@ void from_vec3(const Vec3View& v, const std::vector<Vec3>& src) {
 
 }  // namespace
 
-Engine::Engine(const EngineSettings& settings, const BallInput& balls,
-               std::vector<WallState> walls)
+Engine::Engine(const EngineSettings& settings, const BallInput& balls, std::vector<WallState> walls)
     : settings_(settings), walls_(std::move(walls)) {
   if (walls_.size() > static_cast<std::size_t>(kMaxWalls))
     throw std::invalid_argument("at most " + std::to_string(kMaxWalls) + " walls are supported");
@@ -81,7 +80,8 @@ void Engine::update_masses() {
           p.mass(i) = static_cast<Real>(density * 4.0 / 3.0 * std::numbers::pi * r * r * r);
           p.inertia(i) = Real(0.4) * p.mass(i) * r * r;
         });
-    max_radius_ = parallel_max(exec, p.n, KOKKOS_LAMBDA(int i) { return p.radius(i); });
+    max_radius_ = parallel_max(
+        exec, p.n, KOKKOS_LAMBDA(int i) { return p.radius(i); });
   });
 }
 
@@ -145,8 +145,12 @@ void Engine::rebuild(const Exec& exec) {
       grid.n[a] = std::max(1, static_cast<int>(std::floor(box_.len[a] / cut)));
       grid.cell[a] = box_.len[a] / grid.n[a];
     } else {
-      const double hi = n ? parallel_max(exec, n, KOKKOS_LAMBDA(int i) { return x(i, a); }) : 0;
-      const double lo = n ? -parallel_max(exec, n, KOKKOS_LAMBDA(int i) { return -x(i, a); }) : 0;
+      const double hi = n ? parallel_max(
+                                exec, n, KOKKOS_LAMBDA(int i) { return x(i, a); })
+                          : 0;
+      const double lo = n ? -parallel_max(
+                                exec, n, KOKKOS_LAMBDA(int i) { return -x(i, a); })
+                          : 0;
       grid.lo[a] = lo;
       grid.cell[a] = cut;
       grid.n[a] = std::max(1, static_cast<int>(std::floor((hi - lo) / cut)) + 1);
@@ -222,8 +226,8 @@ CriticalStep Engine::critical_timestep(bool conservative) {
   CriticalStep out;
   with_backend(settings_.backend, [&](auto exec) {
     if (rebuild_pending_) rebuild(exec);
-    out = ::dem::critical_timestep(exec, particles_, set_, settings_.ball_law, box_,
-                                   device_walls(), wall_laws(), conservative);
+    out = ::dem::critical_timestep(exec, particles_, set_, settings_.ball_law, box_, device_walls(),
+                                   wall_laws(), conservative);
   });
   return out;
 }
@@ -275,8 +279,8 @@ void Engine::replicate(int nx, int ny, int nz) {
     for (int b = 0; b < ny; ++b)
       for (int a = 0; a < nx; ++a)
         for (std::size_t i = 0; i < x.size(); ++i) {
-          in.x.push_back({x[i][0] + a * box_.len[0], x[i][1] + b * box_.len[1],
-                          x[i][2] + c * box_.len[2]});
+          in.x.push_back(
+              {x[i][0] + a * box_.len[0], x[i][1] + b * box_.len[1], x[i][2] + c * box_.len[2]});
           in.r.push_back(r[i]);
           in.v.push_back(v[i]);
           spin.push_back(w[i]);
@@ -307,7 +311,8 @@ Measurements Engine::measure() {
       const int t = wall_index("top"), b = wall_index("bottom");
       if (t < 0 || b < 0) return 0.0;
       double d = 0;
-      for (int a = 0; a < 3; ++a) d += (walls_[t].point[a] - walls_[b].point[a]) * walls_[b].normal[a];
+      for (int a = 0; a < 3; ++a)
+        d += (walls_[t].point[a] - walls_[b].point[a]) * walls_[b].normal[a];
       return std::abs(d);
     }();
     double cylinder_radius = 0;
@@ -347,9 +352,7 @@ Measurements Engine::measure() {
 
 std::vector<Vec3> Engine::positions() const { return to_vec3(particles_.x, particles_.n); }
 std::vector<Vec3> Engine::velocities() const { return to_vec3(particles_.v, particles_.n); }
-std::vector<Vec3> Engine::angular_velocities() const {
-  return to_vec3(particles_.w, particles_.n);
-}
+std::vector<Vec3> Engine::angular_velocities() const { return to_vec3(particles_.w, particles_.n); }
 std::vector<double> Engine::radii() const {
   auto h = host_copy(particles_.radius);
   return std::vector<double>(h.data(), h.data() + particles_.n);
@@ -376,8 +379,11 @@ std::vector<Engine::ContactRecord> Engine::contacts() const {
   auto overlap = host_copy(set_.results.overlap);
   for (int k = 0; k < count; ++k) {
     if (!(overlap(k) > 0)) continue;
-    out.push_back({first(k), second(k), {force(k, 0), force(k, 1), force(k, 2)},
-                   {shear(k, 0), shear(k, 1), shear(k, 2)}, overlap(k)});
+    out.push_back({first(k),
+                   second(k),
+                   {force(k, 0), force(k, 1), force(k, 2)},
+                   {shear(k, 0), shear(k, 1), shear(k, 2)},
+                   overlap(k)});
   }
   return out;
 }

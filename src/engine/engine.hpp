@@ -26,13 +26,13 @@ struct BallInput {
 struct WallState {
   std::string name;
   WallType type = kPlaten;
-  Vec3 point{0, 0, 0};   // m
-  Vec3 normal{0, 0, 1};  // inward unit normal (platen)
-  double radius = 0;     // m
-  double height = 0;     // m (cylinder)
-  Vec3 velocity{0, 0, 0};     // m/s (platen)
-  double radial_velocity = 0; // m/s (cylinder)
-  LinearLaw law;         // ball-wall contact law (contact-level stiffness)
+  Vec3 point{0, 0, 0};         // m
+  Vec3 normal{0, 0, 1};        // inward unit normal (platen)
+  double radius = 0;           // m
+  double height = 0;           // m (cylinder)
+  Vec3 velocity{0, 0, 0};      // m/s (platen)
+  double radial_velocity = 0;  // m/s (cylinder)
+  LinearLaw law;               // ball-wall contact law (contact-level stiffness)
   bool active = true;
 };
 
@@ -56,14 +56,14 @@ struct WallLoad {
 };
 
 struct Measurements {
-  double kinetic_energy = 0;     // J, translational + rotational
-  double stored_energy = 0;      // J, elastic energy in contacts (balls and walls)
-  double mean_unbalanced = 0;    // N, mean |net force| per ball
-  double mean_contact_force = 0; // N, mean |contact force| (ball-ball and ball-wall)
-  double unbalanced_ratio = 0;   // mean_unbalanced / mean_contact_force
-  int contacts = 0;              // touching ball-ball contacts
-  double coordination = 0;       // 2 contacts / balls
-  std::vector<WallLoad> walls;   // same order as walls()
+  double kinetic_energy = 0;      // J, translational + rotational
+  double stored_energy = 0;       // J, elastic energy in contacts (balls and walls)
+  double mean_unbalanced = 0;     // N, mean |net force| per ball
+  double mean_contact_force = 0;  // N, mean |contact force| (ball-ball and ball-wall)
+  double unbalanced_ratio = 0;    // mean_unbalanced / mean_contact_force
+  int contacts = 0;               // touching ball-ball contacts
+  double coordination = 0;        // 2 contacts / balls
+  std::vector<WallLoad> walls;    // same order as walls()
 };
 
 class Engine {

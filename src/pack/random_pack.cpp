@@ -17,7 +17,8 @@ double PackRegion::volume() const {
 }
 
 std::int64_t ball_count_for_porosity(double volume, double porosity, double radius) {
-  return std::llround(3.0 * volume * (1.0 - porosity) / (4.0 * std::numbers::pi * radius * radius * radius));
+  return std::llround(3.0 * volume * (1.0 - porosity) /
+                      (4.0 * std::numbers::pi * radius * radius * radius));
 }
 
 namespace {
@@ -132,10 +133,10 @@ BallInput random_pack(const PackRequest& req) {
       placed = true;
     }
     if (!placed)
-      throw std::runtime_error("pack: could not place ball " + std::to_string(i + 1) + " of " +
-                               std::to_string(req.count) + " without overlap after " +
-                               std::to_string(kAttempts) +
-                               " attempts; lower pack.initial_radius_fraction or raise the porosity");
+      throw std::runtime_error(
+          "pack: could not place ball " + std::to_string(i + 1) + " of " +
+          std::to_string(req.count) + " without overlap after " + std::to_string(kAttempts) +
+          " attempts; lower pack.initial_radius_fraction or raise the porosity");
   }
   return balls;
 }

@@ -11,9 +11,9 @@ namespace dem {
 
 struct PackRegion {
   bool cylinder = true;
-  double radius = 0;        // m, cylinder radius (axis along z through the origin)
-  double height = 0;        // m, cylinder spans z in [0, height]
-  Vec3 lo{0, 0, 0};         // m, box corner (box regions are periodic on all axes)
+  double radius = 0;  // m, cylinder radius (axis along z through the origin)
+  double height = 0;  // m, cylinder spans z in [0, height]
+  Vec3 lo{0, 0, 0};   // m, box corner (box regions are periodic on all axes)
   Vec3 hi{0, 0, 0};
   double volume() const;
 };

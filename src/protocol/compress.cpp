@@ -38,7 +38,8 @@ void check_finite(const Engine& engine, const Measurements& m) {
   if (!std::isfinite(m.stored_energy)) fail("the contact energy");
   if (!std::isfinite(m.mean_unbalanced)) fail("the unbalanced force");
   for (std::size_t w = 0; w < m.walls.size(); ++w)
-    if (!std::isfinite(m.walls[w].stress)) fail("the stress on wall '" + engine.walls()[w].name + "'");
+    if (!std::isfinite(m.walls[w].stress))
+      fail("the stress on wall '" + engine.walls()[w].name + "'");
 }
 
 }  // namespace

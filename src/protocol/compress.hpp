@@ -27,7 +27,7 @@ class AxialStrainGauge {
 
 struct MainStageReport {
   std::int64_t steps = 0;
-  double simulated_time = 0;   // s
+  double simulated_time = 0;  // s
   double axial_strain = 0;
   std::string stop_reason;
   TimestepChoice timestep;

@@ -15,11 +15,11 @@ struct PackReport {
   std::int64_t balls = 0;
   std::int64_t grow_steps = 0;
   std::int64_t settle_steps = 0;
-  double solid_fraction = 0;   // ball volume / region volume (overlaps counted twice)
+  double solid_fraction = 0;  // ball volume / region volume (overlaps counted twice)
   double coordination = 0;
   double unbalanced_ratio = 0;
   double wall_time_s = 0;
-  TimestepChoice timestep;     // the last step used while packing
+  TimestepChoice timestep;  // the last step used while packing
 };
 
 // Expands balls placed at `initial_radius_fraction` to full size over pack.grow_steps, then

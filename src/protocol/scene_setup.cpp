@@ -68,8 +68,8 @@ PackRequest pack_request(const Scene& scene) {
   req.radius_spread = scene.material.radius_spread;
   req.fraction = p.initial_radius_fraction;
   req.seed = scene.run.seed;
-  req.count = p.count > 0 ? p.count
-                          : ball_count_for_porosity(req.region.volume(), p.porosity, req.radius);
+  req.count =
+      p.count > 0 ? p.count : ball_count_for_porosity(req.region.volume(), p.porosity, req.radius);
   if (req.count <= 0)
     throw std::invalid_argument("pack: the region holds no ball at porosity " +
                                 std::to_string(p.porosity));

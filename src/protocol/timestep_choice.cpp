@@ -26,8 +26,8 @@ TimestepChoice choose_timestep(Engine& engine, const TimestepSettings& settings,
           c.dt, c.t_crit, basis));
   } else {
     c.dt = settings.safety * c.t_crit;
-    c.method = fmt::format("timestep.safety {} x critical {:.6g} s ({})", settings.safety,
-                           c.t_crit, basis);
+    c.method = fmt::format("timestep.safety {} x critical {:.6g} s ({})", settings.safety, c.t_crit,
+                           basis);
   }
   c.safety = c.dt / c.t_crit;
   engine.set_timestep(c.dt);

@@ -10,14 +10,13 @@
 namespace dem {
 
 struct TimestepChoice {
-  double dt = 0;        // s, the step used
-  double t_crit = 0;    // s, critical step estimate
-  double safety = 0;    // dt / t_crit
-  std::string method;   // how dt was derived
+  double dt = 0;       // s, the step used
+  double t_crit = 0;   // s, critical step estimate
+  double safety = 0;   // dt / t_crit
+  std::string method;  // how dt was derived
   int limiting_ball = -1;
 };
 
-TimestepChoice choose_timestep(Engine& engine, const TimestepSettings& settings,
-                               bool conservative);
+TimestepChoice choose_timestep(Engine& engine, const TimestepSettings& settings, bool conservative);
 
 }  // namespace dem

@@ -16,7 +16,9 @@
 
 namespace dem {
 
-std::string engine_version() { return std::string(DEM_VERSION_STRING) + " (" + DEM_GIT_DESCRIBE + ")"; }
+std::string engine_version() {
+  return std::string(DEM_VERSION_STRING) + " (" + DEM_GIT_DESCRIBE + ")";
+}
 
 std::string kokkos_version() {
   return fmt::format("{}.{}.{}", KOKKOS_VERSION / 10000, KOKKOS_VERSION / 100 % 100,
@@ -101,8 +103,7 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   Engine engine(engine_settings(scene, backend), random_pack(req), scene_walls(scene));
   const PackReport pack = grow_and_settle(engine, scene);
   say(fmt::format("pack: {} balls, solid fraction {:.4f}, coordination {:.3f}, {:.1f} s",
-                  engine.ball_count(), pack.solid_fraction, pack.coordination,
-                  pack.wall_time_s));
+                  engine.ball_count(), pack.solid_fraction, pack.coordination, pack.wall_time_s));
   // A fixed timestep above the critical one is bad input: refuse it before any output.
   choose_timestep(engine, scene.timestep, false);
   prepare_run_directory(opt.out_dir);
@@ -137,8 +138,10 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
     main_steps = engine.step_count() - steps_before;
   }
   history.flush();
-  const double main_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-  const double total_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double main_wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  const double total_wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   summary["status"] = outcome.exit_code == 0 ? "finished" : "unstable";
   summary["stop_reason"] = outcome.message;

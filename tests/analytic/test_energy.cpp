@@ -46,7 +46,8 @@ EnergyRecord run_energy(double ks, double mu, double perturbation) {
   // Perturb: random velocities of about 1 mm/s.
   Rng rng(11);
   std::vector<Vec3> v(e.ball_count());
-  for (auto& vi : v) vi = {rng.uniform(-perturbation, perturbation), rng.uniform(-perturbation, perturbation),
+  for (auto& vi : v)
+    vi = {rng.uniform(-perturbation, perturbation), rng.uniform(-perturbation, perturbation),
           rng.uniform(-perturbation, perturbation)};
   e.set_velocities(v);
   e.set_local_damping(0.0);
@@ -62,9 +63,10 @@ EnergyRecord run_energy(double ks, double mu, double perturbation) {
     worst = std::max(worst, std::abs(energy() - e0) / e0);
   }
   const double drift = (energy() - e0) / e0;
-  std::printf("energy (ks %.3g, mu %.3g): E0 = %.6e J, relative drift after 1e5 steps %.3e, "
-              "worst %.3e, %d balls, coordination %.2f\n",
-              ks, mu, e0, drift, worst, e.ball_count(), e.measure().coordination);
+  std::printf(
+      "energy (ks %.3g, mu %.3g): E0 = %.6e J, relative drift after 1e5 steps %.3e, "
+      "worst %.3e, %d balls, coordination %.2f\n",
+      ks, mu, e0, drift, worst, e.ball_count(), e.measure().coordination);
   return {drift, worst};
 }
 

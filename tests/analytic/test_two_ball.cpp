@@ -11,8 +11,8 @@ using namespace dem::testing;
 
 TEST(TwoBall, HeadOnCollisionDurationAndRestitution) {
   const double r = 1e-3, k = 1e6, v0 = 0.05;
-  Engine e(plain_settings(k, 0.5 * k, 0.5), BallInput{{{-r - 1e-7, 0, 0}, {r + 1e-7, 0, 0}}, {r, r}, {{v0, 0, 0}, {-v0, 0, 0}}},
-           {});
+  Engine e(plain_settings(k, 0.5 * k, 0.5),
+           BallInput{{{-r - 1e-7, 0, 0}, {r + 1e-7, 0, 0}}, {r, r}, {{v0, 0, 0}, {-v0, 0, 0}}}, {});
   const double m_eff = 0.5 * ball_mass(r);
   const double t_contact = std::numbers::pi * std::sqrt(m_eff / k);
   e.set_timestep(t_contact / 2000.0);

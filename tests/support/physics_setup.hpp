@@ -24,8 +24,8 @@ inline EngineSettings plain_settings(double kn, double ks, double mu, double ski
   return s;
 }
 
-inline WallState platen(const std::string& name, Vec3 point, Vec3 normal, double radius,
-                        double kn, double ks = 0.0, double mu = 0.0) {
+inline WallState platen(const std::string& name, Vec3 point, Vec3 normal, double radius, double kn,
+                        double ks = 0.0, double mu = 0.0) {
   WallState w;
   w.name = name;
   w.type = kPlaten;

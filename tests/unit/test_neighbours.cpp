@@ -105,7 +105,8 @@ TEST(ContactSet, HistoryCarriedOverByPairMatchingAndCapacityGrows) {
       s.pairs.second(k) = pairs[k].second;
       s.pairs.offset(pairs[k].first + 1) = static_cast<int>(k + 1);
     }
-    for (int i = 1; i <= n; ++i) s.pairs.offset(i) = std::max(s.pairs.offset(i), s.pairs.offset(i - 1));
+    for (int i = 1; i <= n; ++i)
+      s.pairs.offset(i) = std::max(s.pairs.offset(i), s.pairs.offset(i - 1));
     s.reserve(s.pairs.count);
     return s;
   };

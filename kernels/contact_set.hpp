@@ -10,7 +10,7 @@ namespace dem {
 
 struct PairResults {
   Vec3View force;    // N, force on the second ball of each pair
-  Vec3View torque;   // N, n x force (moments follow with each ball's lever arm)
+  Vec3View moment;   // N m, moment on the second ball of each pair
   RealView overlap;  // m, <= 0 when apart
 };
 
@@ -26,7 +26,7 @@ struct ContactSet {
     if (count <= capacity) return;
     const int cap = count + count / 4 + 64;
     results.force = Vec3View("pair_force", cap);
-    results.torque = Vec3View("pair_torque", cap);
+    results.moment = Vec3View("pair_moment", cap);
     results.overlap = RealView("pair_overlap", cap);
     history = Law::allocate(cap);
     capacity = cap;

@@ -43,27 +43,21 @@ double integrate(const Exec& exec, const ParticleViews& p, const ContactSet<Law>
                  const WallSet& walls, const WallLaws<WallLaw>& laws,
                  const WallContactState<WallLaw>& wall_state, const Box& box,
                  const MotionParams& mp) {
-  auto offset = set.pairs.offset;
   auto rev_offset = set.reverse.offset;
   auto rev_pairs = set.reverse.pairs;
   auto force = set.results.force;
-  auto torque = set.results.torque;
-  auto overlap = set.results.overlap;
+  auto moment = set.results.moment;
   const int nwalls = walls.count;
   double max_disp2 = 0;
   Kokkos::parallel_reduce(
       "integrate", Kokkos::RangePolicy<Exec>(exec, 0, p.n),
       KOKKOS_LAMBDA(const int b, double& disp2) {
         const Real rb = p.radius(b);
-        V3 f{0, 0, 0}, m{0, 0, 0};
-        for (int k = offset(b); k < offset(b + 1); ++k) {
-          f = f - load3(force, k);
-          m = m - (rb - Real(0.5) * overlap(k)) * load3(torque, k);
-        }
+        V3 f = load3(p.f_own, b), m = load3(p.m_own, b);
         for (int q = rev_offset(b); q < rev_offset(b + 1); ++q) {
           const int k = rev_pairs(q);
           f = f + load3(force, k);
-          m = m - (rb - Real(0.5) * overlap(k)) * load3(torque, k);
+          m = m + load3(moment, k);
         }
         const V3 xb = load3(p.x, b);
         V3 vb = load3(p.v, b), wb = load3(p.w, b);

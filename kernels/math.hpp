@@ -12,27 +12,27 @@ namespace kmath = Kokkos::Experimental;
 #endif
 
 template <class T>
-KOKKOS_INLINE_FUNCTION T dsqrt(T x) {
+KOKKOS_FORCEINLINE_FUNCTION T dsqrt(T x) {
   return kmath::sqrt(x);
 }
 template <class T>
-KOKKOS_INLINE_FUNCTION T dabs(T x) {
+KOKKOS_FORCEINLINE_FUNCTION T dabs(T x) {
   return x < T(0) ? -x : x;
 }
 template <class T>
-KOKKOS_INLINE_FUNCTION T dfloor(T x) {
+KOKKOS_FORCEINLINE_FUNCTION T dfloor(T x) {
   return kmath::floor(x);
 }
 template <class T>
-KOKKOS_INLINE_FUNCTION T dmin(T a, T b) {
+KOKKOS_FORCEINLINE_FUNCTION T dmin(T a, T b) {
   return a < b ? a : b;
 }
 template <class T>
-KOKKOS_INLINE_FUNCTION T dmax(T a, T b) {
+KOKKOS_FORCEINLINE_FUNCTION T dmax(T a, T b) {
   return a > b ? a : b;
 }
 template <class T>
-KOKKOS_INLINE_FUNCTION T dsign(T x) {
+KOKKOS_FORCEINLINE_FUNCTION T dsign(T x) {
   return x > T(0) ? T(1) : (x < T(0) ? T(-1) : T(0));
 }
 

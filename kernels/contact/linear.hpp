@@ -42,11 +42,12 @@ struct LinearLaw {
   KOKKOS_INLINE_FUNCTION bool engaged(const History&, int, Real overlap) const {
     return overlap > 0;
   }
+  KOKKOS_INLINE_FUNCTION bool uses_mass() const { return zeta_n > 0 || zeta_s > 0; }
   KOKKOS_INLINE_FUNCTION Real normal_stiffness() const { return kn; }
   KOKKOS_INLINE_FUNCTION Real shear_stiffness() const { return ks; }
 
-  KOKKOS_INLINE_FUNCTION V3 force(const History& h, int k, const ContactGeometry& g,
-                                  Real dt) const {
+  KOKKOS_FORCEINLINE_FUNCTION V3 force(const History& h, int k, const ContactGeometry& g,
+                                       Real dt) const {
     const V3 n = g.n;
     // Carry the stored shear force into the current contact plane: project it, rotate it
     // about n by the pair's mean spin, and restore its magnitude (a rigid rotation of the
@@ -64,9 +65,13 @@ struct LinearLaw {
     fs = fs - (ks * dt) * vs;
 
     Real fn = kn * g.overlap;  // repulsive, on the second entity along +n
-    if (zeta_n > 0) fn -= 2 * zeta_n * dsqrt(g.m_eff * kn) * vn;
     V3 fs_total = fs;
-    if (zeta_s > 0 && ks > 0) fs_total = fs - (2 * zeta_s * dsqrt(g.m_eff * ks)) * vs;
+    if (uses_mass()) {
+      // Dashpot coefficients 2 zeta sqrt(m_eff K); sqrt(K) is loop invariant.
+      const Real root_m = dsqrt(g.m_eff);
+      fn -= (2 * zeta_n * dsqrt(kn)) * root_m * vn;
+      if (ks > 0) fs_total = fs - ((2 * zeta_s * dsqrt(ks)) * root_m) * vs;
+    }
 
     const Real limit = mu * dabs(fn);
     const Real ft2 = norm2(fs_total);

@@ -7,6 +7,7 @@
 #include "kernels/binning.hpp"
 #include "kernels/contact/pair_forces.hpp"
 #include "kernels/measure.hpp"
+#include "pack/spatial_order.hpp"
 
 namespace dem {
 
@@ -59,7 +60,7 @@ Engine::Engine(const EngineSettings& settings, const BallInput& balls, std::vect
   Kokkos::deep_copy(particles_.radius, rad);
   std::vector<Vec3> x = balls.x;
   for (auto& p : x)
-    for (int a = 0; a < 3; ++a) p[a] = box_.wrap(a, p[a]);
+    for (int a = 0; a < 3; ++a) p[a] = box_.wrap_far(a, p[a]);
   from_vec3(particles_.x, x);
   if (!balls.v.empty()) from_vec3(particles_.v, balls.v);
   for (std::size_t w = 0; w < walls_.size(); ++w) {
@@ -289,8 +290,17 @@ void Engine::replicate(int nx, int ny, int nz) {
     box_.len[a] *= reps[a];
     settings_.box_hi[a] = settings_.box_lo[a] + box_.len[a];
   }
+  // Copies start without contact history, so the balls can be put in spatial order.
+  std::vector<Vec3> packed_spin;
+  {
+    BallInput keyed = in;
+    keyed.v = spin;  // carry the spins through the same permutation
+    sort_spatially(in, 2.0 * max_radius_);
+    sort_spatially(keyed, 2.0 * max_radius_);
+    packed_spin = keyed.v;
+  }
   Engine fresh(settings_, in, walls_);
-  fresh.set_angular_velocities(spin);
+  fresh.set_angular_velocities(packed_spin);
   fresh.dt_ = dt_;
   fresh.time_ = time_;
   fresh.step_ = step_;
@@ -364,7 +374,10 @@ std::vector<double> Engine::masses() const {
 void Engine::set_velocities(const std::vector<Vec3>& v) { from_vec3(particles_.v, v); }
 void Engine::set_angular_velocities(const std::vector<Vec3>& w) { from_vec3(particles_.w, w); }
 void Engine::set_positions(const std::vector<Vec3>& x) {
-  from_vec3(particles_.x, x);
+  std::vector<Vec3> inside = x;
+  for (auto& p : inside)
+    for (int a = 0; a < 3; ++a) p[a] = box_.wrap_far(a, p[a]);
+  from_vec3(particles_.x, inside);
   rebuild_pending_ = true;
 }
 

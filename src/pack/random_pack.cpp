@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "pack/rng.hpp"
+#include "pack/spatial_order.hpp"
 
 namespace dem {
 
@@ -138,6 +139,7 @@ BallInput random_pack(const PackRequest& req) {
           std::to_string(req.count) + " without overlap after " + std::to_string(kAttempts) +
           " attempts; lower pack.initial_radius_fraction or raise the porosity");
   }
+  sort_spatially(balls, 2.0 * req.radius);
   return balls;
 }
 

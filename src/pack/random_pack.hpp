@@ -30,8 +30,8 @@ struct PackRequest {
   std::uint64_t seed = 1;
 };
 
-// Returns balls at their placement radius (fraction x final radius). Throws when the
-// region cannot hold them without overlap.
+// Returns balls at their placement radius (fraction x final radius), in spatial (Morton)
+// order. Throws when the region cannot hold them without overlap.
 BallInput random_pack(const PackRequest& request);
 
 }  // namespace dem

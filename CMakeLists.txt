@@ -46,7 +46,9 @@ endif()
 
 # Bit-identical results need no fused multiply-add contraction (ARCHITECTURE.md, Kernels).
 add_library(dem_flags INTERFACE)
-target_compile_options(dem_flags INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off -Wall -Wextra>)
+# -fno-math-errno keeps sqrt one instruction (no errno branch); it changes no value.
+target_compile_options(dem_flags INTERFACE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off -fno-math-errno -Wall -Wextra>)
 if(DEM_NATIVE AND NOT "Cuda" IN_LIST DEM_BACKENDS)
   target_compile_options(dem_flags INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang>:-march=native>)
 endif()

@@ -1,218 +1,43 @@
 // Scene loading (docs/scene-reference.md): parse the TOML document (syntax errors carry
 // line/column), apply the --set overrides to the parsed table, then read every table into
 // Scene with type and range checks. Unknown keys are errors so that a typo never falls back
-// to a default silently.
+// to a default silently. The per-table checks are in table_reader.hpp, the overrides in
+// scene_overrides.hpp.
 #include "scene/load_scene.hpp"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
 #include <algorithm>
-#include <cctype>
-#include <charconv>
-#include <climits>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <initializer_list>
+#include <iterator>
 #include <limits>
-#include <optional>
 #include <sstream>
 
 #include "scene/default_scene.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/scene_overrides.hpp"
+#include "scene/table_reader.hpp"
 
 namespace dem {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string join(const std::vector<std::string>& items, std::string_view separator) {
-  std::string text;
-  for (std::size_t i = 0; i < items.size(); ++i)
-    text += (i ? std::string(separator) : "") + items[i];
-  return text;
-}
-
-std::string in_quotes(std::string_view s) { return "\"" + std::string(s) + "\""; }
-
-std::string vector_text(const Vec3d& v) { return fmt::format("[{}, {}, {}]", v[0], v[1], v[2]); }
-
-// Type and value of a node, for the "got ..." part of a type error.
-std::string describe(const toml::node& n) {
-  if (auto* s = n.as_string()) return "a string " + in_quotes(s->get());
-  if (auto* i = n.as_integer()) return fmt::format("an integer {}", i->get());
-  if (auto* f = n.as_floating_point()) {
-    std::string text = fmt::format("{}", f->get());
-    if (text.find_first_of(".eni") == std::string::npos) text += ".0";  // 100.0, not 100
-    return "a float " + text;
-  }
-  if (auto* b = n.as_boolean()) return b->get() ? "a boolean true" : "a boolean false";
-  if (auto* a = n.as_array()) return fmt::format("an array of {} element(s)", a->size());
-  if (n.is_table()) return "a table";
-  return "a date/time";
-}
-
-// A closed or open interval of finite numbers; text() is the "expected ..." wording.
-struct Range {
-  double lo = -kInf, hi = kInf;
-  bool lo_open = false, hi_open = false;
-
-  bool contains(double v) const {
-    return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
-  std::string text() const {
-    if (lo == -kInf && hi == kInf) return "a finite number";
-    if (hi == kInf) return fmt::format("a number {} {}", lo_open ? ">" : ">=", lo);
-    return fmt::format("a number in {}{}, {}{}", lo_open ? '(' : '[', lo, hi, hi_open ? ')' : ']');
-  }
-};
-constexpr Range kFinite{};
-constexpr Range kPositive{0.0, kInf, true, false};
-constexpr Range kNonNegative{0.0, kInf, false, false};
-constexpr Range kUnitClosed{0.0, 1.0, false, false};    // [0, 1]
-constexpr Range kUnitBelowOne{0.0, 1.0, false, true};   // [0, 1)
-constexpr Range kUnitOpen{0.0, 1.0, true, true};        // (0, 1)
-constexpr Range kUnitAboveZero{0.0, 1.0, true, false};  // (0, 1]
-
-// Reads the keys of one table into Scene fields (a missing key keeps the field's default,
-// which is range-checked too). It remembers the keys it was asked for, so that finish()
-// can reject the rest and list the allowed ones.
-class TableReader {
- public:
-  TableReader(const std::string& file, std::string path, const toml::table* table)
-      : file_(file), path_(std::move(path)), table_(table) {}
-
-  void number(const char* key, double& out, Range range) {
-    const toml::node* n = find(key);
-    if (n) {
-      if (auto* i = n->as_integer()) {
-        out = static_cast<double>(i->get());  // integers are fine where a real is expected
-      } else if (auto* f = n->as_floating_point()) {
-        out = f->get();
-      } else {
-        fail(key, range.text(), describe(*n));
-      }
-    }
-    if (!range.contains(out)) fail(key, range.text(), fmt::format("{}", out) + unset_note(n));
-  }
-
-  // A real is never accepted for a count: 2.5 steps is a mistake, not a rounding question.
-  void integer(const char* key, std::int64_t& out, std::int64_t min) {
-    const std::string expected = fmt::format("an integer >= {}", min);
-    const toml::node* n = find(key);
-    if (n) {
-      if (!n->is_integer()) fail(key, expected, describe(*n));
-      out = n->as_integer()->get();
-    }
-    if (out < min) fail(key, expected, fmt::format("{}", out) + unset_note(n));
-  }
-
-  // TOML integers are signed 64-bit, so seeds are limited to [0, 2^63).
-  void seed(const char* key, std::uint64_t& out) {
-    const toml::node* n = find(key);
-    if (!n) return;
-    auto* i = n->as_integer();
-    if (!i || i->get() < 0) fail(key, "an integer >= 0", describe(*n));
-    out = static_cast<std::uint64_t>(i->get());
-  }
-
-  void choice(const char* key, std::string& out, std::initializer_list<std::string_view> allowed) {
-    std::vector<std::string> names;
-    for (auto a : allowed) names.push_back(in_quotes(a));
-    const std::string expected = "one of " + join(names, ", ");
-    const toml::node* n = find(key);
-    if (n) {
-      if (!n->is_string()) fail(key, expected, describe(*n));
-      out = n->as_string()->get();
-    }
-    if (std::find(allowed.begin(), allowed.end(), out) == allowed.end())
-      fail(key, expected, in_quotes(out) + unset_note(n));
-  }
-
-  void name(const char* key, std::string& out) {
-    const toml::node* n = find(key);
-    if (n) {
-      if (!n->is_string()) fail(key, "a non-empty string", describe(*n));
-      out = n->as_string()->get();
-    }
-    if (out.empty()) fail(key, "a non-empty string", in_quotes(out) + unset_note(n));
-  }
-
-  void vector(const char* key, Vec3d& out) {
-    triple(key, out, "an array of 3 finite numbers", [](const toml::node& e, double& v) {
-      if (auto* i = e.as_integer())
-        v = static_cast<double>(i->get());
-      else if (auto* f = e.as_floating_point())
-        v = f->get();
-      else
-        return false;
-      return std::isfinite(v);
-    });
-  }
-
-  void flags(const char* key, std::array<bool, 3>& out) {
-    triple(key, out, "an array of 3 booleans", [](const toml::node& e, bool& v) {
-      if (!e.is_boolean()) return false;
-      v = e.as_boolean()->get();
-      return true;
-    });
-  }
-
-  void counts(const char* key, std::array<int, 3>& out) {
-    triple(key, out, "an array of 3 integers >= 1", [](const toml::node& e, int& v) {
-      auto* i = e.as_integer();
-      if (!i || i->get() < 1 || i->get() > INT_MAX) return false;
-      v = static_cast<int>(i->get());
-      return true;
-    });
-  }
-
-  // Rejects every key of the table that no read above asked for. `where` names the table
-  // in the message, e.g. "[material]" or "a platen wall".
-  void finish(std::string_view where) const {
-    if (!table_) return;
-    for (auto&& [k, v] : *table_) {
-      if (std::find(known_.begin(), known_.end(), k.str()) == known_.end())
-        fail(k.str(), fmt::format("a key of {} ({})", where, join(known_, ", ")), "an unknown key");
-    }
-  }
-
-  [[noreturn]] void fail(std::string_view key, std::string expected, std::string got) const {
-    throw SceneError(file_, path_ + "." + std::string(key), std::move(expected), std::move(got));
-  }
-
- private:
-  const toml::node* find(const char* key) {
-    known_.emplace_back(key);
-    return table_ ? table_->get(key) : nullptr;
-  }
-
-  static std::string unset_note(const toml::node* n) {
-    return n ? "" : " (the default; the key is not set)";
-  }
-
-  // Reads an array of exactly 3 elements, each converted (and checked) by `convert`.
-  template <class T, class Convert>
-  void triple(const char* key, std::array<T, 3>& out, const std::string& expected,
-              Convert convert) {
-    const toml::node* n = find(key);
-    if (!n) return;  // the defaults of all 3-element fields are valid
-    auto* a = n->as_array();
-    if (!a || a->size() != 3) fail(key, expected, describe(*n));
-    std::array<T, 3> v{};
-    for (std::size_t i = 0; i < 3; ++i) {
-      if (!convert((*a)[i], v[i]))
-        fail(key, expected, fmt::format("{} at index {}", describe((*a)[i]), i));
-    }
-    out = v;
-  }
-
-  const std::string& file_;
-  std::string path_;
-  const toml::table* table_;
-  std::vector<std::string> known_;
-};
+using scene_detail::apply_override;
+using scene_detail::describe;
+using scene_detail::in_quotes;
+using scene_detail::kFinite;
+using scene_detail::kNonNegative;
+using scene_detail::kPositive;
+using scene_detail::kUnitAboveZero;
+using scene_detail::kUnitBelowOne;
+using scene_detail::kUnitClosed;
+using scene_detail::kUnitOpen;
+using scene_detail::overrides_key;
+using scene_detail::TableReader;
+using scene_detail::vector_text;
+using scene_detail::with_override_note;
 
 // ------------------------------------------------------------------------------- sections
 
@@ -411,138 +236,6 @@ Scene read_scene(const std::string& file, const toml::table& root) {
   scene.pack = read_pack(file, root, scene.domain);
   scene.walls = read_walls(file, root);
   return scene;
-}
-
-// ------------------------------------------------------------------------------ overrides
-
-struct PathStep {
-  std::string name;
-  std::optional<std::size_t> index;  // set for `name[N]`
-};
-
-bool is_bare_key(std::string_view s) {
-  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
-  });
-}
-
-// "wall[1].velocity" -> {wall, 1}, {velocity}; nullopt when it is not such a path.
-std::optional<std::vector<PathStep>> parse_key_path(std::string_view key) {
-  std::vector<PathStep> steps;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t dot = key.find('.', start);
-    std::string_view part = key.substr(start, dot == std::string_view::npos ? dot : dot - start);
-    PathStep step;
-    const std::size_t bracket = part.find('[');
-    step.name = std::string(part.substr(0, bracket));
-    if (!is_bare_key(step.name)) return std::nullopt;
-    if (bracket != std::string_view::npos) {
-      std::string_view digits = part.substr(bracket + 1);
-      if (digits.size() < 2 || digits.back() != ']') return std::nullopt;
-      digits.remove_suffix(1);
-      std::size_t index = 0;
-      auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
-      if (error != std::errc() || end != digits.data() + digits.size()) return std::nullopt;
-      step.index = index;
-    }
-    steps.push_back(std::move(step));
-    if (dot == std::string_view::npos) return steps;
-    start = dot + 1;
-  }
-}
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
-}
-
-// The value as a TOML value (0.3, [0,0,-0.2], "abc", true) in a one-key table {v = ...};
-// text that is not one (abc, out/dir) is taken as a bare string.
-toml::table parse_override_value(std::string_view text) {
-  try {
-    toml::table t = toml::parse("v = " + std::string(text));
-    if (t.size() == 1 && t.contains("v")) return t;  // not `1\nw = 2`
-  } catch (const toml::parse_error&) {
-  }
-  toml::table t;
-  t.insert("v", std::string(text));
-  return t;
-}
-
-// Sets `key.path=value` in the parsed document, creating missing tables on the way;
-// `name[N]` indexes an array of tables, and N = size appends a new entry.
-void apply_override(toml::table& root, const std::string& file, const std::string& text) {
-  const std::size_t eq = text.find('=');
-  if (eq == std::string::npos)
-    throw SceneError(file, text, "an override key.path=value (e.g. material.friction=0.3)",
-                     "no '='");
-  const std::string key(trim(std::string_view(text).substr(0, eq)));
-  const auto steps = parse_key_path(key);
-  if (!steps)
-    throw SceneError(file, text, "a key path such as material.friction or wall[1].kn before '='",
-                     in_quotes(key));
-  toml::table holder = parse_override_value(trim(std::string_view(text).substr(eq + 1)));
-  toml::node& value = *holder.get("v");
-
-  toml::table* table = &root;
-  std::string path;
-  for (std::size_t s = 0; s < steps->size(); ++s) {
-    const PathStep& step = (*steps)[s];
-    const bool last = s + 1 == steps->size();
-    path += (s ? "." : "") + step.name;
-    toml::node* node = table->get(step.name);
-    if (!step.index) {
-      if (last) {
-        value.visit([&](auto&& v) { table->insert_or_assign(step.name, std::move(v)); });
-        return;
-      }
-      if (!node) node = &table->insert(step.name, toml::table{}).first->second;
-      if (node->is_array())
-        throw SceneError(file, path, fmt::format("an index, as in {}[0]", path), describe(*node));
-      if (!node->is_table())
-        throw SceneError(file, path, "a table to hold " + key, describe(*node));
-      table = node->as_table();
-      continue;
-    }
-    if (!node) node = &table->insert(step.name, toml::array{}).first->second;
-    toml::array* array = node->as_array();
-    if (!array) throw SceneError(file, path, "an array to index", describe(*node));
-    const std::size_t i = *step.index, size = array->size();
-    if (i > size)
-      throw SceneError(file, fmt::format("{}[{}]", path, i),
-                       fmt::format("an index in [0, {}] ({} has {} entries; {} appends one)", size,
-                                   path, size, size),
-                       std::to_string(i));
-    path = fmt::format("{}[{}]", path, i);
-    if (last) {
-      value.visit([&](auto&& v) {
-        if (i == size)
-          array->push_back(std::move(v));
-        else
-          array->replace(array->cbegin() + static_cast<std::ptrdiff_t>(i), std::move(v));
-      });
-      return;
-    }
-    if (i == size) array->push_back(toml::table{});
-    table = (*array)[i].as_table();
-    if (!table) throw SceneError(file, path, "a table", describe((*array)[i]));
-  }
-}
-
-SceneError with_override_note(const SceneError& e, const std::string& override_text) {
-  if (e.key == override_text) return e;  // the key already quotes the whole override
-  return SceneError(e.file, e.key, e.expected, e.got + " in override " + override_text);
-}
-
-// True if `override_text` sets `key` or a table/array that holds it.
-bool overrides_key(const std::string& override_text, const std::string& key) {
-  const std::size_t eq = override_text.find('=');
-  if (eq == std::string::npos) return false;
-  const std::string_view path = trim(std::string_view(override_text).substr(0, eq));
-  if (!key.starts_with(path)) return false;
-  return key.size() == path.size() || key[path.size()] == '.' || key[path.size()] == '[';
 }
 
 toml::table parse_document(std::string_view text, const std::string& source) {

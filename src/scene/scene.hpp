@@ -26,20 +26,20 @@ struct RunSettings {
 };
 
 struct MaterialSettings {
-  double radius = 0.94e-3;      // m, ball radius (mean when radius_spread > 0)
-  double radius_spread = 0.0;   // relative half-width of a uniform radius distribution
-  double density = 2630.0;      // kg/m^3, grain density before scaling
-  double density_scale = 1.0;   // SPEC 4: mass multiplier (dt grows with sqrt)
-  double kn = 1.0e7;            // N/m, ball normal stiffness (series) or contact value
-  double ks = 1.0e7;            // N/m, ball shear stiffness (series) or contact value
-  double friction = 0.5;        // Coulomb coefficient at ball-ball contacts
+  double radius = 0.94e-3;     // m, ball radius (mean when radius_spread > 0)
+  double radius_spread = 0.0;  // relative half-width of a uniform radius distribution
+  double density = 2630.0;     // kg/m^3, grain density before scaling
+  double density_scale = 1.0;  // SPEC 4: mass multiplier (dt grows with sqrt)
+  double kn = 1.0e7;           // N/m, ball normal stiffness (series) or contact value
+  double ks = 1.0e7;           // N/m, ball shear stiffness (series) or contact value
+  double friction = 0.5;       // Coulomb coefficient at ball-ball contacts
 };
 
 struct ContactSettings {
-  std::string model = "linear";          // SPEC 5.1
-  std::string stiffness = "series";      // "series": K = kA kB/(kA+kB); "contact": given values
-  double normal_damping = 0.0;           // viscous dashpot, fraction of critical (0 = none)
-  double shear_damping = 0.0;            // viscous dashpot, fraction of critical (0 = none)
+  std::string model = "linear";      // SPEC 5.1
+  std::string stiffness = "series";  // "series": K = kA kB/(kA+kB); "contact": given values
+  double normal_damping = 0.0;       // viscous dashpot, fraction of critical (0 = none)
+  double shear_damping = 0.0;        // viscous dashpot, fraction of critical (0 = none)
 };
 
 struct MotionSettings {
@@ -71,25 +71,25 @@ struct PackSettings {
   double height = 29.2e-3;          // m, cylinder region height (H:D = 2:1 by default)
   double diameter = 14.6e-3;        // m, cylinder region diameter
   double initial_radius_fraction = 0.5;  // place at this fraction of the radius (SPEC 7.3)
-  std::int64_t grow_steps = 2000;   // steps to expand the radii to full size
-  std::int64_t settle_steps = 2000; // frictionless settling steps after expansion
-  double local_damping = 0.7;       // SPEC 3 alpha while growing and settling
-  std::array<int, 3> tile{1, 1, 1}; // replicate a periodic box pack nx x ny x nz times
+  std::int64_t grow_steps = 2000;        // steps to expand the radii to full size
+  std::int64_t settle_steps = 2000;      // frictionless settling steps after expansion
+  double local_damping = 0.7;            // SPEC 3 alpha while growing and settling
+  std::array<int, 3> tile{1, 1, 1};      // replicate a periodic box pack nx x ny x nz times
 };
 
 struct WallSettings {
-  std::string name;                 // unique, e.g. "top", "bottom", "lateral"
-  std::string type = "platen";      // "platen" (finite disc) or "cylinder" (inward facing)
-  Vec3d point{0.0, 0.0, 0.0};       // m, platen centre / a point on the cylinder axis
-  Vec3d normal{0.0, 0.0, 1.0};      // platen normal, pointing into the sample
-  double radius = 0.0;              // m, platen disc radius / cylinder radius
-  double height = 0.0;              // m, cylinder length along z from point (0: unbounded)
-  double kn = 2.0e8;                // N/m, wall normal stiffness
-  double ks = 0.0;                  // N/m, wall shear stiffness
-  double friction = 0.0;            // Coulomb coefficient at ball-wall contacts
-  Vec3d velocity{0.0, 0.0, 0.0};    // m/s, platen translation velocity
-  double radial_velocity = 0.0;     // m/s, cylinder radius rate (positive = opening)
-  std::int64_t remove_at_step = -1; // delete the wall at this step of the main stage (-1: never)
+  std::string name;                  // unique, e.g. "top", "bottom", "lateral"
+  std::string type = "platen";       // "platen" (finite disc) or "cylinder" (inward facing)
+  Vec3d point{0.0, 0.0, 0.0};        // m, platen centre / a point on the cylinder axis
+  Vec3d normal{0.0, 0.0, 1.0};       // platen normal, pointing into the sample
+  double radius = 0.0;               // m, platen disc radius / cylinder radius
+  double height = 0.0;               // m, cylinder length along z from point (0: unbounded)
+  double kn = 2.0e8;                 // N/m, wall normal stiffness
+  double ks = 0.0;                   // N/m, wall shear stiffness
+  double friction = 0.0;             // Coulomb coefficient at ball-wall contacts
+  Vec3d velocity{0.0, 0.0, 0.0};     // m/s, platen translation velocity
+  double radial_velocity = 0.0;      // m/s, cylinder radius rate (positive = opening)
+  std::int64_t remove_at_step = -1;  // delete the wall at this step of the main stage (-1: never)
 };
 
 struct Scene {

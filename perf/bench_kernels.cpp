@@ -27,11 +27,16 @@ std::map<int, dem::bench::PreparedPack> g_packs;
 
 std::array<int, 3> tile_for(int n) {
   switch (n) {
-    case 1000: return {1, 1, 1};
-    case 10000: return {5, 2, 1};
-    case 100000: return {5, 5, 4};
-    case 1000000: return {10, 10, 10};
-    default: throw std::invalid_argument("no tiling of the 1000-ball box gives " + std::to_string(n));
+    case 1000:
+      return {1, 1, 1};
+    case 10000:
+      return {5, 2, 1};
+    case 100000:
+      return {5, 5, 4};
+    case 1000000:
+      return {10, 10, 10};
+    default:
+      throw std::invalid_argument("no tiling of the 1000-ball box gives " + std::to_string(n));
   }
 }
 
@@ -81,7 +86,12 @@ void BM_Rebuild(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(e.ball_count()));
 }
-BENCHMARK(BM_Rebuild)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Rebuild)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 
@@ -89,9 +99,12 @@ int main(int argc, char** argv) {
   int threads = 0;
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i) {
-    if (std::strncmp(argv[i], "--threads=", 10) == 0) threads = std::atoi(argv[i] + 10);
-    else if (std::strncmp(argv[i], "--scene=", 8) == 0) g_scene = argv[i] + 8;
-    else args.push_back(argv[i]);
+    if (std::strncmp(argv[i], "--threads=", 10) == 0)
+      threads = std::atoi(argv[i] + 10);
+    else if (std::strncmp(argv[i], "--scene=", 8) == 0)
+      g_scene = argv[i] + 8;
+    else
+      args.push_back(argv[i]);
   }
   int count = static_cast<int>(args.size());
   benchmark::Initialize(&count, args.data());

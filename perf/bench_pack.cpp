@@ -76,7 +76,8 @@ std::unique_ptr<Engine> read_lammps_data(const Scene& scene, const std::string& 
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read " + path);
   auto fail = [&](const std::string& what) {
-    throw std::runtime_error(path + ": " + what + " (expected a file of dem_bench --write-lammps-data)");
+    throw std::runtime_error(path + ": " + what +
+                             " (expected a file of dem_bench --write-lammps-data)");
   };
   std::string line;
   std::getline(in, line);  // title

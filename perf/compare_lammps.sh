@@ -19,10 +19,12 @@
 # 5. raw rows -> perf/results/compare.csv, pack preparation -> perf/results/prepare.csv,
 #    a Markdown table of medians on stdout and in perf/results/compare.md.
 #
-# Environment: CONFIGS (default "ours:native:1 ours:native:2 ours:baseline:2 lammps:-:1
+# Environment: SRC (engine source tree to build, default the checkout), CONFIGS (default "ours:native:1 ours:native:2 ours:baseline:2 lammps:-:1
 # lammps:-:2"; ours:baseline:1 is also understood), WORK (packs and logs, default
 # perf/results/work), REUSE_PACKS=1 (keep existing packs), SKIP_BUILD=1, STEPS_SCALE (multiplies
-# the timed and warm-up steps, e.g. 0.1 for a quick try), PREP_THREADS (default 2).
+# the timed and warm-up steps, e.g. 0.1 for a quick try), PREP_THREADS (default 2), APPEND=1
+# (add to compare.csv instead of starting it afresh), QUIET_WAIT / QUIET_BUSY / NOISY_FRACTION /
+# NOISY_MIN_S / MAX_RETRY (shared-machine guards, see section 4).
 set -euo pipefail
 HERE="$(cd "$(dirname "$0")" && pwd)"
 ROOT="$(cd "$HERE/.." && pwd)"
@@ -32,6 +34,7 @@ REPS="${1:-3}"
 SIZES="${2:-1k 10k 100k 1M}"
 RESULTS="$ROOT/perf/results"
 WORK="${WORK:-$RESULTS/work}"
+SRC="${SRC:-$ROOT}"  # engine source tree to build (e.g. a snapshot of a commit)
 BUILD="${BUILD:-/tmp/build-perf}"
 BUILD_BASELINE="${BUILD_BASELINE:-/tmp/build-perf-baseline}"
 SCENE="$ROOT/configs/bench/periodic_1k.toml"
@@ -65,7 +68,7 @@ if [ "${SKIP_BUILD:-0}" != 1 ]; then
   for spec in "$BUILD:ON" "$BUILD_BASELINE:OFF"; do
     dir="${spec%:*}" native="${spec##*:}"
     log "building dem_bench in $dir (DEM_NATIVE=$native)"
-    cmake -S "$ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DDEM_BUILD_TESTS=OFF \
+    cmake -S "$SRC" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DDEM_BUILD_TESTS=OFF \
       -DDEM_NATIVE="$native" > "$dir.configure.log" 2>&1 || { cat "$dir.configure.log"; exit 1; }
     cmake --build "$dir" -j2 --target dem_bench > "$dir.build.log" 2>&1 ||
       { tail -50 "$dir.build.log"; exit 1; }
@@ -74,6 +77,14 @@ fi
 declare -A BIN=([native]="$BUILD/bin/dem_bench" [baseline]="$BUILD_BASELINE/bin/dem_bench")
 
 mkdir -p "$WORK/logs" "$RESULTS"
+{
+  echo "date: $(date -Iseconds)"
+  echo "engine: $(git -C "$SRC" describe --always --dirty 2> /dev/null || cat "$SRC/SNAPSHOT" 2> /dev/null || echo unknown) ($SRC)"
+  echo "cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//'), $(nproc) cores"
+  echo "lammps: $(lmp -h | grep -m1 'Large-scale' | sed 's/.*Simulator - //')"
+  echo "mpi: $(mpirun --version | head -1)"
+  echo "reps: $REPS, sizes: $SIZES, configs: $CONFIGS, steps scale: $STEPS_SCALE"
+} > "$RESULTS/compare.meta"
 cd "$WORK"
 export OMP_NUM_THREADS=1
 
@@ -98,58 +109,106 @@ for lab in $SIZES; do
 done
 
 # --- 4. timed runs -------------------------------------------------------------------------
-header="code,build,label,N,threads,rep,steps,warmup,seconds,pps,contacts_per_ball,pairs_per_ball,neigh_builds,rss_kB,loadavg1,date"
+# The machine may be shared: before each run wait (up to QUIET_WAIT s) until the other
+# processes use less than QUIET_BUSY of one core over a 1 s window; after it, the CPU time
+# spent by everything else during the run (foreign_cpu_s = machine busy time - the run's own
+# user+sys time) is recorded, and a run where it exceeds NOISY_FRACTION of the run's wall time
+# (and NOISY_MIN_S) is marked noisy and repeated (at most MAX_RETRY times). The table uses
+# the quiet runs.
+QUIET_WAIT="${QUIET_WAIT:-300}"
+QUIET_BUSY="${QUIET_BUSY:-0.10}"
+NOISY_FRACTION="${NOISY_FRACTION:-0.10}"
+NOISY_MIN_S="${NOISY_MIN_S:-0.5}"  # process start-up accounting alone shows ~0.1 s
+MAX_RETRY="${MAX_RETRY:-2}"
+TCK=$(getconf CLK_TCK)
+busy_jiffies() { awk '/^cpu /{print $2+$3+$4+$7+$8; exit}' /proc/stat; }
+wait_quiet() {
+  local t0=$SECONDS a b
+  while :; do
+    a=$(busy_jiffies); sleep 1; b=$(busy_jiffies)
+    awk -v d=$((b - a)) -v t="$TCK" -v q="$QUIET_BUSY" 'BEGIN{exit !(d / t < q)}' && return 0
+    if ((SECONDS - t0 > QUIET_WAIT)); then
+      log "machine still busy after ${QUIET_WAIT}s ($(awk -v d=$((b - a)) -v t="$TCK" 'BEGIN{printf "%.2f", d/t}') cores): running anyway"
+      return 0
+    fi
+  done
+}
+
+header="code,build,label,N,threads,rep,attempt,steps,warmup,seconds,pps,contacts_per_ball,pairs_per_ball,neigh_builds,rss_kB,wall_s,own_cpu_s,foreign_cpu_s,noisy,loadavg1,date"
 if [ "${APPEND:-0}" = 1 ] && [ -f "$CSV" ]; then :; else echo "$header" > "$CSV"; fi
 
-run_ours() {  # build threads label rep
-  local build=$1 t=$2 lab=$3 rep=$4 steps warm tag load out
+# Runs "$@" under /usr/bin/time per process (files $TIMES.*), sets WALL, OWN, FOREIGN, NOISY.
+TIMES=""
+measure() {
+  local b0 b1 t0 t1
+  rm -f "$TIMES".*
+  b0=$(busy_jiffies) t0=$(date +%s.%N)
+  "$@"
+  t1=$(date +%s.%N) b1=$(busy_jiffies)
+  WALL=$(awk -v a="$t0" -v b="$t1" 'BEGIN{printf "%.3f", b-a}')
+  OWN=$(cat "$TIMES".* | awk '{s+=$2+$3} END{printf "%.2f", s}')
+  RSS=$(cat "$TIMES".* | awk '{s+=$1} END{print s}')
+  FOREIGN=$(awk -v d=$((b1 - b0)) -v t="$TCK" -v o="$OWN" 'BEGIN{printf "%.2f", d/t-o}')
+  NOISY=$(awk -v f="$FOREIGN" -v w="$WALL" -v q="$NOISY_FRACTION" -v m="$NOISY_MIN_S" \
+    'BEGIN{print (f > q*w && f > m) ? 1 : 0}')
+}
+
+run_ours() {  # build threads label rep attempt
+  local build=$1 t=$2 lab=$3 rep=$4 att=$5 steps warm tag load out
   steps=$(scaled "${NSTEPS[$lab]}") warm=$(scaled "${NWARM[$lab]}")
-  tag="ours_${build}_${lab}_t${t}_r${rep}" out="logs/$tag.log"
-  load=$(cut -d' ' -f1 /proc/loadavg)
+  tag="ours_${build}_${lab}_t${t}_r${rep}_a${att}" out="logs/$tag.log"
   local bind=(OMP_PROC_BIND=false)
   [ "$t" -gt 1 ] && bind=(OMP_PROC_BIND=spread OMP_PLACES=cores)
-  env OMP_NUM_THREADS="$t" "${bind[@]}" /usr/bin/time -f "%M" -o "logs/$tag.rss" \
+  wait_quiet
+  load=$(cut -d' ' -f1 /proc/loadavg)
+  TIMES="logs/$tag.time"
+  measure env OMP_NUM_THREADS="$t" "${bind[@]}" /usr/bin/time -f "%M %U %S" -o "$TIMES.0" \
     "${BIN[$build]}" --scene "$SCENE" --set "pack.tile=${TILE[$lab]}" --threads "$t" \
     --read-lammps-data "pack$lab.data" --warmup "$warm" --steps "$steps" > "$out"
   local line; line=$(grep '^DEM_BENCH' "$out")
   get() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" <<< " $line"; }
-  echo "ours,$build,$lab,$(get N),$t,$rep,$steps,$warm,$(get seconds),$(get pps),$(get contacts_per_ball),$(get pairs_per_ball),$(get builds),$(tail -1 "logs/$tag.rss"),$load,$(date -Iseconds)" >> "$CSV"
-  log "$tag: $(get seconds) s, $(get pps) pps, Z $(get contacts_per_ball), load $load"
+  echo "ours,$build,$lab,$(get N),$t,$rep,$att,$steps,$warm,$(get seconds),$(get pps),$(get contacts_per_ball),$(get pairs_per_ball),$(get builds),$RSS,$WALL,$OWN,$FOREIGN,$NOISY,$load,$(date -Iseconds)" >> "$CSV"
+  log "$tag: $(get seconds) s, $(get pps) pps, Z $(get contacts_per_ball), foreign cpu ${FOREIGN}s$([ "$NOISY" = 1 ] && echo ' NOISY')"
 }
 
-run_lammps() {  # ranks label rep
-  local np=$1 lab=$2 rep=$3 steps warm tag load log
+run_lammps() {  # ranks label rep attempt
+  local np=$1 lab=$2 rep=$3 att=$4 steps warm tag load log
   steps=$(scaled "${NSTEPS[$lab]}") warm=$(scaled "${NWARM[$lab]}")
-  tag="lammps_${lab}_np${np}_r${rep}" log="logs/$tag.log"
-  load=$(cut -d' ' -f1 /proc/loadavg)
-  rm -f "logs/$tag.rss."*
+  tag="lammps_${lab}_np${np}_r${rep}_a${att}" log="logs/$tag.log"
   local args=(-in "$PEER/in.bench.lmp" -var restart "pack$lab.restart" -var nsteps "$steps"
               -var nwarm "$warm" -log "$log" -screen none)
+  wait_quiet
+  load=$(cut -d' ' -f1 /proc/loadavg)
+  TIMES="logs/$tag.time"
   if [ "$np" = 1 ]; then
-    /usr/bin/time -f "%M" -o "logs/$tag.rss.0" lmp "${args[@]}"
+    measure /usr/bin/time -f "%M %U %S" -o "$TIMES.0" lmp "${args[@]}"
   else
-    "${MPIRUN[@]}" sh -c '/usr/bin/time -f "%M" -o "$0.$OMPI_COMM_WORLD_RANK" "$@"' "logs/$tag.rss" lmp "${args[@]}"
+    measure "${MPIRUN[@]}" sh -c '/usr/bin/time -f "%M %U %S" -o "$0.$OMPI_COMM_WORLD_RANK" "$@"' \
+      "$TIMES" lmp "${args[@]}"
   fi
-  local loop n z neigh builds rss pps
+  local loop n z neigh builds pps
   loop=$(grep '^Loop time' "$log" | sed -n 2p | awk '{print $4}')
   n=$(grep BENCH_RESULT "$log" | tail -1 | sed 's/.*N=\([0-9]*\).*/\1/')
   z=$(grep BENCH_RESULT "$log" | tail -1 | sed 's/.*Z=\([0-9.]*\).*/\1/')
   neigh=$(grep '^Ave neighs/atom' "$log" | sed -n 2p | awk '{print $4}')
   builds=$(grep '^Neighbor list builds' "$log" | sed -n 2p | awk '{print $5}')
-  rss=$(cat "logs/$tag.rss."* | awk '{s+=$1} END{print s}')
   pps=$(awk -v n="$n" -v s="$steps" -v t="$loop" 'BEGIN{printf "%.0f", n*s/t}')
-  echo "lammps,-,$lab,$n,$np,$rep,$steps,$warm,$loop,$pps,$z,$neigh,$builds,$rss,$load,$(date -Iseconds)" >> "$CSV"
-  log "$tag: $loop s, $pps pps, Z $z, load $load"
+  echo "lammps,-,$lab,$n,$np,$rep,$att,$steps,$warm,$loop,$pps,$z,$neigh,$builds,$RSS,$WALL,$OWN,$FOREIGN,$NOISY,$load,$(date -Iseconds)" >> "$CSV"
+  log "$tag: $loop s, $pps pps, Z $z, foreign cpu ${FOREIGN}s$([ "$NOISY" = 1 ] && echo ' NOISY')"
 }
 
 for ((r = 1; r <= REPS; r++)); do
   for lab in $SIZES; do
     for c in $CONFIGS; do
       IFS=: read -r code build t <<< "$c"
-      if [ "$code" = ours ]; then run_ours "$build" "$t" "$lab" "$r"; else run_lammps "$t" "$lab" "$r"; fi
+      for ((a = 1; a <= MAX_RETRY + 1; a++)); do
+        if [ "$code" = ours ]; then run_ours "$build" "$t" "$lab" "$r" "$a"; else run_lammps "$t" "$lab" "$r" "$a"; fi
+        [ "$NOISY" = 1 ] || break
+      done
     done
   done
 done
 
 # --- 5. table ------------------------------------------------------------------------------
-python3 "$HERE/compare_table.py" "$CSV" "$PREP_CSV" | tee "$RESULTS/compare.md"
+{ sed 's/^/    /' "$RESULTS/compare.meta"; echo; python3 "$HERE/compare_table.py" "$CSV" "$PREP_CSV"; } |
+  tee "$RESULTS/compare.md"

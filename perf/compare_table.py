@@ -16,10 +16,20 @@ def mpps(v):
 
 def main():
     rows = list(csv.DictReader(open(sys.argv[1])))
-    groups = {}
+    # One row per (configuration, repetition): its first quiet attempt, else its last attempt
+    # (then the configuration is flagged with * in the table).
+    attempts = {}
     for r in rows:
-        key = (r["label"], r["code"], r["build"], int(r["threads"]))
-        groups.setdefault(key, []).append(r)
+        key = (r["label"], r["code"], r["build"], int(r["threads"]), r["rep"])
+        attempts.setdefault(key, []).append(r)
+    groups, noisy = {}, set()
+    for key, rs in attempts.items():
+        quiet = [r for r in rs if r.get("noisy", "0") == "0"]
+        pick = quiet[0] if quiet else rs[-1]
+        if not quiet:
+            noisy.add(key[:4])
+        groups.setdefault(key[:4], []).append(pick)
+    rows = [r for g in groups.values() for r in g]
 
     def med(label, code, build, threads, field="pps"):
         g = groups.get((label, code, build, threads))
@@ -27,10 +37,11 @@ def main():
 
     def spread(label, code, build, threads):
         g = groups.get((label, code, build, threads))
+        flag = "*" if (label, code, build, threads) in noisy else ""
         if not g or len(g) < 2:
-            return ""
+            return flag
         p = [float(x["pps"]) for x in g]
-        return f" ({min(p) / 1e6:.2f}-{max(p) / 1e6:.2f})"
+        return f"{flag} ({min(p) / 1e6:.2f}-{max(p) / 1e6:.2f})"
 
     labels = sorted({r["label"] for r in rows}, key=lambda s: ORDER.get(s, 99))
     reps = max((len(g) for g in groups.values()), default=0)
@@ -63,10 +74,14 @@ def main():
                   f"{o2 / l2:.2f}", f"{b2 / l2:.2f}", f"{o1 / l1:.2f}",
                   f"{z_ours:.2f}", f"{st.median(z_lmp):.2f}" if z_lmp else "-"]
         print("| " + " | ".join(cells) + " |")
-    loads = [float(r["loadavg1"]) for r in rows]
-    if loads:
-        print(f"\n1-minute load average before the runs: median {st.median(loads):.2f}, "
-              f"max {max(loads):.2f}.")
+    foreign = [float(r["foreign_cpu_s"]) / max(float(r["wall_s"]), 1e-9) for r in rows
+               if r.get("foreign_cpu_s")]
+    if foreign:
+        print(f"\nCPU used by other processes during the runs used here, in cores: median "
+              f"{st.median(foreign):.3f}, max {max(foreign):.3f}"
+              + (" (* = no quiet attempt for some repetition)" if noisy else "") + ".")
+    n_all = sum(len(v) for v in attempts.values())
+    print(f"{len(rows)} runs used out of {n_all} attempts.")
     if len(sys.argv) > 2:
         try:
             prep = {}

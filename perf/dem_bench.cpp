@@ -12,8 +12,8 @@
 //    then S timed steps of Engine::cycle; prints one machine-readable line
 //      DEM_BENCH N=... threads=... steps=... seconds=... pps=... contacts_per_ball=... ...
 //    pps = N x S / seconds (particle-steps per second).
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <cstdio>

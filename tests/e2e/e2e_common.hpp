@@ -13,6 +13,13 @@
 
 #include "support/run_dem.hpp"
 
+// Tests that name the OpenMP backend skip in builds without it (the `serial` preset).
+#ifdef DEM_BACKEND_OPENMP
+#define DEM_REQUIRE_OPENMP() (void)0
+#else
+#define DEM_REQUIRE_OPENMP() GTEST_SKIP() << "this build has no OpenMP backend"
+#endif
+
 namespace dem::e2e {
 
 namespace fs = std::filesystem;

@@ -24,6 +24,7 @@ std::string threads_line(const std::string& info, const std::string& backend) {
 }
 
 TEST(DemInfo, ExitsZeroAndListsTheOpenMPBackend) {
+  DEM_REQUIRE_OPENMP();
   const DemResult r = run_dem({"info"}, {kNoOmpThreads});
   ASSERT_EQ(r.status, 0) << r.describe();
   EXPECT_NE(r.out.find("asphalt-dem "), std::string::npos) << r.out;
@@ -39,6 +40,7 @@ TEST(DemInfo, ExitsZeroAndListsTheOpenMPBackend) {
 }
 
 TEST(DemInfo, ThreadsFlagSetsTheOpenMPThreadCount) {
+  DEM_REQUIRE_OPENMP();
   const DemResult r = run_dem({"--threads", "2", "info"}, {kNoOmpThreads});
   ASSERT_EQ(r.status, 0) << r.describe();
   EXPECT_EQ(threads_line(r.out, "openmp"), "  openmp: 2 thread(s)") << r.out;
@@ -48,6 +50,7 @@ TEST(DemInfo, ThreadsFlagSetsTheOpenMPThreadCount) {
 }
 
 TEST(DemInfo, OmpNumThreadsIsHonouredAndTheFlagBeatsIt) {
+  DEM_REQUIRE_OPENMP();
   const DemResult env1 = run_dem({"info"}, {{"OMP_NUM_THREADS", "1"}});
   ASSERT_EQ(env1.status, 0) << env1.describe();
   EXPECT_EQ(threads_line(env1.out, "openmp"), "  openmp: 1 thread(s)") << env1.out;

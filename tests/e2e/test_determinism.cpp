@@ -86,10 +86,12 @@ void expect_bit_identical_across_backends(const std::string& scene, const fs::pa
 }
 
 TEST(Determinism, CompressSmokeIsBitIdenticalAcrossBackendsAndThreads) {
+  DEM_REQUIRE_OPENMP();
   expect_bit_identical_across_backends(compress_smoke(), test_dir());
 }
 
 TEST(Determinism, PeriodicSmokeIsBitIdenticalAcrossBackendsAndThreads) {
+  DEM_REQUIRE_OPENMP();
   expect_bit_identical_across_backends(periodic_smoke(), test_dir());
 }
 
@@ -115,6 +117,7 @@ TEST(Determinism, AnotherSeedGivesAnotherHistory) {
 
 // A scene printed by `dem show` runs exactly like the file it was printed from.
 TEST(Determinism, ShownSceneRunsBitIdentically) {
+  DEM_REQUIRE_OPENMP();
   const fs::path dir = test_dir();
   for (const std::string& scene : {compress_smoke(), periodic_smoke()}) {
     const DemResult shown = run_dem({"show", scene});

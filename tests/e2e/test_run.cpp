@@ -26,6 +26,7 @@ DemResult run_scene(const std::string& scene, const fs::path& out,
 }
 
 TEST(DemRun, SmokeSceneWritesTheSummary) {
+  DEM_REQUIRE_OPENMP();
   const fs::path out = test_dir() / "out";
   const DemResult r = run_scene(compress_smoke(), out, {"--threads", "2"});
   ASSERT_EQ(r.status, 0) << r.describe();

@@ -19,7 +19,8 @@
 # 5. raw rows -> perf/results/compare.csv, pack preparation -> perf/results/prepare.csv,
 #    a Markdown table of medians on stdout and in perf/results/compare.md.
 #
-# Environment: SRC (engine source tree to build, default the checkout), CONFIGS (default "ours:native:1 ours:native:2 ours:baseline:2 lammps:-:1
+# Environment: RESULTS (default perf/results), SRC (engine source tree to build, default the
+# checkout), CONFIGS (default "ours:native:1 ours:native:2 ours:baseline:2 lammps:-:1
 # lammps:-:2"; ours:baseline:1 is also understood), WORK (packs and logs, default
 # perf/results/work), REUSE_PACKS=1 (keep existing packs), SKIP_BUILD=1, STEPS_SCALE (multiplies
 # the timed and warm-up steps, e.g. 0.1 for a quick try), PREP_THREADS (default 2), APPEND=1
@@ -32,7 +33,7 @@ PEER="${PEER:-$ROOT/../shared/peers/lammps}"
 [ -d "$PEER" ] || PEER=/work/shared/peers/lammps
 REPS="${1:-3}"
 SIZES="${2:-1k 10k 100k 1M}"
-RESULTS="$ROOT/perf/results"
+RESULTS="${RESULTS:-$ROOT/perf/results}"
 WORK="${WORK:-$RESULTS/work}"
 SRC="${SRC:-$ROOT}"  # engine source tree to build (e.g. a snapshot of a commit)
 BUILD="${BUILD:-/tmp/build-perf}"
@@ -210,5 +211,5 @@ for ((r = 1; r <= REPS; r++)); do
 done
 
 # --- 5. table ------------------------------------------------------------------------------
-{ sed 's/^/    /' "$RESULTS/compare.meta"; echo; python3 "$HERE/compare_table.py" "$CSV" "$PREP_CSV"; } |
+{ sed 's/^/    /' "$RESULTS/compare.meta"; echo; python3 "$HERE/compare_table.py" "$CSV" --prepare "$PREP_CSV" --best; } |
   tee "$RESULTS/compare.md"

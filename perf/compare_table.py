@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """Markdown table of perf/compare_lammps.sh results: medians over the repetitions.
 
-usage: compare_table.py compare.csv [prepare.csv]
+usage: compare_table.py compare.csv [more.csv ...] [--prepare prepare.csv] [--best]
+
+Several compare.csv files are pooled (their rounds count separately). --best adds a table of
+the best round per configuration (the machine's noise only ever slows a run down).
 """
 import csv
 import statistics as st
@@ -15,7 +18,21 @@ def mpps(v):
 
 
 def main():
-    rows = list(csv.DictReader(open(sys.argv[1])))
+    args = sys.argv[1:]
+    prepare = None
+    best = "--best" in args
+    args = [a for a in args if a != "--best"]
+    if "--prepare" in args:
+        i = args.index("--prepare")
+        prepare = args[i + 1]
+        del args[i:i + 2]
+    elif len(args) == 2 and "prepare" in args[1]:  # old form: compare.csv prepare.csv
+        prepare = args.pop()
+    rows = []
+    for f, path in enumerate(args):
+        for r in csv.DictReader(open(path)):
+            r["rep"] = f"{f}:{r['rep']}"
+            rows.append(r)
     # One row per (configuration, repetition): its first quiet attempt, else its last attempt
     # (then the configuration is flagged with * in the table).
     attempts = {}
@@ -31,9 +48,11 @@ def main():
         groups.setdefault(key[:4], []).append(pick)
     rows = [r for g in groups.values() for r in g]
 
+    agg = st.median
+
     def med(label, code, build, threads, field="pps"):
         g = groups.get((label, code, build, threads))
-        return st.median(float(x[field]) for x in g) if g else float("nan")
+        return agg(float(x[field]) for x in g) if g else float("nan")
 
     def spread(label, code, build, threads):
         g = groups.get((label, code, build, threads))
@@ -44,13 +63,34 @@ def main():
         return f"{flag} ({min(p) / 1e6:.2f}-{max(p) / 1e6:.2f})"
 
     labels = sorted({r["label"] for r in rows}, key=lambda s: ORDER.get(s, 99))
+    print_table(rows, groups, noisy, labels, med, spread, "median")
+    if best:
+        agg = max
+        print()
+        print_table(rows, groups, noisy, labels, med, lambda *a: "", "best")
+    foreign = [float(r["foreign_cpu_s"]) / max(float(r["wall_s"]), 1e-9) for r in rows
+               if r.get("foreign_cpu_s")]
+    if foreign:
+        print(f"\nCPU used by other processes during the runs used here, in cores: median "
+              f"{st.median(foreign):.3f}, max {max(foreign):.3f}"
+              + (" (* = no quiet attempt for some repetition)" if noisy else "") + ".")
+    n_all = sum(len(v) for v in attempts.values())
+    print(f"{len(rows)} runs used out of {n_all} attempts.")
+    if prepare:
+        print_prepare(prepare)
+
+
+def print_table(rows, groups, noisy, labels, med, spread, how):
     reps = max((len(g) for g in groups.values()), default=0)
     have_b1 = any(k[1:] == ("ours", "baseline", 1) for k in groups)
     cols = ["N", "ours 1T"] + (["ours 1T baseline"] if have_b1 else []) + [
         "ours 2T", "ours 2T baseline", "LAMMPS 1 rank", "LAMMPS 2 ranks",
         "ours 2T / LAMMPS 2 (native)", "ours 2T / LAMMPS 2 (baseline)",
         "ours 1T / LAMMPS 1", "contacts/ball ours", "contacts/ball LAMMPS"]
-    print(f"Particle-steps per second, median of {reps} (min-max), round-robin in one invocation.\n")
+    if how == "median":
+        print(f"Particle-steps per second, median of {reps} rounds (min-max), round-robin.\n")
+    else:
+        print(f"Particle-steps per second, best of {reps} rounds; ratios of the best.\n")
     print("| " + " | ".join(cols) + " |")
     print("|" + "---|" * len(cols))
     for lab in labels:
@@ -74,30 +114,24 @@ def main():
                   f"{o2 / l2:.2f}", f"{b2 / l2:.2f}", f"{o1 / l1:.2f}",
                   f"{z_ours:.2f}", f"{st.median(z_lmp):.2f}" if z_lmp else "-"]
         print("| " + " | ".join(cells) + " |")
-    foreign = [float(r["foreign_cpu_s"]) / max(float(r["wall_s"]), 1e-9) for r in rows
-               if r.get("foreign_cpu_s")]
-    if foreign:
-        print(f"\nCPU used by other processes during the runs used here, in cores: median "
-              f"{st.median(foreign):.3f}, max {max(foreign):.3f}"
-              + (" (* = no quiet attempt for some repetition)" if noisy else "") + ".")
-    n_all = sum(len(v) for v in attempts.values())
-    print(f"{len(rows)} runs used out of {n_all} attempts.")
-    if len(sys.argv) > 2:
-        try:
-            prep = {}
-            for r in csv.DictReader(open(sys.argv[2])):
-                prep[r["label"]] = r  # the last preparation of each size
-            if prep:
-                print("\nPack preparation (dem_bench: random_pack + grow_and_settle incl. tiling), "
-                      "last run per size:\n")
-                print("| N | threads | seconds | solid fraction | coordination |")
-                print("|---|---|---|---|---|")
-                for lab in sorted(prep, key=lambda s: ORDER.get(s, 99)):
-                    r = prep[lab]
-                    print(f"| {int(r['N']):,} | {r['threads']} | {float(r['prepare_s']):.1f} | "
-                          f"{r['solid_fraction']} | {r['coordination']} |")
-        except FileNotFoundError:
-            pass
+
+
+def print_prepare(path):
+    try:
+        prep = {}
+        for r in csv.DictReader(open(path)):
+            prep[r["label"]] = r  # the last preparation of each size
+    except FileNotFoundError:
+        return
+    if prep:
+        print("\nPack preparation (dem_bench: random_pack + grow_and_settle incl. tiling), "
+              "last run per size:\n")
+        print("| N | threads | seconds | solid fraction | coordination |")
+        print("|---|---|---|---|---|")
+        for lab in sorted(prep, key=lambda s: ORDER.get(s, 99)):
+            r = prep[lab]
+            print(f"| {int(r['N']):,} | {r['threads']} | {float(r['prepare_s']):.1f} | "
+                  f"{r['solid_fraction']} | {r['coordination']} |")
 
 
 if __name__ == "__main__":

@@ -16,6 +16,8 @@ PackReport grow_and_settle(Engine& engine, const Scene& scene) {
   const double alpha = engine.local_damping();
   engine.set_friction(0.0);
   engine.set_local_damping(p.local_damping);
+  // Walls and box stay fixed while packing; the main stage sets their motion.
+  engine.set_strain_rate({0.0, 0.0, 0.0});
 
   PackReport report;
   report.balls = engine.ball_count();
@@ -40,22 +42,29 @@ PackReport grow_and_settle(Engine& engine, const Scene& scene) {
   report.grow_steps = grow;
   // Radii end exactly at their final size, whatever the rounding of the repeated ratio.
   engine.set_radii(final_radii);
-  const auto& tile = scene.pack.tile;
-  if (tile[0] * tile[1] * tile[2] > 1) engine.replicate(tile[0], tile[1], tile[2]);
   report.timestep = choose_timestep(engine, ts, false);
   for (std::int64_t s = 0; s < p.settle_steps; s += 500) {
     engine.cycle(std::min<std::int64_t>(500, p.settle_steps - s));
     report.timestep = choose_timestep(engine, ts, false);
   }
   report.settle_steps = p.settle_steps;
+  // Measured before tiling: the copies are images, so coordination and forces are the same.
+  const Measurements m = engine.measure();
+  // Copies of a settled periodic box are exact periodic images: tile after settling.
+  const auto& tile = scene.pack.tile;
+  if (tile[0] * tile[1] * tile[2] > 1) {
+    engine.replicate(tile[0], tile[1], tile[2]);
+    report.timestep = choose_timestep(engine, ts, false);
+  }
   engine.set_friction(mu);
   engine.set_local_damping(alpha);
 
-  const Measurements m = engine.measure();
   double ball_volume = 0;
   for (double r : engine.radii()) ball_volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
   const PackRegion region = pack_request(scene).region;
-  report.solid_fraction = ball_volume / region.volume();
+  const double tiles =
+      static_cast<double>(scene.pack.tile[0]) * scene.pack.tile[1] * scene.pack.tile[2];
+  report.solid_fraction = ball_volume / (region.volume() * tiles);
   report.coordination = m.coordination;
   report.unbalanced_ratio = m.unbalanced_ratio;
   report.wall_time_s =

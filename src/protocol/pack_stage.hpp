@@ -23,7 +23,8 @@ struct PackReport {
 };
 
 // Expands balls placed at `initial_radius_fraction` to full size over pack.grow_steps, then
-// settles for pack.settle_steps with ball friction 0 and local damping pack.local_damping.
+// settles for pack.settle_steps with ball friction 0 and local damping pack.local_damping,
+// walls and box fixed; a periodic box is then tiled pack.tile times.
 PackReport grow_and_settle(Engine& engine, const Scene& scene);
 
 }  // namespace dem

@@ -18,7 +18,7 @@ struct ContactGeometry {
 
 // v_rel = v_j - v_i - (l_i w_i + l_j w_j) x n  for contact point x_c = x_i + l_i n.
 KOKKOS_FORCEINLINE_FUNCTION V3 contact_point_velocity(V3 vi, V3 wi, Real li, V3 vj, V3 wj, Real lj,
-                                                 V3 n) {
+                                                      V3 n) {
   return vj - vi - cross(li * wi + lj * wj, n);
 }
 

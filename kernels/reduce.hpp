@@ -11,11 +11,6 @@ namespace dem {
 
 inline constexpr int kReduceChunk = 2048;
 
-template <int M>
-struct Sums {
-  double v[M];
-};
-
 // term(k, double* out) adds item k's M contributions into out[0..M).
 template <int M, class Exec, class Term>
 std::array<double, M> chunked_sum(const Exec& exec, int n, const Term& term) {

@@ -63,6 +63,7 @@ Engine::Engine(const EngineSettings& settings, const BallInput& balls, std::vect
     for (int a = 0; a < 3; ++a) p[a] = box_.wrap_far(a, p[a]);
   from_vec3(particles_.x, x);
   if (!balls.v.empty()) from_vec3(particles_.v, balls.v);
+  if (!balls.w.empty()) from_vec3(particles_.w, balls.w);
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     wall_state_.history[w] = LinearLaw::allocate(n);
     wall_state_.force[w] = Vec3View("wall_force", n);
@@ -122,6 +123,14 @@ void Engine::remove_wall(const std::string& name) {
   const int w = wall_index(name);
   if (w < 0) throw std::invalid_argument("no wall named '" + name + "'");
   walls_[w].active = false;
+}
+
+double Engine::platen_gap() const {
+  const int t = wall_index("top"), b = wall_index("bottom");
+  if (t < 0 || b < 0) return 0.0;
+  double d = 0;
+  for (int a = 0; a < 3; ++a) d += (walls_[t].point[a] - walls_[b].point[a]) * walls_[b].normal[a];
+  return std::abs(d);
 }
 
 Vec3 Engine::box_lo() const { return {box_.lo[0], box_.lo[1], box_.lo[2]}; }
@@ -275,7 +284,6 @@ void Engine::replicate(int nx, int ny, int nz) {
   const auto w = angular_velocities();
   const auto r = radii();
   BallInput in;
-  std::vector<Vec3> spin;
   for (int c = 0; c < nz; ++c)
     for (int b = 0; b < ny; ++b)
       for (int a = 0; a < nx; ++a)
@@ -284,23 +292,15 @@ void Engine::replicate(int nx, int ny, int nz) {
               {x[i][0] + a * box_.len[0], x[i][1] + b * box_.len[1], x[i][2] + c * box_.len[2]});
           in.r.push_back(r[i]);
           in.v.push_back(v[i]);
-          spin.push_back(w[i]);
+          in.w.push_back(w[i]);
         }
   for (int a = 0; a < 3; ++a) {
     box_.len[a] *= reps[a];
     settings_.box_hi[a] = settings_.box_lo[a] + box_.len[a];
   }
   // Copies start without contact history, so the balls can be put in spatial order.
-  std::vector<Vec3> packed_spin;
-  {
-    BallInput keyed = in;
-    keyed.v = spin;  // carry the spins through the same permutation
-    sort_spatially(in, 2.0 * max_radius_);
-    sort_spatially(keyed, 2.0 * max_radius_);
-    packed_spin = keyed.v;
-  }
+  sort_spatially(in, 2.0 * max_radius_);
   Engine fresh(settings_, in, walls_);
-  fresh.set_angular_velocities(packed_spin);
   fresh.dt_ = dt_;
   fresh.time_ = time_;
   fresh.step_ = step_;
@@ -317,14 +317,7 @@ Measurements Engine::measure() {
     m.contacts = static_cast<int>(ps.touching);
     double force_sum = ps.force_sum, force_count = ps.touching;
     const WallSet ws = device_walls();
-    const double platen_gap = [&] {
-      const int t = wall_index("top"), b = wall_index("bottom");
-      if (t < 0 || b < 0) return 0.0;
-      double d = 0;
-      for (int a = 0; a < 3; ++a)
-        d += (walls_[t].point[a] - walls_[b].point[a]) * walls_[b].normal[a];
-      return std::abs(d);
-    }();
+    const double gap = platen_gap();
     double cylinder_radius = 0;
     for (const WallState& w : walls_)
       if (w.active && w.type == kCylinder) cylinder_radius = w.radius;
@@ -344,7 +337,7 @@ Measurements Engine::measure() {
           const double r = cylinder_radius > 0 ? cylinder_radius : walls_[w].radius;
           area = std::numbers::pi * r * r;
         } else {
-          const double h = platen_gap > 0 ? platen_gap : walls_[w].height;
+          const double h = gap > 0 ? gap : walls_[w].height;
           area = 2.0 * std::numbers::pi * walls_[w].radius * h;
         }
         load.stress = area > 0 ? load.normal / area : 0.0;

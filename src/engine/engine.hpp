@@ -21,6 +21,7 @@ struct BallInput {
   std::vector<Vec3> x;       // m
   std::vector<double> r;     // m
   std::vector<Vec3> v = {};  // m/s (optional)
+  std::vector<Vec3> w = {};  // rad/s (optional)
 };
 
 struct WallState {
@@ -96,6 +97,9 @@ class Engine {
   const std::vector<WallState>& walls() const { return walls_; }
   int wall_index(const std::string& name) const;  // -1 when absent
   void remove_wall(const std::string& name);      // the wall stops acting from the next step
+  // m, distance between the walls named "top" and "bottom" along the bottom normal (0 when
+  // either is missing): the specimen height of SPEC 8.
+  double platen_gap() const;
 
   Measurements measure();
 

@@ -48,6 +48,7 @@ void sort_spatially(BallInput& balls, double cell) {
     sorted.x.push_back(balls.x[i]);
     sorted.r.push_back(balls.r[i]);
     if (!balls.v.empty()) sorted.v.push_back(balls.v[i]);
+    if (!balls.w.empty()) sorted.w.push_back(balls.w[i]);
   }
   balls = std::move(sorted);
 }

@@ -9,15 +9,8 @@ namespace dem {
 AxialStrainGauge::AxialStrainGauge(const Engine& engine) { length0_ = length(engine); }
 
 double AxialStrainGauge::length(const Engine& engine) const {
-  const int top = engine.wall_index("top"), bottom = engine.wall_index("bottom");
-  if (top >= 0 && bottom >= 0) {
-    const auto& t = engine.walls()[top];
-    const auto& b = engine.walls()[bottom];
-    double d = 0;
-    for (int a = 0; a < 3; ++a) d += (t.point[a] - b.point[a]) * b.normal[a];
-    return std::abs(d);
-  }
-  return engine.box_length()[2];
+  const double gap = engine.platen_gap();
+  return gap > 0 ? gap : engine.box_length()[2];
 }
 
 double AxialStrainGauge::strain(const Engine& engine) const {

@@ -4,6 +4,7 @@
 // recomputing it (ARCHITECTURE.md, Storage). Arrays grow by capacity, never overflow.
 #pragma once
 
+#include "kernels/contact/bond.hpp"
 #include "kernels/neighbour_list.hpp"
 
 namespace dem {
@@ -34,9 +35,10 @@ struct ContactSet {
 };
 
 // Copies history from `old_set` into `fresh` for the pairs present in both; new pairs start
-// from the law's reset state.
+// from the law's reset state (with the bond state `memory` holds for them, laws with bonds).
 template <class Exec, class Law>
-void carry_history(const Exec& exec, const ContactSet<Law>& old_set, ContactSet<Law>& fresh) {
+void carry_history(const Exec& exec, const ContactSet<Law>& old_set, ContactSet<Law>& fresh,
+                   const Kokkos::View<int*, MemSpace>& gid = {}, const BondMemory& memory = {}) {
   const int count = fresh.pairs.count;
   auto first = fresh.pairs.first;
   auto second = fresh.pairs.second;
@@ -74,6 +76,9 @@ void carry_history(const Exec& exec, const ContactSet<Law>& old_set, ContactSet<
         } else {
           Law::reset(new_hist, k);
           new_overlap(k) = 0;
+          if constexpr (Law::kBonds)
+            if (memory.count > 0)
+              new_hist.b.state(k) = remembered_state(memory, pair_key(gid(i), gid(j)));
         }
       });
   exec.fence();

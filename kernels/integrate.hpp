@@ -38,15 +38,15 @@ KOKKOS_INLINE_FUNCTION Real damp(Real f, Real v, Real alpha) {
   return f - alpha * dabs(f) * dsign(v);
 }
 
-template <class Exec, class Law, class WallLaw>
-double integrate(const Exec& exec, const ParticleViews& p, const ContactSet<Law>& set,
-                 const WallSet& walls, const WallLaws<WallLaw>& laws,
+template <class Exec, class WallLaw>
+double integrate(const Exec& exec, const ParticleViews& p, const ReverseIndex& reverse,
+                 const PairResults& results, const WallSet& walls, const WallLaws<WallLaw>& laws,
                  const WallContactState<WallLaw>& wall_state, const Box& box,
                  const MotionParams& mp) {
-  auto rev_offset = set.reverse.offset;
-  auto rev_pairs = set.reverse.pairs;
-  auto force = set.results.force;
-  auto moment = set.results.moment;
+  auto rev_offset = reverse.offset;
+  auto rev_pairs = reverse.pairs;
+  auto force = results.force;
+  auto moment = results.moment;
   const int nwalls = walls.count;
   double max_disp2 = 0;
   Kokkos::parallel_reduce(
@@ -77,6 +77,8 @@ double integrate(const Exec& exec, const ParticleViews& p, const ContactSet<Law>
           g.vrel = contact_point_velocity(vb, wb, g.li, c.wall_velocity, V3{0, 0, 0}, 0, c.n);
           g.spin = Real(0.5) * wb;
           g.m_eff = mb;
+          g.point = xb + g.li * c.n;
+          g.gi = g.gj = -1;
           const V3 fw = laws.l[w].force(wall_state.history[w], b, g, mp.dt);
           store3(wall_state.force[w], b, fw);
           f = f - fw;

@@ -16,6 +16,18 @@ KOKKOS_FORCEINLINE_FUNCTION T dsqrt(T x) {
   return kmath::sqrt(x);
 }
 template <class T>
+KOKKOS_FORCEINLINE_FUNCTION T dpow(T x, T y) {
+  return kmath::pow(x, y);
+}
+template <class T>
+KOKKOS_FORCEINLINE_FUNCTION T dlog(T x) {
+  return kmath::log(x);
+}
+template <class T>
+KOKKOS_FORCEINLINE_FUNCTION T dcos(T x) {
+  return kmath::cos(x);
+}
+template <class T>
 KOKKOS_FORCEINLINE_FUNCTION T dabs(T x) {
   return x < T(0) ? -x : x;
 }

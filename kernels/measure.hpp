@@ -28,6 +28,8 @@ struct PairSums {
   double touching = 0;   // engaged ball-ball contacts
   double force_sum = 0;  // N, sum of |F| over them
   double stored = 0;     // J, elastic energy held by the contacts
+  double bonded = 0;     // intact bonds
+  double removed = 0;    // pairs in the list whose bond was removed
 };
 
 template <class Exec, class Law>
@@ -35,15 +37,18 @@ PairSums pair_sums(const Exec& exec, const Law& law, const ContactSet<Law>& set)
   auto overlap = set.results.overlap;
   auto force = set.results.force;
   auto hist = set.history;
-  auto s = chunked_sum<3>(
+  auto s = chunked_sum<5>(
       exec, set.pairs.count, KOKKOS_LAMBDA(const int k, double* acc) {
         const Real u = overlap(k);
+        const int bond = law.bond_state(hist, k);
+        acc[3] += bond == kBonded ? 1.0 : 0.0;
+        acc[4] += bond == kRemoved ? 1.0 : 0.0;
         if (!law.engaged(hist, k, u)) return;
         acc[0] += 1.0;
         acc[1] += norm(load3(force, k));
         acc[2] += law.stored_energy(hist, k, u);
       });
-  return {s[0], s[1], s[2]};
+  return {s[0], s[1], s[2], s[3], s[4]};
 }
 
 struct WallSums {

@@ -28,6 +28,9 @@ CriticalStep critical_timestep(const Exec& exec, const ParticleViews& p, const C
   auto rev_pairs = set.reverse.pairs;
   auto first = set.pairs.first;
   auto second = set.pairs.second;
+  auto hist = set.history;
+  // Bounds for contacts that do not exist yet (no contacts, conservative mode): the
+  // stiffness of a fresh contact.
   const Real kn = law.normal_stiffness(), ks = law.shear_stiffness();
   Real wall_k = 0, wall_ks = 0;
   for (int w = 0; w < walls.count; ++w) {
@@ -46,15 +49,20 @@ CriticalStep critical_timestep(const Exec& exec, const ParticleViews& p, const C
         double kt = 0, kr = 0;
         int contacts = 0;
         if (have_pairs) {
-          // Overlaps are recomputed here so the estimate never touches contact state.
-          auto add = [&](int other) {
+          // Overlaps are recomputed here so the estimate never changes contact state; the
+          // stiffness is each contact's instantaneous one.
+          auto add = [&](int other, int k) {
             const Real u = rb + p.radius(other) - norm(box.delta(xb, load3(p.x, other)));
-            if (u <= 0) return;
-            const Real l = rb - Real(0.5) * u;
-            kt += kn + ks, kr += ks * l * l, ++contacts;
+            if (!law.engaged(hist, k, u)) return;
+            const Real l = rb - Real(0.5) * (u > 0 ? u : Real(0));
+            const Real kn_k = law.normal_stiffness(hist, k), ks_k = law.shear_stiffness(hist, k);
+            kt += kn_k + ks_k, kr += ks_k * l * l, ++contacts;
           };
-          for (int k = offset(b); k < offset(b + 1); ++k) add(second(k));
-          for (int q = rev_offset(b); q < rev_offset(b + 1); ++q) add(first(rev_pairs(q)));
+          for (int k = offset(b); k < offset(b + 1); ++k) add(second(k), k);
+          for (int q = rev_offset(b); q < rev_offset(b + 1); ++q) {
+            const int k = rev_pairs(q);
+            add(first(k), k);
+          }
         }
         for (int w = 0; w < walls.count; ++w)
           if (wall_contact(walls.wall[w], xb, rb).touching) {

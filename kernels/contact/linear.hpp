@@ -4,21 +4,29 @@
 // gran/hooke/history peer scene; they are zero in the study's scenes.
 //
 // Contact-law policy interface (every law provides the same members, so the kernels' loops
-// in kernels/contact/pair_forces.hpp and kernels/integrate.hpp are written once):
+// in kernels/contact/pair_forces.hpp and kernels/integrate.hpp are written once; the
+// bitumen laws of kernels/contact/composed_law.hpp follow it too):
 //   struct History                      per-contact state arrays (sized to capacity)
 //   History allocate(int capacity)      allocation, zero state
-//   reset(h, k) / copy(from, a, to, b)  state of a new contact / carried over at a rebuild
+//   reset(h, k)                         state of a pair new to the neighbour list
+//   release(h, k)                       contact lost: mechanical state cleared (bond memory kept)
+//   copy(from, a, to, b)                state carried over at a rebuild
+//   prepare(dt)                         host: loop-invariant coefficients for this step
 //   bool engaged(h, k, U)               whether the pair exerts force (touching, or bonded)
 //   V3 force(h, k, g, dt)               force on the second entity; updates history k
+//   V3 shear_force(h, k)                stored shear force on the second entity
+//   int bond_state(h, k)                BondState (kernels/contact/bond.hpp)
 //   Real stored_energy(h, k, U)         elastic energy held by the contact
-//   Real normal_stiffness(), shear_stiffness()   instantaneous stiffness (timestep, SPEC 4)
+//   Real normal_stiffness(h, k), shear_stiffness(h, k)   instantaneous stiffness (SPEC 4)
 #pragma once
 
+#include "kernels/contact/bond.hpp"
 #include "kernels/contact/geometry.hpp"
 
 namespace dem {
 
 struct LinearLaw {
+  static constexpr bool kBonds = false;
   Real kn = 0;      // N/m, contact normal stiffness
   Real ks = 0;      // N/m, contact shear stiffness
   Real mu = 0;      // Coulomb friction coefficient
@@ -34,6 +42,7 @@ struct LinearLaw {
   KOKKOS_INLINE_FUNCTION static void reset(const History& h, int k) {
     h.shear(k, 0) = h.shear(k, 1) = h.shear(k, 2) = 0;
   }
+  KOKKOS_INLINE_FUNCTION static void release(const History& h, int k) { reset(h, k); }
   KOKKOS_INLINE_FUNCTION static void copy(const History& from, int a, const History& to, int b) {
     to.shear(b, 0) = from.shear(a, 0);
     to.shear(b, 1) = from.shear(a, 1);
@@ -43,23 +52,20 @@ struct LinearLaw {
     return overlap > 0;
   }
   KOKKOS_INLINE_FUNCTION bool uses_mass() const { return zeta_n > 0 || zeta_s > 0; }
+  void prepare(Real) {}
+  KOKKOS_INLINE_FUNCTION int bond_state(const History&, int) const { return kUnbonded; }
+  KOKKOS_INLINE_FUNCTION static V3 shear_force(const History& h, int k) {
+    return load3(h.shear, k);
+  }
   KOKKOS_INLINE_FUNCTION Real normal_stiffness() const { return kn; }
   KOKKOS_INLINE_FUNCTION Real shear_stiffness() const { return ks; }
+  KOKKOS_INLINE_FUNCTION Real normal_stiffness(const History&, int) const { return kn; }
+  KOKKOS_INLINE_FUNCTION Real shear_stiffness(const History&, int) const { return ks; }
 
   KOKKOS_FORCEINLINE_FUNCTION V3 force(const History& h, int k, const ContactGeometry& g,
                                        Real dt) const {
     const V3 n = g.n;
-    // Carry the stored shear force into the current contact plane: project it, rotate it
-    // about n by the pair's mean spin, and restore its magnitude (a rigid rotation of the
-    // pair must not change |Fs|).
-    V3 fs = load3(h.shear, k);
-    const Real before = norm2(fs);
-    if (before > 0) {
-      fs = fs - dot(fs, n) * n;
-      fs = fs + (dot(g.spin, n) * dt) * cross(n, fs);
-      const Real after = norm2(fs);
-      if (after > 0) fs = dsqrt(before / after) * fs;
-    }
+    V3 fs = rotate_into_plane(load3(h.shear, k), n, g.spin, dt);
     const Real vn = dot(g.vrel, n);
     const V3 vs = g.vrel - vn * n;
     fs = fs - (ks * dt) * vs;

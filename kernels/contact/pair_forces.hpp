@@ -37,7 +37,7 @@ void compute_pair_forces(const Exec& exec, const Law& law, const ParticleViews& 
           const Real u = ri + rj - dist;
           overlap(k) = u;
           if (!law.engaged(hist, k, u) || dist <= 0) {
-            Law::reset(hist, k);
+            Law::release(hist, k);
             store3(force, k, V3{0, 0, 0});
             store3(moment, k, V3{0, 0, 0});
             continue;
@@ -50,6 +50,9 @@ void compute_pair_forces(const Exec& exec, const Law& law, const ParticleViews& 
           const V3 wj = load3(p.w, j);
           g.vrel = contact_point_velocity(vi, wi, g.li, load3(p.v, j), wj, g.lj, g.n);
           g.spin = Real(0.5) * (wi + wj);
+          g.point = xi + g.li * g.n;
+          g.gi = p.gid(i);
+          g.gj = p.gid(j);
           g.m_eff = 0;
           if (use_mass) {
             const Real mj = p.mass(j);

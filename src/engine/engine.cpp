@@ -4,8 +4,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include <algorithm>
+
 #include "kernels/binning.hpp"
-#include "kernels/contact/pair_forces.hpp"
 #include "kernels/measure.hpp"
 #include "pack/spatial_order.hpp"
 
@@ -34,8 +35,18 @@ void from_vec3(const Vec3View& v, const std::vector<Vec3>& src) {
 
 }  // namespace
 
+Engine::BallRuntime Engine::make_runtime(const BallLaw& law, Backend backend) {
+  return std::visit(
+      [&](const auto& l) -> BallRuntime {
+        return BallContacts<std::decay_t<decltype(l)>>(l, backend);
+      },
+      law);
+}
+
 Engine::Engine(const EngineSettings& settings, const BallInput& balls, std::vector<WallState> walls)
-    : settings_(settings), walls_(std::move(walls)) {
+    : settings_(settings),
+      contacts_(make_runtime(settings.ball_law, settings.backend)),
+      walls_(std::move(walls)) {
   if (walls_.size() > static_cast<std::size_t>(kMaxWalls))
     throw std::invalid_argument("at most " + std::to_string(kMaxWalls) + " walls are supported");
   if (balls.x.size() != balls.r.size())
@@ -175,11 +186,17 @@ void Engine::rebuild(const Exec& exec) {
     }
   }
   const Bins bins = bin_particles(exec, particles_, grid);
-  spare_.pairs = build_pair_list(exec, particles_, box_, grid, bins, skin);
-  spare_.reverse = build_reverse_index(exec, n, spare_.pairs);
-  spare_.reserve(spare_.pairs.count);
-  carry_history(exec, set_, spare_);
-  std::swap(set_, spare_);
+  PairList pairs = build_pair_list(exec, particles_, box_, grid, bins, skin);
+  ReverseIndex reverse = build_reverse_index(exec, n, pairs);
+  drain_breaks();
+  const int lost =
+      std::visit([&](auto& c) { return c.adopt(pairs, reverse, particles_, memory_); }, contacts_);
+  if (lost > 0)
+    throw std::runtime_error(
+        std::to_string(lost) +
+        " bonded pair(s) separated beyond the neighbour cut-off and would lose their bond; "
+        "raise neighbour.skin (now " +
+        std::to_string(settings_.skin) + " m)");
   Kokkos::deep_copy(exec, particles_.x_ref, particles_.x);
   exec.fence();
   growth_since_build_ = 0;
@@ -209,10 +226,19 @@ void Engine::cycle_impl(const Exec& exec, std::int64_t steps) {
   const Real half_skin = 0.5 * settings_.skin;
   for (std::int64_t s = 0; s < steps; ++s) {
     if (rebuild_pending_) rebuild(exec);
-    compute_pair_forces(exec, settings_.ball_law, particles_, set_, box_, dt_);
+    const ReverseIndex* reverse = nullptr;
+    const PairResults* results = nullptr;
+    std::visit(
+        [&](auto& c) {
+          c.compute_forces(particles_, box_, dt_, time_);
+          reverse = &c.set().reverse;
+          results = &c.set().results;
+        },
+        contacts_);
     const WallSet ws = device_walls();
     const Box next = deformed_box(mp);
-    const double d2 = integrate(exec, particles_, set_, ws, laws, wall_state_, next, mp);
+    const double d2 =
+        integrate(exec, particles_, *reverse, *results, ws, laws, wall_state_, next, mp);
     box_ = next;
     for (WallState& w : walls_) {
       if (!w.active) continue;
@@ -230,14 +256,111 @@ void Engine::cycle_impl(const Exec& exec, std::int64_t steps) {
 
 void Engine::cycle(std::int64_t steps) {
   with_backend(settings_.backend, [&](auto exec) { cycle_impl(exec, steps); });
+  drain_breaks();
+}
+
+void Engine::drain_breaks() {
+  std::vector<BreakEvent> fresh = std::visit([](auto& c) { return c.drain_breaks(); }, contacts_);
+  if (fresh.empty()) return;
+  std::vector<std::uint64_t> keys;
+  for (const BreakEvent& e : fresh) keys.push_back(pair_key(e.gi, e.gj));
+  breaks_.insert(breaks_.end(), fresh.begin(), fresh.end());
+  remember_bonds(keys, kBroken);
+}
+
+void Engine::remember_bonds(const std::vector<std::uint64_t>& keys, int state) {
+  for (std::uint64_t k : keys) memory_host_.emplace_back(k, state);
+  std::sort(memory_host_.begin(), memory_host_.end());
+  const int m = static_cast<int>(memory_host_.size());
+  memory_.keys = Kokkos::View<std::uint64_t*, MemSpace>("bond_memory_keys", m);
+  memory_.state = IntView("bond_memory_state", m);
+  auto hk = Kokkos::create_mirror_view(memory_.keys);
+  auto hs = Kokkos::create_mirror_view(memory_.state);
+  for (int q = 0; q < m; ++q) hk(q) = memory_host_[q].first, hs(q) = memory_host_[q].second;
+  Kokkos::deep_copy(memory_.keys, hk);
+  Kokkos::deep_copy(memory_.state, hs);
+  memory_.count = m;
+}
+
+void Engine::set_friction(double mu) {
+  std::visit([mu](auto& c) { c.law().mu = static_cast<Real>(mu); }, contacts_);
+  set_friction_of(settings_.ball_law, mu);
+}
+
+BallLaw Engine::ball_law() const {
+  return std::visit([](const auto& c) -> BallLaw { return c.law(); }, contacts_);
+}
+
+void Engine::set_ball_law(const BallLaw& law) {
+  with_backend(settings_.backend, [&](auto exec) {
+    if (rebuild_pending_) rebuild(exec);
+  });
+  drain_breaks();
+  const ContactCarry carried = std::visit([](const auto& c) { return c.carry(); }, contacts_);
+  BallRuntime next = make_runtime(law, settings_.backend);
+  std::visit([&](auto& c) { c.adopt_from(carried, particles_, memory_); }, next);
+  contacts_ = std::move(next);
+  settings_.ball_law = law;
+}
+
+int Engine::bond_contacts() {
+  if (!has_bonds(ball_law()))
+    throw std::invalid_argument("bonding needs a contact model with bonds ([bonds] enabled)");
+  with_backend(settings_.backend, [&](auto exec) {
+    if (rebuild_pending_) rebuild(exec);
+  });
+  return std::visit([&](auto& c) { return c.bond_touching(particles_); }, contacts_);
+}
+
+int Engine::remove_bonds(double fraction, std::uint64_t seed) {
+  if (!(fraction >= 0 && fraction <= 1))
+    throw std::invalid_argument("bond removal fraction must be in [0, 1], got " +
+                                std::to_string(fraction));
+  if (!has_bonds(ball_law()))
+    throw std::invalid_argument("bond removal needs a contact model with bonds");
+  std::vector<std::tuple<double, std::uint64_t, int>> bonded;  // (draw, key, pair index)
+  const auto records = std::visit([&](const auto& c) { return c.records(particles_); }, contacts_);
+  // records() lists engaged contacts only; bonded ones always are. Pair indices come from
+  // the order of the list, so recover them from (i, j).
+  {
+    const PairList pairs = std::visit([](const auto& c) { return c.set().pairs; }, contacts_);
+    auto offset = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), pairs.offset);
+    auto second = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), pairs.second);
+    for (const ContactRecord& r : records) {
+      if (r.bond != kBonded) continue;
+      int k = -1;
+      for (int q = offset(r.i); q < offset(r.i + 1); ++q)
+        if (second(q) == r.j) k = q;
+      bonded.emplace_back(pair_uniform(seed, r.gi, r.gj, 3), pair_key(r.gi, r.gj), k);
+    }
+  }
+  const std::size_t m =
+      static_cast<std::size_t>(std::llround(fraction * static_cast<double>(bonded.size())));
+  std::sort(bonded.begin(), bonded.end());
+  std::vector<int> chosen;
+  std::vector<std::uint64_t> keys;
+  for (std::size_t q = 0; q < m; ++q) {
+    chosen.push_back(std::get<2>(bonded[q]));
+    keys.push_back(std::get<1>(bonded[q]));
+  }
+  std::visit([&](auto& c) { c.set_bond_state(chosen, kRemoved); }, contacts_);
+  remember_bonds(keys, kRemoved);
+  return static_cast<int>(m);
+}
+
+int Engine::pair_count() const {
+  return std::visit([](const auto& c) { return c.set().pairs.count; }, contacts_);
 }
 
 CriticalStep Engine::critical_timestep(bool conservative) {
   CriticalStep out;
   with_backend(settings_.backend, [&](auto exec) {
     if (rebuild_pending_) rebuild(exec);
-    out = ::dem::critical_timestep(exec, particles_, set_, settings_.ball_law, box_, device_walls(),
-                                   wall_laws(), conservative);
+    out = std::visit(
+        [&](auto& c) {
+          return c.critical_timestep(particles_, box_, device_walls(), wall_laws(), conservative);
+        },
+        contacts_);
   });
   return out;
 }
@@ -311,7 +434,10 @@ Measurements Engine::measure() {
   Measurements m;
   with_backend(settings_.backend, [&](auto exec) {
     const BallSums bs = ball_sums(exec, particles_);
-    const PairSums ps = pair_sums(exec, settings_.ball_law, set_);
+    const PairSums ps = std::visit([](auto& c) { return c.sums(); }, contacts_);
+    m.bonds = static_cast<int>(ps.bonded);
+    m.removed_bonds = static_cast<int>(ps.removed);
+    m.broken_bonds = static_cast<std::int64_t>(breaks_.size());
     m.kinetic_energy = bs.kinetic + bs.rotational;
     m.stored_energy = ps.stored;
     m.contacts = static_cast<int>(ps.touching);
@@ -375,23 +501,7 @@ void Engine::set_positions(const std::vector<Vec3>& x) {
 }
 
 std::vector<Engine::ContactRecord> Engine::contacts() const {
-  std::vector<ContactRecord> out;
-  const int count = set_.pairs.count;
-  if (count == 0) return out;
-  auto first = host_copy(set_.pairs.first);
-  auto second = host_copy(set_.pairs.second);
-  auto force = host_copy(set_.results.force);
-  auto shear = host_copy(set_.history.shear);
-  auto overlap = host_copy(set_.results.overlap);
-  for (int k = 0; k < count; ++k) {
-    if (!(overlap(k) > 0)) continue;
-    out.push_back({first(k),
-                   second(k),
-                   {force(k, 0), force(k, 1), force(k, 2)},
-                   {shear(k, 0), shear(k, 1), shear(k, 2)},
-                   overlap(k)});
-  }
-  return out;
+  return std::visit([&](const auto& c) { return c.records(particles_); }, contacts_);
 }
 
 }  // namespace dem

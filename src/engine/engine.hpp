@@ -8,10 +8,8 @@
 #include <vector>
 
 #include "engine/backend.hpp"
-#include "kernels/contact/linear.hpp"
-#include "kernels/contact_set.hpp"
-#include "kernels/integrate.hpp"
-#include "kernels/timestep.hpp"
+#include "engine/ball_contacts.hpp"
+#include "engine/ball_law.hpp"
 
 namespace dem {
 
@@ -39,9 +37,9 @@ struct WallState {
 
 struct EngineSettings {
   Backend backend = default_backend();
-  double density = 2630.0;  // kg/m^3, including density scaling
-  LinearLaw ball_law;       // ball-ball contact law (contact-level stiffness)
-  double skin = 0;          // m, Verlet skin
+  double density = 2630.0;         // kg/m^3, including density scaling
+  BallLaw ball_law = LinearLaw{};  // ball-ball contact law (contact-level values)
+  double skin = 0;                 // m, Verlet skin
   std::array<bool, 3> periodic{false, false, false};
   Vec3 box_lo{0, 0, 0}, box_hi{0, 0, 0};  // m (periodic axes)
   Vec3 strain_rate{0, 0, 0};              // 1/s, box deformation of periodic axes
@@ -62,8 +60,11 @@ struct Measurements {
   double mean_unbalanced = 0;     // N, mean |net force| per ball
   double mean_contact_force = 0;  // N, mean |contact force| (ball-ball and ball-wall)
   double unbalanced_ratio = 0;    // mean_unbalanced / mean_contact_force
-  int contacts = 0;               // touching ball-ball contacts
+  int contacts = 0;               // touching (or bonded) ball-ball contacts
   double coordination = 0;        // 2 contacts / balls
+  int bonds = 0;                  // intact bonds
+  int removed_bonds = 0;          // contacts whose bond was removed (in the neighbour list)
+  std::int64_t broken_bonds = 0;  // bonds broken since the engine started
   std::vector<WallLoad> walls;    // same order as walls()
 };
 
@@ -78,9 +79,21 @@ class Engine {
   void set_timestep(double dt) { dt_ = dt; }
   double timestep() const { return dt_; }
 
-  void set_friction(double mu) { settings_.ball_law.mu = mu; }
-  const LinearLaw& ball_law() const { return settings_.ball_law; }
-  void set_ball_law(const LinearLaw& law) { settings_.ball_law = law; }
+  // Coulomb coefficient of unbonded ball-ball contacts of the current law.
+  double friction() const { return friction_of(ball_law()); }
+  void set_friction(double mu);
+  BallLaw ball_law() const;
+  // Changes the ball-ball law: bond states carry over between laws with bonds, all other
+  // contact state starts fresh (see ball_contacts.hpp).
+  void set_ball_law(const BallLaw& law);
+
+  // Bonds (SPEC 5.3). Bonds every touching contact never bonded before; returns how many.
+  int bond_contacts();
+  // Removes round(fraction x intact bonds) bonds chosen by a seeded hash of the pairs;
+  // those contacts use the law's removed-bond friction from now on. Returns how many.
+  int remove_bonds(double fraction, std::uint64_t seed);
+  // Every break so far, in (time, gi, gj) order.
+  const std::vector<BreakEvent>& breaks() const { return breaks_; }
   void set_local_damping(double alpha) { settings_.local_damping = alpha; }
   double local_damping() const { return settings_.local_damping; }
   void set_strain_rate(const Vec3& rate) { settings_.strain_rate = rate; }
@@ -107,7 +120,7 @@ class Engine {
   std::int64_t step_count() const { return step_; }
   double time() const { return time_; }
   std::int64_t neighbour_builds() const { return builds_; }
-  int pair_count() const { return set_.pairs.count; }
+  int pair_count() const;
   Backend backend() const { return settings_.backend; }
   Vec3 box_lo() const;
   Vec3 box_length() const;
@@ -121,12 +134,8 @@ class Engine {
   void set_velocities(const std::vector<Vec3>& v);
   void set_angular_velocities(const std::vector<Vec3>& w);
   void set_positions(const std::vector<Vec3>& x);
-  // Touching ball-ball contacts: (i, j), force on j, elastic shear force on j.
-  struct ContactRecord {
-    int i, j;
-    Vec3 force, shear;
-    double overlap;
-  };
+  // Touching or bonded ball-ball contacts: (i, j), force on j, stored shear force on j.
+  using ContactRecord = dem::ContactRecord;
   std::vector<ContactRecord> contacts() const;
 
   const ParticleViews& particles() const { return particles_; }
@@ -142,10 +151,25 @@ class Engine {
   WallSet device_walls() const;
   WallLaws<LinearLaw> wall_laws() const;
   Box box() const { return box_; }
+  void drain_breaks();
+  void remember_bonds(const std::vector<std::uint64_t>& keys, int state);
+
+  template <class V>
+  struct RuntimeOf;
+  template <class... L>
+  struct RuntimeOf<std::variant<L...>> {
+    using type = std::variant<BallContacts<L>...>;
+  };
+  using BallRuntime = RuntimeOf<BallLaw>::type;
+  static BallRuntime make_runtime(const BallLaw& law, Backend backend);
 
   EngineSettings settings_;
   ParticleViews particles_;
-  ContactSet<LinearLaw> set_, spare_;
+  BallRuntime contacts_;
+  std::vector<BreakEvent> breaks_;
+  // Broken or removed pairs (sorted keys, kernels/contact/bond.hpp), host and device copies.
+  std::vector<std::pair<std::uint64_t, int>> memory_host_;
+  BondMemory memory_;
   WallContactState<LinearLaw> wall_state_;
   std::vector<WallState> walls_;
   Box box_;

@@ -12,7 +12,7 @@ namespace dem {
 PackReport grow_and_settle(Engine& engine, const Scene& scene) {
   const auto start = std::chrono::steady_clock::now();
   const PackSettings& p = scene.pack;
-  const double mu = engine.ball_law().mu;
+  const double mu = engine.friction();
   const double alpha = engine.local_damping();
   engine.set_friction(0.0);
   engine.set_local_damping(p.local_damping);

@@ -16,9 +16,11 @@ inline double ball_mass(double r) { return kDensity * 4.0 / 3.0 * std::numbers::
 inline EngineSettings plain_settings(double kn, double ks, double mu, double skin = 1e-4) {
   EngineSettings s;
   s.density = kDensity;
-  s.ball_law.kn = kn;
-  s.ball_law.ks = ks;
-  s.ball_law.mu = mu;
+  LinearLaw law;
+  law.kn = kn;
+  law.ks = ks;
+  law.mu = mu;
+  s.ball_law = law;
   s.skin = skin;
   s.local_damping = 0.0;
   return s;

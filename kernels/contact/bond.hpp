@@ -1,0 +1,137 @@
+// Contact bonds (SPEC 5.3): per-contact bond state, strengths phi_n and phi_s (N) fixed or
+// drawn per bond from a normal distribution, and the record of every break. Draws are a
+// hash of (seed, the two global ids), so a bond's strength does not depend on when, in
+// which order or on how many threads it was created.
+#pragma once
+
+#include <cstdint>
+
+#include "kernels/math.hpp"
+#include "kernels/types.hpp"
+
+namespace dem {
+
+// Bond state of a contact. Broken and removed pairs are remembered (also after they leave
+// the neighbour list, see Engine) and never bond again.
+enum BondState : int {
+  kUnbonded = 0,  // never bonded: Coulomb friction mu of the contact law
+  kBonded = 1,    // carries tension, cannot slip (may roll)
+  kBroken = 2,    // failed in tension or shear: friction mu
+  kRemoved = 3,   // removed before loading: friction mu_removed
+};
+
+enum BreakMode : int { kTensileBreak = 1, kShearBreak = 2 };
+
+struct BreakEvent {
+  double time = 0;  // s, simulated time of the step
+  int gi = -1, gj = -1;
+  Real x = 0, y = 0, z = 0;  // m, contact point
+  int mode = 0;              // BreakMode
+};
+
+// Device log of breaks: a counter and a buffer with room for every bond of the contact set
+// (a bond breaks once, and the engine drains the log at each neighbour rebuild).
+struct BreakLog {
+  Kokkos::View<BreakEvent*, MemSpace> events;
+  Kokkos::View<int, MemSpace> count;
+};
+
+struct BondStrength {
+  Real normal_mean = 0;  // N, phi_n (4 sigma_c R^2 from a grain strength)
+  Real normal_sd = 0;    // N, 0: every bond has the mean
+  Real shear_mean = 0;   // N, phi_s (4 tau_c R^2)
+  Real shear_sd = 0;     // N
+  std::uint64_t seed = 1;
+};
+
+struct BondParams {
+  BondStrength strength;
+  int bond_new_contacts = 0;  // 1: a never-bonded pair bonds when it touches
+  Real removed_friction = 0;  // Coulomb coefficient of removed-bond contacts
+  double time = 0;            // s, time of the current step (break records)
+  BreakLog log;
+};
+
+struct BondHistory {
+  IntView state;   // BondState
+  RealView phi_n;  // N
+  RealView phi_s;  // N
+};
+
+// Key of the unordered pair {gi, gj} of global ids.
+KOKKOS_INLINE_FUNCTION std::uint64_t pair_key(int gi, int gj) {
+  const std::uint64_t lo = static_cast<std::uint64_t>(gi < gj ? gi : gj);
+  const std::uint64_t hi = static_cast<std::uint64_t>(gi < gj ? gj : gi);
+  return lo << 32 | hi;
+}
+
+// Pairs whose bond broke or was removed, sorted by key: they never bond again, also after
+// leaving the neighbour list and touching again.
+struct BondMemory {
+  Kokkos::View<std::uint64_t*, MemSpace> keys;
+  IntView state;  // kBroken or kRemoved
+  int count = 0;
+};
+
+KOKKOS_INLINE_FUNCTION int remembered_state(const BondMemory& m, std::uint64_t key) {
+  int lo = 0, hi = m.count - 1;
+  while (lo <= hi) {
+    const int mid = (lo + hi) / 2;
+    const std::uint64_t k = m.keys(mid);
+    if (k == key) return m.state(mid);
+    if (k < key)
+      lo = mid + 1;
+    else
+      hi = mid - 1;
+  }
+  return kUnbonded;
+}
+
+KOKKOS_INLINE_FUNCTION std::uint64_t mix64(std::uint64_t z) {
+  z += 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+// Uniform in (0, 1) for the unordered pair {gi, gj}, stream `s` of `seed`.
+KOKKOS_INLINE_FUNCTION double pair_uniform(std::uint64_t seed, int gi, int gj, int s) {
+  const std::uint64_t lo = static_cast<std::uint64_t>(gi < gj ? gi : gj);
+  const std::uint64_t hi = static_cast<std::uint64_t>(gi < gj ? gj : gi);
+  const std::uint64_t h = mix64(mix64(mix64(seed) ^ lo) ^ (hi << 1 | 1) ^ mix64(s + 7));
+  return (static_cast<double>(h >> 11) + 0.5) * 0x1.0p-53;
+}
+
+// Standard normal draw for the pair (Box-Muller on two pair_uniform streams).
+KOKKOS_INLINE_FUNCTION double pair_normal(std::uint64_t seed, int gi, int gj, int s) {
+  const double u1 = pair_uniform(seed, gi, gj, 2 * s);
+  const double u2 = pair_uniform(seed, gi, gj, 2 * s + 1);
+  return dsqrt(-2.0 * dlog(u1)) * dcos(6.283185307179586 * u2);
+}
+
+// Bonds the contact: strengths drawn for the pair (no truncation: a draw <= 0 gives a bond
+// that breaks at its first load).
+KOKKOS_INLINE_FUNCTION void make_bond(const BondStrength& s, const BondHistory& h, int k, int gi,
+                                      int gj) {
+  h.state(k) = kBonded;
+  h.phi_n(k) = s.normal_sd > 0 ? s.normal_mean + s.normal_sd * pair_normal(s.seed, gi, gj, 0)
+                               : s.normal_mean;
+  h.phi_s(k) =
+      s.shear_sd > 0 ? s.shear_mean + s.shear_sd * pair_normal(s.seed, gi, gj, 1) : s.shear_mean;
+}
+
+KOKKOS_INLINE_FUNCTION void record_break(const BondParams& b, int gi, int gj, Real x, Real y,
+                                         Real z, int mode) {
+  const int slot = Kokkos::atomic_fetch_add(&b.log.count(), 1);
+  if (slot < static_cast<int>(b.log.events.extent(0))) {
+    BreakEvent e;
+    e.time = b.time;
+    e.gi = gi < gj ? gi : gj;
+    e.gj = gi < gj ? gj : gi;
+    e.x = x, e.y = y, e.z = z;
+    e.mode = mode;
+    b.log.events(slot) = e;
+  }
+}
+
+}  // namespace dem

@@ -1,0 +1,62 @@
+// Burgers element (SPEC 5.4, Eq. 3.14-3.30): a Kelvin element (spring Kk parallel to dashpot
+// Ck) in series with a Maxwell element (spring Km, dashpot Cm), advanced with the centred
+// (trapezoidal) update of the SPEC. `f` is the element force for the displacement
+// convention of its caller (f > 0 resists a positive displacement), `uk` the Kelvin
+// displacement; the Maxwell displacement follows from u = uk + um and is not needed.
+#pragma once
+
+#include "kernels/types.hpp"
+
+namespace dem {
+
+struct BurgersParams {
+  Real km = 0;  // N/m, Maxwell spring (K0 of the study's tables; the instantaneous stiffness)
+  Real cm = 0;  // N s/m, Maxwell dashpot (C_inf)
+  Real kk = 0;  // N/m, Kelvin spring (K1)
+  Real ck = 0;  // N s/m, Kelvin dashpot (C1)
+
+  KOKKOS_INLINE_FUNCTION BurgersParams scaled(Real s) const {
+    return {km * s, cm * s, kk * s, ck * s};
+  }
+};
+
+// Loop-invariant coefficients of one step dt:
+//   A = 1 + Kk dt/(2 Ck),  B = 1 - Kk dt/(2 Ck),
+//   C = dt/(2 Ck A) + 1/Km + dt/(2 Cm),  D = dt/(2 Ck A) - 1/Km + dt/(2 Cm).
+struct BurgersStep {
+  Real inv_c = 0;       // 1/C
+  Real d = 0;           // D
+  Real kelvin_mix = 0;  // 1 - B/A
+  Real b_over_a = 0;    // B/A
+  Real h_over_a = 0;    // dt/(2 Ck A)
+};
+
+KOKKOS_INLINE_FUNCTION BurgersStep burgers_step_coefficients(const BurgersParams& p, Real dt) {
+  const Real h = dt / (2 * p.ck);
+  const Real a = 1 + p.kk * h;
+  const Real b = 1 - p.kk * h;
+  const Real maxwell = 1 / p.km + dt / (2 * p.cm);
+  BurgersStep s;
+  s.h_over_a = h / a;
+  s.inv_c = 1 / (s.h_over_a + maxwell);
+  s.d = s.h_over_a - 2 / p.km + maxwell;
+  s.b_over_a = b / a;
+  s.kelvin_mix = 1 - s.b_over_a;
+  return s;
+}
+
+// One centred step for a displacement increment du = u(t+1) - u(t):
+//   f(t+1)  = [du + (1 - B/A) uk(t) - D f(t)] / C
+//   uk(t+1) = [B uk(t) + dt/(2 Ck) (f(t+1) + f(t))] / A
+KOKKOS_FORCEINLINE_FUNCTION void burgers_advance(const BurgersStep& s, Real du, Real& f, Real& uk) {
+  const Real f_new = (du + s.kelvin_mix * uk - s.d * f) * s.inv_c;
+  uk = s.b_over_a * uk + s.h_over_a * (f_new + f);
+  f = f_new;
+}
+
+// Elastic energy held by the two springs: f^2/(2 Km) + Kk uk^2 / 2.
+KOKKOS_INLINE_FUNCTION Real burgers_energy(const BurgersParams& p, Real f, Real uk) {
+  return Real(0.5) * f * f / p.km + Real(0.5) * p.kk * uk * uk;
+}
+
+}  // namespace dem

@@ -1,0 +1,75 @@
+// Ball-ball contacts of one contact law: the persistent contact set (pairs, results,
+// history), the break log of bonded laws, and every operation on them. A class template
+// whose members are compiled once per law (src/engine/laws/*.cpp), so the engine itself
+// never instantiates a kernel per law.
+#pragma once
+
+#include <vector>
+
+#include "engine/backend.hpp"
+#include "kernels/contact/linear.hpp"
+#include "kernels/contact_set.hpp"
+#include "kernels/integrate.hpp"
+#include "kernels/measure.hpp"
+#include "kernels/timestep.hpp"
+
+namespace dem {
+
+// Touching (or bonded) ball-ball contact: ball indices, force and stored shear force on j.
+struct ContactRecord {
+  int i, j;
+  std::array<double, 3> force, shear;
+  double overlap;  // m
+  int bond;        // BondState
+  int gi, gj;      // global ids
+};
+
+// The law-independent part of a contact set, handed to the next law when it changes.
+struct ContactCarry {
+  PairList pairs;
+  ReverseIndex reverse;
+  RealView overlap;
+  BondHistory bonds;  // empty for laws without bonds
+};
+
+template <class Law>
+class BallContacts {
+ public:
+  BallContacts(const Law& law, Backend backend);
+
+  Law& law() { return law_; }
+  const Law& law() const { return law_; }
+  const ContactSet<Law>& set() const { return set_; }
+
+  // Takes a new pair list, carrying history over the pairs it shares with the current one.
+  // Returns the number of bonded pairs of the current list absent from the new one.
+  int adopt(PairList pairs, ReverseIndex reverse, const ParticleViews& p, const BondMemory& memory);
+  // Starts from the contacts of another law: bond states are carried when both laws have
+  // bonds, all other state starts fresh (a contact handed over with an overlap is loaded
+  // by it in the first step).
+  void adopt_from(const ContactCarry& from, const ParticleViews& p, const BondMemory& memory);
+  ContactCarry carry() const;
+
+  void compute_forces(const ParticleViews& p, const Box& box, double dt, double time);
+  CriticalStep critical_timestep(const ParticleViews& p, const Box& box, const WallSet& walls,
+                                 const WallLaws<LinearLaw>& wall_laws, bool conservative);
+  PairSums sums();
+  std::vector<ContactRecord> records(const ParticleViews& p) const;
+
+  // Bonds every touching contact that has never been bonded; returns how many.
+  int bond_touching(const ParticleViews& p);
+  // Sets the bond state of the given pairs (indices into the current list).
+  void set_bond_state(const std::vector<int>& pairs, int state);
+  // Breaks recorded since the last drain, sorted by (time, gi, gj).
+  std::vector<BreakEvent> drain_breaks();
+
+ private:
+  void size_log();
+
+  Law law_;
+  Backend backend_;
+  ContactSet<Law> set_, spare_;
+  BreakLog log_;
+};
+
+}  // namespace dem

@@ -1,0 +1,241 @@
+// Definitions of BallContacts<Law>; included only by the per-law translation units in
+// src/engine/laws/, which instantiate them.
+#pragma once
+
+#include <algorithm>
+#include <tuple>
+
+#include "engine/ball_contacts.hpp"
+#include "kernels/contact/pair_forces.hpp"
+
+namespace dem {
+
+template <class Law>
+BallContacts<Law>::BallContacts(const Law& law, Backend backend) : law_(law), backend_(backend) {
+  if constexpr (Law::kBonds) {
+    log_.count = Kokkos::View<int, MemSpace>("break_count");
+    size_log();
+  }
+}
+
+template <class Law>
+void BallContacts<Law>::size_log() {
+  if constexpr (Law::kBonds) {
+    const int want = std::max(set_.capacity, 64);
+    if (static_cast<int>(log_.events.extent(0)) < want)
+      log_.events = Kokkos::View<BreakEvent*, MemSpace>("break_events", want);
+    law_.bonds.log = log_;
+  }
+}
+
+template <class Law>
+int BallContacts<Law>::adopt(PairList pairs, ReverseIndex reverse, const ParticleViews& p,
+                             const BondMemory& memory) {
+  spare_.pairs = pairs;
+  spare_.reverse = reverse;
+  spare_.reserve(pairs.count);
+  int lost = 0;
+  with_backend(backend_, [&](auto exec) {
+    carry_history(exec, set_, spare_, p.gid, memory);
+    if constexpr (Law::kBonds) {
+      // A bonded pair must stay in the list: count those the new list lacks.
+      auto state = set_.history.b.state;
+      auto first = set_.pairs.first, second = set_.pairs.second;
+      auto offset = spare_.pairs.offset, next_second = spare_.pairs.second;
+      const bool have_new = spare_.pairs.count > 0;
+      Kokkos::parallel_reduce(
+          "bonds_lost", Kokkos::RangePolicy<decltype(exec)>(exec, 0, set_.pairs.count),
+          KOKKOS_LAMBDA(const int k, int& acc) {
+            if (state(k) != kBonded) return;
+            const int i = first(k), j = second(k);
+            bool found = false;
+            if (have_new)
+              for (int q = offset(i); q < offset(i + 1) && !found; ++q) found = next_second(q) == j;
+            if (!found) ++acc;
+          },
+          lost);
+    }
+  });
+  std::swap(set_, spare_);
+  size_log();
+  return lost;
+}
+
+template <class Law>
+ContactCarry BallContacts<Law>::carry() const {
+  ContactCarry c{set_.pairs, set_.reverse, set_.results.overlap, {}};
+  if constexpr (Law::kBonds) c.bonds = set_.history.b;
+  return c;
+}
+
+template <class Law>
+void BallContacts<Law>::adopt_from(const ContactCarry& from, const ParticleViews& p,
+                                   const BondMemory& memory) {
+  set_ = ContactSet<Law>{};
+  spare_ = ContactSet<Law>{};
+  set_.pairs = from.pairs;
+  set_.reverse = from.reverse;
+  set_.reserve(from.pairs.count);
+  const int count = from.pairs.count;
+  auto hist = set_.history;
+  auto overlap = set_.results.overlap;
+  auto old_overlap = from.overlap;
+  auto old_bonds = from.bonds;
+  auto first = set_.pairs.first, second = set_.pairs.second;
+  auto gid = p.gid;
+  const bool carry_bonds = Law::kBonds && old_bonds.state.extent(0) > 0;
+  with_backend(backend_, [&](auto exec) {
+    Kokkos::parallel_for(
+        "adopt_contacts", Kokkos::RangePolicy<decltype(exec)>(exec, 0, count),
+        KOKKOS_LAMBDA(const int k) {
+          Law::reset(hist, k);
+          overlap(k) = old_overlap(k);
+          if constexpr (Law::kBonds) {
+            if (carry_bonds) {
+              hist.b.state(k) = old_bonds.state(k);
+              hist.b.phi_n(k) = old_bonds.phi_n(k);
+              hist.b.phi_s(k) = old_bonds.phi_s(k);
+            } else if (memory.count > 0) {
+              hist.b.state(k) = remembered_state(memory, pair_key(gid(first(k)), gid(second(k))));
+            }
+          }
+        });
+    exec.fence();
+  });
+  size_log();
+}
+
+template <class Law>
+void BallContacts<Law>::compute_forces(const ParticleViews& p, const Box& box, double dt,
+                                       double time) {
+  law_.prepare(static_cast<Real>(dt));
+  if constexpr (Law::kBonds) law_.bonds.time = time;
+  with_backend(backend_, [&](auto exec) {
+    compute_pair_forces(exec, law_, p, set_, box, static_cast<Real>(dt));
+  });
+}
+
+template <class Law>
+CriticalStep BallContacts<Law>::critical_timestep(const ParticleViews& p, const Box& box,
+                                                  const WallSet& walls,
+                                                  const WallLaws<LinearLaw>& wall_laws,
+                                                  bool conservative) {
+  CriticalStep out;
+  with_backend(backend_, [&](auto exec) {
+    out = ::dem::critical_timestep(exec, p, set_, law_, box, walls, wall_laws, conservative);
+  });
+  return out;
+}
+
+template <class Law>
+PairSums BallContacts<Law>::sums() {
+  PairSums s;
+  with_backend(backend_, [&](auto exec) { s = pair_sums(exec, law_, set_); });
+  return s;
+}
+
+template <class Law>
+std::vector<ContactRecord> BallContacts<Law>::records(const ParticleViews& p) const {
+  std::vector<ContactRecord> out;
+  const int count = set_.pairs.count;
+  if (count == 0) return out;
+  auto host = [](const auto& v) {
+    return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+  };
+  auto first = host(set_.pairs.first);
+  auto second = host(set_.pairs.second);
+  auto force = host(set_.results.force);
+  auto overlap = host(set_.results.overlap);
+  auto gid = host(p.gid);
+  // The stored shear force and bond state through the law on a host copy of the history.
+  const int n = count;
+  Kokkos::View<Real* [3], Kokkos::HostSpace> shear("shear_host", n);
+  Kokkos::View<int*, Kokkos::HostSpace> bond("bond_host", n);
+  Kokkos::View<int*, Kokkos::HostSpace> engaged("engaged_host", n);
+  {
+    Kokkos::View<Real* [3], Vec3Layout, MemSpace> shear_d("shear_d", n);
+    IntView bond_d("bond_d", n), engaged_d("engaged_d", n);
+    auto hist = set_.history;
+    auto ov = set_.results.overlap;
+    const Law law = law_;
+    with_backend(backend_, [&](auto exec) {
+      Kokkos::parallel_for(
+          "contact_records", Kokkos::RangePolicy<decltype(exec)>(exec, 0, n),
+          KOKKOS_LAMBDA(const int k) {
+            store3(shear_d, k, Law::shear_force(hist, k));
+            bond_d(k) = law.bond_state(hist, k);
+            engaged_d(k) = law.engaged(hist, k, ov(k)) ? 1 : 0;
+          });
+      exec.fence();
+    });
+    Kokkos::deep_copy(shear, shear_d);
+    Kokkos::deep_copy(bond, bond_d);
+    Kokkos::deep_copy(engaged, engaged_d);
+  }
+  for (int k = 0; k < count; ++k) {
+    if (!engaged(k)) continue;
+    out.push_back({first(k),
+                   second(k),
+                   {force(k, 0), force(k, 1), force(k, 2)},
+                   {shear(k, 0), shear(k, 1), shear(k, 2)},
+                   overlap(k),
+                   bond(k),
+                   gid(first(k)),
+                   gid(second(k))});
+  }
+  return out;
+}
+
+template <class Law>
+int BallContacts<Law>::bond_touching(const ParticleViews& p) {
+  int made = 0;
+  if constexpr (Law::kBonds) {
+    auto hist = set_.history;
+    auto overlap = set_.results.overlap;
+    auto first = set_.pairs.first, second = set_.pairs.second;
+    auto gid = p.gid;
+    const BondStrength strength = law_.bonds.strength;
+    with_backend(backend_, [&](auto exec) {
+      Kokkos::parallel_reduce(
+          "bond_touching", Kokkos::RangePolicy<decltype(exec)>(exec, 0, set_.pairs.count),
+          KOKKOS_LAMBDA(const int k, int& acc) {
+            if (overlap(k) <= 0 || hist.b.state(k) != kUnbonded) return;
+            make_bond(strength, hist.b, k, gid(first(k)), gid(second(k)));
+            ++acc;
+          },
+          made);
+    });
+  }
+  return made;
+}
+
+template <class Law>
+void BallContacts<Law>::set_bond_state(const std::vector<int>& pairs, int state) {
+  if constexpr (Law::kBonds) {
+    auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), set_.history.b.state);
+    for (int k : pairs) h(k) = state;
+    Kokkos::deep_copy(set_.history.b.state, h);
+  }
+}
+
+template <class Law>
+std::vector<BreakEvent> BallContacts<Law>::drain_breaks() {
+  std::vector<BreakEvent> out;
+  if constexpr (Law::kBonds) {
+    int count = 0;
+    Kokkos::deep_copy(count, log_.count);
+    if (count == 0) return out;
+    if (count > static_cast<int>(log_.events.extent(0)))
+      throw std::logic_error("break log overflow: " + std::to_string(count) + " breaks for " +
+                             std::to_string(log_.events.extent(0)) + " slots");
+    auto events = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), log_.events);
+    out.assign(events.data(), events.data() + count);
+    std::sort(out.begin(), out.end(), [](const BreakEvent& a, const BreakEvent& b) {
+      return std::tie(a.time, a.gi, a.gj) < std::tie(b.time, b.gi, b.gj);
+    });
+    Kokkos::deep_copy(log_.count, 0);
+  }
+  return out;
+}
+
+}  // namespace dem

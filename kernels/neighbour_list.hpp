@@ -3,6 +3,10 @@
 // segment sorted by j. Two passes (count, fill) keep it deterministic and atomic-free.
 #pragma once
 
+#include <algorithm>
+#include <utility>
+#include <vector>
+
 #include "kernels/binning.hpp"
 
 namespace dem {
@@ -92,6 +96,41 @@ PairList build_pair_list(const Exec& exec, const ParticleViews& p, const Box& bo
       });
   exec.fence();
   return list;
+}
+
+// Adds pairs (i < j, not already present) to a list, keeping it sorted by (i, j). Host
+// work: used only for the rare bonded pairs that drift beyond the list cut-off.
+inline PairList add_pairs(const PairList& list, int n, std::vector<std::pair<int, int>> extra) {
+  std::sort(extra.begin(), extra.end());
+  auto offset = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.offset);
+  auto second = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.second);
+  PairList out;
+  out.count = list.count + static_cast<int>(extra.size());
+  out.offset = IntView("pair_offset", n + 1);
+  out.first = IntView("pair_first", out.count);
+  out.second = IntView("pair_second", out.count);
+  auto o = Kokkos::create_mirror_view(out.offset);
+  auto f = Kokkos::create_mirror_view(out.first);
+  auto sec = Kokkos::create_mirror_view(out.second);
+  std::size_t e = 0;
+  int k = 0;
+  for (int i = 0; i < n; ++i) {
+    o(i) = k;
+    int q = list.count > 0 ? offset(i) : 0;
+    const int end = list.count > 0 ? offset(i + 1) : 0;
+    while (q < end || (e < extra.size() && extra[e].first == i)) {
+      const bool take_extra =
+          e < extra.size() && extra[e].first == i && (q >= end || extra[e].second < second(q));
+      f(k) = i;
+      sec(k) = take_extra ? extra[e++].second : second(q++);
+      ++k;
+    }
+  }
+  o(n) = k;
+  Kokkos::deep_copy(out.offset, o);
+  Kokkos::deep_copy(out.first, f);
+  Kokkos::deep_copy(out.second, sec);
+  return out;
 }
 
 // For each ball, the pairs in which it is the second member, in ascending pair order:

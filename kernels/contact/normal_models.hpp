@@ -83,8 +83,9 @@ struct BurgersNormal {
 
   KOKKOS_INLINE_FUNCTION Real tension_scale(const History& h, int k) const {
     if constexpr (Film) {
+      // Not formed (A = 0) or squeezed shut (A = -1, compression only): the fresh film's 1.
       const Real a = h.film.aspect_ratio(k);
-      return a == 0 ? Real(1) : film_scale(film, a);
+      return a <= 0 ? Real(1) : film_scale(film, a);
     } else {
       return 1;
     }

@@ -41,8 +41,8 @@ class BallContacts {
   const Law& law() const { return law_; }
   const ContactSet<Law>& set() const { return set_; }
 
-  // Takes a new pair list, carrying history over the pairs it shares with the current one.
-  // Returns the number of bonded pairs of the current list absent from the new one.
+  // Takes a new pair list, carrying history over the pairs it shares with the current one;
+  // bonded pairs beyond the list's cut-off are kept in it. Returns how many were.
   int adopt(PairList pairs, ReverseIndex reverse, const ParticleViews& p, const BondMemory& memory);
   // Starts from the contacts of another law: bond states are carried when both laws have
   // bonds, all other state starts fresh (a contact handed over with an overlap is loaded
@@ -57,7 +57,7 @@ class BallContacts {
   std::vector<ContactRecord> records(const ParticleViews& p) const;
 
   // Bonds every touching contact that has never been bonded; returns how many.
-  int bond_touching(const ParticleViews& p);
+  int bond_touching(const ParticleViews& p, const Box& box);
   // Sets the bond state of the given pairs (indices into the current list).
   void set_bond_state(const std::vector<int>& pairs, int state);
   // Breaks recorded since the last drain, sorted by (time, gi, gj).

@@ -31,34 +31,48 @@ void BallContacts<Law>::size_log() {
 template <class Law>
 int BallContacts<Law>::adopt(PairList pairs, ReverseIndex reverse, const ParticleViews& p,
                              const BondMemory& memory) {
-  spare_.pairs = pairs;
-  spare_.reverse = reverse;
-  spare_.reserve(pairs.count);
-  int lost = 0;
+  int kept = 0;
   with_backend(backend_, [&](auto exec) {
-    carry_history(exec, set_, spare_, p.gid, memory);
     if constexpr (Law::kBonds) {
-      // A bonded pair must stay in the list: count those the new list lacks.
+      // A bond persists however far its balls separate (SPEC 5.3): bonded pairs of the
+      // current list that the new one lacks (beyond its cut-off) are added to it.
+      const int old_count = set_.pairs.count;
+      IntView missing("bonds_missing", old_count);
       auto state = set_.history.b.state;
       auto first = set_.pairs.first, second = set_.pairs.second;
-      auto offset = spare_.pairs.offset, next_second = spare_.pairs.second;
-      const bool have_new = spare_.pairs.count > 0;
+      auto offset = pairs.offset, next_second = pairs.second;
+      const bool have_new = pairs.count > 0;
       Kokkos::parallel_reduce(
-          "bonds_lost", Kokkos::RangePolicy<decltype(exec)>(exec, 0, set_.pairs.count),
+          "bonds_missing", Kokkos::RangePolicy<decltype(exec)>(exec, 0, old_count),
           KOKKOS_LAMBDA(const int k, int& acc) {
+            missing(k) = 0;
             if (state(k) != kBonded) return;
             const int i = first(k), j = second(k);
             bool found = false;
             if (have_new)
               for (int q = offset(i); q < offset(i + 1) && !found; ++q) found = next_second(q) == j;
-            if (!found) ++acc;
+            if (!found) missing(k) = 1, ++acc;
           },
-          lost);
+          kept);
+      if (kept > 0) {
+        auto h_missing = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), missing);
+        auto h_first = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), first);
+        auto h_second = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), second);
+        std::vector<std::pair<int, int>> extra;
+        for (int k = 0; k < old_count; ++k)
+          if (h_missing(k)) extra.emplace_back(h_first(k), h_second(k));
+        pairs = add_pairs(pairs, p.n, std::move(extra));
+        reverse = build_reverse_index(exec, p.n, pairs);
+      }
     }
+    spare_.pairs = pairs;
+    spare_.reverse = reverse;
+    spare_.reserve(pairs.count);
+    carry_history(exec, set_, spare_, p.gid, memory);
   });
   std::swap(set_, spare_);
   size_log();
-  return lost;
+  return kept;
 }
 
 template <class Law>
@@ -187,11 +201,10 @@ std::vector<ContactRecord> BallContacts<Law>::records(const ParticleViews& p) co
 }
 
 template <class Law>
-int BallContacts<Law>::bond_touching(const ParticleViews& p) {
+int BallContacts<Law>::bond_touching(const ParticleViews& p, const Box& box) {
   int made = 0;
   if constexpr (Law::kBonds) {
     auto hist = set_.history;
-    auto overlap = set_.results.overlap;
     auto first = set_.pairs.first, second = set_.pairs.second;
     auto gid = p.gid;
     const BondStrength strength = law_.bonds.strength;
@@ -199,7 +212,12 @@ int BallContacts<Law>::bond_touching(const ParticleViews& p) {
       Kokkos::parallel_reduce(
           "bond_touching", Kokkos::RangePolicy<decltype(exec)>(exec, 0, set_.pairs.count),
           KOKKOS_LAMBDA(const int k, int& acc) {
-            if (overlap(k) <= 0 || hist.b.state(k) != kUnbonded) return;
+            // Overlap from the current positions: the stored one is that of the last force
+            // computation (0 for a pair new to the list, e.g. in a fresh engine).
+            const int i = first(k), j = second(k);
+            const Real u =
+                p.radius(i) + p.radius(j) - norm(box.delta(load3(p.x, i), load3(p.x, j)));
+            if (u <= 0 || hist.b.state(k) != kUnbonded) return;
             make_bond(strength, hist.b, k, gid(first(k)), gid(second(k)));
             ++acc;
           },

@@ -189,14 +189,8 @@ void Engine::rebuild(const Exec& exec) {
   PairList pairs = build_pair_list(exec, particles_, box_, grid, bins, skin);
   ReverseIndex reverse = build_reverse_index(exec, n, pairs);
   drain_breaks();
-  const int lost =
+  bonds_beyond_cutoff_ =
       std::visit([&](auto& c) { return c.adopt(pairs, reverse, particles_, memory_); }, contacts_);
-  if (lost > 0)
-    throw std::runtime_error(
-        std::to_string(lost) +
-        " bonded pair(s) separated beyond the neighbour cut-off and would lose their bond; "
-        "raise neighbour.skin (now " +
-        std::to_string(settings_.skin) + " m)");
   Kokkos::deep_copy(exec, particles_.x_ref, particles_.x);
   exec.fence();
   growth_since_build_ = 0;
@@ -309,7 +303,7 @@ int Engine::bond_contacts() {
   with_backend(settings_.backend, [&](auto exec) {
     if (rebuild_pending_) rebuild(exec);
   });
-  return std::visit([&](auto& c) { return c.bond_touching(particles_); }, contacts_);
+  return std::visit([&](auto& c) { return c.bond_touching(particles_, box_); }, contacts_);
 }
 
 int Engine::remove_bonds(double fraction, std::uint64_t seed) {

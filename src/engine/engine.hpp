@@ -120,6 +120,8 @@ class Engine {
   std::int64_t step_count() const { return step_; }
   double time() const { return time_; }
   std::int64_t neighbour_builds() const { return builds_; }
+  // Bonded pairs kept in the neighbour list beyond its cut-off at the last build.
+  int bonds_beyond_cutoff() const { return bonds_beyond_cutoff_; }
   int pair_count() const;
   Backend backend() const { return settings_.backend; }
   Vec3 box_lo() const;
@@ -177,6 +179,7 @@ class Engine {
   double time_ = 0;
   std::int64_t step_ = 0;
   std::int64_t builds_ = 0;
+  int bonds_beyond_cutoff_ = 0;
   bool rebuild_pending_ = true;
   double growth_since_build_ = 0;  // m, largest radius increase since the last build
   double max_radius_ = 0;

@@ -10,6 +10,77 @@ double series_stiffness(double ka, double kb) {
   return ka * kb / (ka + kb);
 }
 
+namespace {
+
+BurgersParams burgers_params(const BurgersSet& b) {
+  return {static_cast<Real>(b.km), static_cast<Real>(b.cm), static_cast<Real>(b.kk),
+          static_cast<Real>(b.ck)};
+}
+
+BondParams bond_params(const Scene& scene) {
+  const BondSettings& b = scene.bonds;
+  const double r2 = scene.material.radius * scene.material.radius;
+  BondParams p;
+  p.strength.normal_mean = static_cast<Real>(
+      b.grain_normal_strength > 0 ? 4.0 * b.grain_normal_strength * r2 : b.normal_strength);
+  p.strength.shear_mean = static_cast<Real>(
+      b.grain_shear_strength > 0 ? 4.0 * b.grain_shear_strength * r2 : b.shear_strength);
+  p.strength.normal_sd = static_cast<Real>(b.normal_strength_sd);
+  p.strength.shear_sd = static_cast<Real>(b.shear_strength_sd);
+  p.strength.seed = b.seed;
+  p.bond_new_contacts = b.bond_new_contacts ? 1 : 0;
+  p.removed_friction = static_cast<Real>(b.removed_friction.value_or(scene.material.friction));
+  return p;
+}
+
+template <bool Elastic, bool Film, bool Bonds>
+BallLaw burgers_law(const Scene& scene) {
+  const BurgersSettings& b = scene.contact.burgers;
+  BurgersLaw<Elastic, Film, Bonds> law;
+  if constexpr (Elastic)
+    law.normal.ec = static_cast<Real>(b.compression_stiffness);
+  else
+    law.normal.compression = burgers_params(b.compression);
+  law.normal.tension = burgers_params(b.tension);
+  if constexpr (Film) {
+    const FilmSettings& f = scene.contact.film;
+    law.normal.film.half_thickness = static_cast<Real>(f.half_thickness);
+    law.normal.film.aspect_ratio = static_cast<Real>(f.aspect_ratio);
+    law.normal.film.a0 = static_cast<Real>(f.a0);
+    law.normal.film.creep_exponent = static_cast<Real>(f.creep_exponent);
+  }
+  law.shear.params = burgers_params(b.shear);
+  law.mu = static_cast<Real>(scene.material.friction);
+  if constexpr (Bonds) law.bonds = bond_params(scene);
+  return law;
+}
+
+template <bool Elastic>
+BallLaw burgers_law_of(const Scene& scene) {
+  if (scene.contact.film.enabled) return burgers_law<Elastic, true, true>(scene);
+  if (scene.bonds.enabled) return burgers_law<Elastic, false, true>(scene);
+  return burgers_law<Elastic, false, false>(scene);
+}
+
+}  // namespace
+
+BallLaw scene_ball_law(const Scene& scene) {
+  if (scene.contact.model == "burgers") return burgers_law_of<false>(scene);
+  if (scene.contact.model == "burgers-modified") return burgers_law_of<true>(scene);
+  const LinearLaw linear = ball_contact_law(scene);
+  if (!scene.bonds.enabled) return linear;
+  const MaterialSettings& m = scene.material;
+  const bool series = scene.contact.stiffness == "series";
+  const double kt = m.kt.value_or(m.kn);
+  BondedLinearLaw law;
+  law.normal.kc = linear.kn;
+  law.normal.kt = static_cast<Real>(series ? series_stiffness(kt, kt) : kt);
+  law.shear.ks = linear.ks;
+  law.mu = linear.mu;
+  law.bonds = bond_params(scene);
+  return law;
+}
+
 LinearLaw ball_contact_law(const Scene& scene) {
   const MaterialSettings& m = scene.material;
   const bool series = scene.contact.stiffness == "series";

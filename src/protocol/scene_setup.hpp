@@ -11,7 +11,11 @@ namespace dem {
 // K = kA kB / (kA + kB) (SPEC 5.1).
 double series_stiffness(double ka, double kb);
 
+// The linear law of the material (SPEC 5.1): the packing law of every scene, and the main
+// stage's law of plain linear scenes.
 LinearLaw ball_contact_law(const Scene& scene);
+// The main stage's ball-ball law (SPEC 5): model, bonds and film factor of the scene.
+BallLaw scene_ball_law(const Scene& scene);
 std::vector<WallState> scene_walls(const Scene& scene);
 EngineSettings engine_settings(const Scene& scene, Backend backend);
 PackRequest pack_request(const Scene& scene);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <optional>
 
 #include "dem_version.hpp"
 #include "engine/engine.hpp"
@@ -10,6 +11,7 @@
 #include "output/run_directory.hpp"
 #include "pack/random_pack.hpp"
 #include "protocol/compress.hpp"
+#include "protocol/contact_stage.hpp"
 #include "protocol/pack_stage.hpp"
 #include "protocol/scene_setup.hpp"
 #include "scene/show_scene.hpp"
@@ -39,6 +41,9 @@ void declare_columns(HistoryWriter& h, const Engine& e) {
   h.add_int_column("contact_count", "1");
   h.add_column("coordination_number", "1");
   h.add_column("axial_strain", "1");
+  h.add_int_column("bonds/intact", "1");
+  h.add_int_column("bonds/broken", "1");
+  h.add_int_column("bonds/removed", "1");
   for (const WallState& w : e.walls()) {
     const std::string g = "walls/" + w.name + "/";
     h.add_column(g + "position", "m", 3);
@@ -62,6 +67,9 @@ void write_row(HistoryWriter& h, const Engine& e, const Measurements& m, double 
   h.set_int("contact_count", m.contacts);
   h.set("coordination_number", m.coordination);
   h.set("axial_strain", strain);
+  h.set_int("bonds/intact", m.bonds);
+  h.set_int("bonds/broken", m.broken_bonds);
+  h.set_int("bonds/removed", m.removed_bonds);
   for (std::size_t w = 0; w < e.walls().size(); ++w) {
     const WallState& ws = e.walls()[w];
     const std::string g = "walls/" + ws.name + "/";
@@ -75,6 +83,39 @@ void write_row(HistoryWriter& h, const Engine& e, const Measurements& m, double 
   h.set("box/length", std::span<const double>(len));
   h.end_row();
 }
+
+// breaks.h5: one row per broken bond (SPEC 5.3), appended as the run goes.
+class BreakRecorder {
+ public:
+  explicit BreakRecorder(const std::string& path) : out_(path) {
+    out_.add_column("time", "s");
+    out_.add_int_column("ball_i", "1");
+    out_.add_int_column("ball_j", "1");
+    out_.add_column("position", "m", 3);
+    out_.add_int_column("mode", "1");
+    out_.set_attribute("mode", "1: tensile failure (phi_n), 2: shear failure (phi_s)");
+    out_.set_attribute("ball_ids", "global ball ids (the pack order), smaller first");
+  }
+  void append(const Engine& e) {
+    const auto& all = e.breaks();
+    for (; written_ < all.size(); ++written_) {
+      const BreakEvent& b = all[written_];
+      out_.begin_row();
+      out_.set("time", b.time);
+      out_.set_int("ball_i", b.gi);
+      out_.set_int("ball_j", b.gj);
+      const double x[3] = {b.x, b.y, b.z};
+      out_.set("position", std::span<const double>(x, 3));
+      out_.set_int("mode", b.mode);
+      out_.end_row();
+    }
+  }
+  void flush() { out_.flush(); }
+
+ private:
+  HistoryWriter out_;
+  std::size_t written_ = 0;
+};
 
 JsonValue timestep_json(const TimestepChoice& t) {
   JsonValue j = JsonValue::object();
@@ -104,11 +145,17 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   const PackReport pack = grow_and_settle(engine, scene);
   say(fmt::format("pack: {} balls, solid fraction {:.4f}, coordination {:.3f}, {:.1f} s",
                   engine.ball_count(), pack.solid_fraction, pack.coordination, pack.wall_time_s));
+  const ContactStageReport contacts = install_contact_model(engine, scene);
+  if (scene.bonds.enabled)
+    say(fmt::format("contacts: model {}, {} bonds made, {} removed", contacts.model,
+                    contacts.bonds_made, contacts.bonds_removed));
   // A fixed timestep above the critical one is bad input: refuse it before any output.
   choose_timestep(engine, scene.timestep, false);
   prepare_run_directory(opt.out_dir);
   HistoryWriter history(history_path);
   declare_columns(history, engine);
+  std::optional<BreakRecorder> breaks;
+  if (scene.bonds.enabled) breaks.emplace(opt.out_dir + "/breaks.h5");
   history.set_attribute("engine_version", engine_version());
   history.set_attribute("scene", show_scene(scene));
 
@@ -129,6 +176,7 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   try {
     main = run_main_stage(engine, scene, [&](Engine& e, const Measurements& m, double strain) {
       write_row(history, e, m, strain);
+      if (breaks) breaks->append(e);
     });
     main_steps = main.steps;
     outcome.message = main.stop_reason;
@@ -136,6 +184,10 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
     outcome.exit_code = 3;
     outcome.message = err.what();
     main_steps = engine.step_count() - steps_before;
+  }
+  if (breaks) {
+    breaks->append(engine);
+    breaks->flush();
   }
   history.flush();
   const double main_wall =
@@ -168,6 +220,12 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   pj["wall_time_s"] = pack.wall_time_s;
   pj["timestep"] = timestep_json(pack.timestep);
   summary["pack"] = pj;
+  JsonValue cj = JsonValue::object();
+  cj["model"] = contacts.model;
+  cj["film_factor"] = contacts.film;
+  cj["bonds_made"] = contacts.bonds_made;
+  cj["bonds_removed"] = contacts.bonds_removed;
+  summary["contacts"] = cj;
 
   const Measurements m = engine.measure();
   JsonValue results = JsonValue::object();
@@ -176,6 +234,8 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   results["contact_count"] = m.contacts;
   results["unbalanced_force_ratio"] = m.unbalanced_ratio;
   results["kinetic_energy_J"] = m.kinetic_energy;
+  results["bonds_intact"] = m.bonds;
+  results["bonds_broken"] = m.broken_bonds;
   JsonValue walls = JsonValue::object();
   for (std::size_t w = 0; w < engine.walls().size(); ++w) {
     JsonValue wj = JsonValue::object();

@@ -29,6 +29,7 @@ using scene_detail::describe;
 using scene_detail::in_quotes;
 using scene_detail::kFinite;
 using scene_detail::kNonNegative;
+using scene_detail::kNonNegativeOrInf;
 using scene_detail::kPositive;
 using scene_detail::kUnitAboveZero;
 using scene_detail::kUnitBelowOne;
@@ -76,20 +77,138 @@ MaterialSettings read_material(const std::string& file, const toml::table& root)
   r.number("density", s.density, kPositive);
   r.number("density_scale", s.density_scale, kPositive);
   r.number("kn", s.kn, kPositive);
+  if (r.has("kt")) {
+    double kt = s.kn;
+    r.number("kt", kt, kPositive);
+    s.kt = kt;
+  } else {
+    r.number("kt", s.kn, kPositive);  // registers the key; unset means Kt = kn
+  }
   r.number("ks", s.ks, kNonNegative);
   r.number("friction", s.friction, kNonNegative);
   r.finish("[material]");
   return s;
 }
 
+BurgersSet read_burgers_set(const std::string& file, const std::string& path,
+                            const toml::table* table) {
+  BurgersSet b;
+  if (!table) return b;
+  TableReader r(file, path, table);
+  for (auto [key, out] : {std::pair{"km", &b.km}, {"cm", &b.cm}, {"kk", &b.kk}, {"ck", &b.ck}}) {
+    if (!r.has(key))
+      throw SceneError(file, path + "." + key, "a number > 0 (all of km, cm, kk, ck are needed)",
+                       "no value");
+    r.number(key, *out, kPositive);
+  }
+  r.finish("[" + path + "] (km, cm, kk, ck)");
+  b.given = true;
+  return b;
+}
+
+BurgersSettings read_burgers(const std::string& file, const toml::table* table,
+                             const std::string& model) {
+  BurgersSettings b;
+  TableReader r(file, "contact.burgers", table);
+  b.compression = read_burgers_set(file, "contact.burgers.compression", r.table("compression"));
+  b.tension = read_burgers_set(file, "contact.burgers.tension", r.table("tension"));
+  b.shear = read_burgers_set(file, "contact.burgers.shear", r.table("shear"));
+  r.number("compression_stiffness", b.compression_stiffness, kNonNegative);
+  r.finish("[contact.burgers]");
+  if (model == "linear") {
+    if (table)
+      throw SceneError(file, "contact.burgers", "no [contact.burgers] table for model \"linear\"",
+                       "a [contact.burgers] table");
+    return b;
+  }
+  const bool modified = model == "burgers-modified";
+  if (!b.tension.given)
+    throw SceneError(file, "contact.burgers.tension", "a table with km, cm, kk, ck (N/m, N s/m)",
+                     "no table");
+  if (!b.shear.given)
+    throw SceneError(file, "contact.burgers.shear", "a table with km, cm, kk, ck (N/m, N s/m)",
+                     "no table");
+  if (modified && b.compression.given)
+    throw SceneError(file, "contact.burgers.compression",
+                     "no table for model \"burgers-modified\" (compression is elastic: "
+                     "contact.burgers.compression_stiffness)",
+                     "a table");
+  if (modified && !(b.compression_stiffness > 0))
+    throw SceneError(file, "contact.burgers.compression_stiffness",
+                     "a number > 0 (Ec, N/m) for model \"burgers-modified\"",
+                     fmt::format("{}", b.compression_stiffness));
+  if (!modified && !b.compression.given)
+    throw SceneError(file, "contact.burgers.compression",
+                     "a table with km, cm, kk, ck for model \"burgers\"", "no table");
+  if (!modified && b.compression_stiffness != 0)
+    throw SceneError(file, "contact.burgers.compression_stiffness",
+                     "no value for model \"burgers\" (it is the Ec of \"burgers-modified\")",
+                     fmt::format("{}", b.compression_stiffness));
+  return b;
+}
+
+FilmSettings read_film(const std::string& file, const toml::table* table) {
+  FilmSettings f;
+  TableReader r(file, "contact.film", table);
+  r.boolean("enabled", f.enabled);
+  r.number("half_thickness", f.half_thickness, kPositive);
+  r.number("aspect_ratio", f.aspect_ratio, kPositive);
+  r.number("a0", f.a0, kPositive);
+  r.number("creep_exponent", f.creep_exponent, kPositive);
+  r.finish("[contact.film]");
+  return f;
+}
+
 ContactSettings read_contact(const std::string& file, const toml::table& root) {
   ContactSettings s;
   TableReader r(file, "contact", section(file, root, "contact"));
-  r.choice("model", s.model, {"linear"});
+  r.choice("model", s.model, {"linear", "burgers", "burgers-modified"});
   r.choice("stiffness", s.stiffness, {"series", "contact"});
   r.number("normal_damping", s.normal_damping, kUnitClosed);
   r.number("shear_damping", s.shear_damping, kUnitClosed);
+  s.burgers = read_burgers(file, r.table("burgers"), s.model);
+  s.film = read_film(file, r.table("film"));
   r.finish("[contact]");
+  if (s.film.enabled && s.model == "linear")
+    throw SceneError(file, "contact.film.enabled",
+                     "false for model \"linear\" (the film factor scales the tensile Burgers set)",
+                     "true");
+  return s;
+}
+
+BondSettings read_bonds(const std::string& file, const toml::table& root) {
+  BondSettings s;
+  TableReader r(file, "bonds", section(file, root, "bonds"));
+  r.boolean("enabled", s.enabled);
+  const bool direct_n = r.has("normal_strength"), grain_n = r.has("grain_normal_strength");
+  const bool direct_s = r.has("shear_strength"), grain_s = r.has("grain_shear_strength");
+  r.number("normal_strength", s.normal_strength, kNonNegativeOrInf);
+  r.number("shear_strength", s.shear_strength, kNonNegativeOrInf);
+  r.number("grain_normal_strength", s.grain_normal_strength, kNonNegativeOrInf);
+  r.number("grain_shear_strength", s.grain_shear_strength, kNonNegativeOrInf);
+  r.number("normal_strength_sd", s.normal_strength_sd, kNonNegative);
+  r.number("shear_strength_sd", s.shear_strength_sd, kNonNegative);
+  r.seed("seed", s.seed);
+  r.boolean("bond_new_contacts", s.bond_new_contacts);
+  r.number("remove_fraction", s.remove_fraction, kUnitClosed);
+  if (r.has("removed_friction")) {
+    double mu = 0;
+    r.number("removed_friction", mu, kNonNegative);
+    s.removed_friction = mu;
+  } else {
+    double unused = 0;
+    r.number("removed_friction", unused, kNonNegative);
+  }
+  r.finish("[bonds]");
+  if (!s.enabled) return s;
+  auto one_of = [&](bool direct, bool grain, const char* d, const char* g) {
+    if (direct == grain)
+      throw SceneError(file, std::string("bonds.") + d,
+                       fmt::format("exactly one of bonds.{} (N) and bonds.{} (Pa)", d, g),
+                       direct ? "both are set" : "neither is set");
+  };
+  one_of(direct_n, grain_n, "normal_strength", "grain_normal_strength");
+  one_of(direct_s, grain_s, "shear_strength", "grain_shear_strength");
   return s;
 }
 
@@ -215,13 +334,37 @@ std::vector<WallSettings> read_walls(const std::string& file, const toml::table&
   return walls;
 }
 
+// Settings that only mean something together (SPEC 5.2-5.5): refused rather than ignored.
+void check_contact_combination(const std::string& file, const Scene& scene) {
+  const bool bonds = scene.bonds.enabled;
+  const bool linear = scene.contact.model == "linear";
+  if (scene.material.kt && *scene.material.kt != scene.material.kn && !(bonds && linear))
+    throw SceneError(file, "material.kt",
+                     "no value, or material.kn, unless [bonds] enabled = true with model "
+                     "\"linear\" (only a bonded contact is in tension; the Burgers models "
+                     "have their own tension set)",
+                     fmt::format("{}", *scene.material.kt));
+  if (scene.contact.film.enabled && !bonds)
+    throw SceneError(file, "contact.film.enabled",
+                     "false unless [bonds] enabled = true (the film factor acts in tension, "
+                     "which needs a bond)",
+                     "true");
+  if ((scene.contact.normal_damping > 0 || scene.contact.shear_damping > 0) && (bonds || !linear))
+    throw SceneError(
+        file, scene.contact.normal_damping > 0 ? "contact.normal_damping" : "contact.shear_damping",
+        "0 (viscous dashpots exist only in the plain linear model without bonds)",
+        fmt::format("{}", std::max(scene.contact.normal_damping, scene.contact.shear_damping)));
+}
+
 Scene read_scene(const std::string& file, const toml::table& root) {
-  static constexpr std::string_view kTables[] = {
-      "run", "material", "contact", "motion", "timestep", "neighbour", "domain", "pack", "wall"};
+  static constexpr std::string_view kTables[] = {"run",    "material", "contact",   "bonds",
+                                                 "motion", "timestep", "neighbour", "domain",
+                                                 "pack",   "wall"};
   for (auto&& [k, v] : root) {
     if (std::find(std::begin(kTables), std::end(kTables), k.str()) == std::end(kTables))
       throw SceneError(file, std::string(k.str()),
-                       "a top-level table ([run], [material], [contact], [motion], [timestep], "
+                       "a top-level table ([run], [material], [contact], [bonds], [motion], "
+                       "[timestep], "
                        "[neighbour], [domain], [pack]) or [[wall]]",
                        "an unknown key");
   }
@@ -229,12 +372,14 @@ Scene read_scene(const std::string& file, const toml::table& root) {
   scene.run = read_run(file, root);
   scene.material = read_material(file, root);
   scene.contact = read_contact(file, root);
+  scene.bonds = read_bonds(file, root);
   scene.motion = read_motion(file, root);
   scene.timestep = read_timestep(file, root);
   scene.neighbour = read_neighbour(file, root);
   scene.domain = read_domain(file, root);
   scene.pack = read_pack(file, root, scene.domain);
   scene.walls = read_walls(file, root);
+  check_contact_combination(file, scene);
   return scene;
 }
 

@@ -30,16 +30,60 @@ struct MaterialSettings {
   double radius_spread = 0.0;  // relative half-width of a uniform radius distribution
   double density = 2630.0;     // kg/m^3, grain density before scaling
   double density_scale = 1.0;  // SPEC 4: mass multiplier (dt grows with sqrt)
-  double kn = 1.0e7;           // N/m, ball normal stiffness (series) or contact value
-  double ks = 1.0e7;           // N/m, ball shear stiffness (series) or contact value
-  double friction = 0.5;       // Coulomb coefficient at ball-ball contacts
+  double kn = 1.0e7;  // N/m, ball normal (compressive, Kc) stiffness (series) or contact value
+  std::optional<double>
+      kt;             // N/m, tensile normal stiffness Kt of bonded contacts (SPEC 5.2); unset: kn
+  double ks = 1.0e7;  // N/m, ball shear stiffness (series) or contact value
+  double friction = 0.5;  // Coulomb coefficient at ball-ball contacts
+};
+
+// One Burgers parameter set (SPEC 5.4; the study's K0, C_inf, K1, C1), contact-level values.
+struct BurgersSet {
+  double km = 0;  // N/m, Maxwell spring K0
+  double cm = 0;  // N s/m, Maxwell dashpot C_inf
+  double kk = 0;  // N/m, Kelvin spring K1
+  double ck = 0;  // N s/m, Kelvin dashpot C1
+  bool given = false;
+};
+
+struct BurgersSettings {
+  BurgersSet compression;            // model "burgers"
+  BurgersSet tension;                // both models
+  BurgersSet shear;                  // both models
+  double compression_stiffness = 0;  // N/m, Ec of model "burgers-modified"
+};
+
+struct FilmSettings {
+  bool enabled = false;            // SPEC 5.5, scales the tensile Burgers set
+  double half_thickness = 5.0e-5;  // m, T0 (film thickness 2 T0 = 0.1 mm)
+  double aspect_ratio = 10.0;      // A_init
+  double a0 = 3.1;                 // A0 of T_TF(A) = (A/A0)^((n+1)/n) + 1
+  double creep_exponent = 1.0;     // n
 };
 
 struct ContactSettings {
-  std::string model = "linear";      // SPEC 5.1
+  std::string model = "linear";      // "linear" (SPEC 5.1-5.2), "burgers", "burgers-modified" (5.4)
   std::string stiffness = "series";  // "series": K = kA kB/(kA+kB); "contact": given values
   double normal_damping = 0.0;       // viscous dashpot, fraction of critical (0 = none)
   double shear_damping = 0.0;        // viscous dashpot, fraction of critical (0 = none)
+  BurgersSettings burgers;
+  FilmSettings film;
+};
+
+// Contact bonds (SPEC 5.3), made at the start of the main stage.
+struct BondSettings {
+  bool enabled = false;
+  double normal_strength = 0;        // N, phi_n (mean); or from grain_normal_strength
+  double shear_strength = 0;         // N, phi_s (mean); or from grain_shear_strength
+  double grain_normal_strength = 0;  // Pa, sigma_c: phi_n = 4 sigma_c R^2
+  double grain_shear_strength = 0;   // Pa, tau_c: phi_s = 4 tau_c R^2
+  double normal_strength_sd = 0;     // N, standard deviation of phi_n (0: fixed)
+  double shear_strength_sd = 0;      // N, standard deviation of phi_s (0: fixed)
+  std::uint64_t seed = 1;            // strength draws and bond removal
+  bool bond_new_contacts = false;    // contacts that form later bond too
+  double remove_fraction = 0;        // fraction of the bonds removed before loading
+  std::optional<double>
+      removed_friction;  // Coulomb coefficient of removed-bond contacts; unset: material.friction
 };
 
 struct MotionSettings {
@@ -97,6 +141,7 @@ struct Scene {
   RunSettings run;
   MaterialSettings material;
   ContactSettings contact;
+  BondSettings bonds;
   MotionSettings motion;
   TimestepSettings timestep;
   NeighbourSettings neighbour;

@@ -90,6 +90,64 @@ void show_wall(Printer& p, const WallSettings& w) {
   p.key("remove_at_step", w.remove_at_step, "steps, delete at this main-stage step (-1: never)");
 }
 
+void show_burgers_set(Printer& p, std::string_view table, const BurgersSet& b) {
+  p.header(fmt::format("[{}]", table));
+  p.key("km", real(b.km), "N/m, Maxwell spring K0");
+  p.key("cm", real(b.cm), "N s/m, Maxwell dashpot C_inf");
+  p.key("kk", real(b.kk), "N/m, Kelvin spring K1");
+  p.key("ck", real(b.ck), "N s/m, Kelvin dashpot C1");
+}
+
+void show_contact(Printer& p, const ContactSettings& c) {
+  p.header("[contact]");
+  p.key("model", text(c.model),
+        "-, contact law: \"linear\" | \"burgers\" | \"burgers-modified\" (SPEC 5)");
+  p.key("stiffness", text(c.stiffness),
+        "-, \"series\": K = kA kB/(kA+kB) | \"contact\": material values");
+  p.key("normal_damping", real(c.normal_damping),
+        "-, viscous dashpot, fraction of critical (0: none)");
+  p.key("shear_damping", real(c.shear_damping),
+        "-, viscous dashpot, fraction of critical (0: none)");
+  if (c.model != "linear") {
+    p.header("[contact.burgers]");
+    if (c.model == "burgers-modified")
+      p.key("compression_stiffness", real(c.burgers.compression_stiffness),
+            "N/m, Ec: elastic compression of the modified model");
+    if (c.model == "burgers")
+      show_burgers_set(p, "contact.burgers.compression", c.burgers.compression);
+    show_burgers_set(p, "contact.burgers.tension", c.burgers.tension);
+    show_burgers_set(p, "contact.burgers.shear", c.burgers.shear);
+  }
+  p.header("[contact.film]");
+  p.key("enabled", fmt::format("{}", c.film.enabled), "-, film geometry factor (SPEC 5.5)");
+  p.key("half_thickness", real(c.film.half_thickness), "m, T0 at film formation");
+  p.key("aspect_ratio", real(c.film.aspect_ratio), "-, A_init = d/T at formation");
+  p.key("a0", real(c.film.a0), "-, A0 of T_TF(A) = (A/A0)^((n+1)/n) + 1");
+  p.key("creep_exponent", real(c.film.creep_exponent), "-, n");
+}
+
+void show_bonds(Printer& p, const BondSettings& b) {
+  p.header("[bonds]");
+  p.key("enabled", fmt::format("{}", b.enabled), "-, bond every contact at the main stage start");
+  if (b.grain_normal_strength > 0)
+    p.key("grain_normal_strength", real(b.grain_normal_strength), "Pa, phi_n = 4 sigma_c R^2");
+  else
+    p.key("normal_strength", real(b.normal_strength), "N, phi_n (mean)");
+  if (b.grain_shear_strength > 0)
+    p.key("grain_shear_strength", real(b.grain_shear_strength), "Pa, phi_s = 4 tau_c R^2");
+  else
+    p.key("shear_strength", real(b.shear_strength), "N, phi_s (mean)");
+  p.key("normal_strength_sd", real(b.normal_strength_sd), "N, standard deviation of phi_n");
+  p.key("shear_strength_sd", real(b.shear_strength_sd), "N, standard deviation of phi_s");
+  p.key("seed", b.seed, "-, strength draws and bond removal");
+  p.key("bond_new_contacts", fmt::format("{}", b.bond_new_contacts),
+        "-, contacts that form later bond too");
+  p.key("remove_fraction", real(b.remove_fraction), "-, fraction of bonds removed before loading");
+  if (b.removed_friction)
+    p.key("removed_friction", real(*b.removed_friction),
+          "-, Coulomb coefficient of removed-bond contacts");
+}
+
 }  // namespace
 
 std::string show_scene(const Scene& s) {
@@ -116,18 +174,14 @@ std::string show_scene(const Scene& s) {
   p.key("density", real(s.material.density), "kg/m^3, grain density before scaling");
   p.key("density_scale", real(s.material.density_scale),
         "-, mass multiplier (dt grows with its sqrt)");
-  p.key("kn", real(s.material.kn), "N/m, ball normal stiffness");
+  p.key("kn", real(s.material.kn), "N/m, ball normal (compressive) stiffness");
+  if (s.material.kt)
+    p.key("kt", real(*s.material.kt), "N/m, tensile normal stiffness of bonded contacts");
   p.key("ks", real(s.material.ks), "N/m, ball shear stiffness");
   p.key("friction", real(s.material.friction), "-, Coulomb coefficient at ball-ball contacts");
 
-  p.header("[contact]");
-  p.key("model", text(s.contact.model), "-, contact law: \"linear\"");
-  p.key("stiffness", text(s.contact.stiffness),
-        "-, \"series\": K = kA kB/(kA+kB) | \"contact\": material values");
-  p.key("normal_damping", real(s.contact.normal_damping),
-        "-, viscous dashpot, fraction of critical (0: none)");
-  p.key("shear_damping", real(s.contact.shear_damping),
-        "-, viscous dashpot, fraction of critical (0: none)");
+  show_contact(p, s.contact);
+  show_bonds(p, s.bonds);
 
   p.header("[motion]");
   p.key("gravity", vec(s.motion.gravity), "m/s^2, gravitational acceleration");

@@ -44,7 +44,8 @@ std::string describe(const toml::node& n) {
 
 std::string Range::text() const {
   if (lo == -kInf && hi == kInf) return "a finite number";
-  if (hi == kInf) return fmt::format("a number {} {}", lo_open ? ">" : ">=", lo);
+  if (hi == kInf)
+    return fmt::format("a number {} {}{}", lo_open ? ">" : ">=", lo, infinity_ok ? " or inf" : "");
   return fmt::format("a number in {}{}, {}{}", lo_open ? '(' : '[', lo, hi, hi_open ? ')' : ']');
 }
 
@@ -130,6 +131,20 @@ void TableReader::vector(const char* key, Vec3d& out) {
       return false;
     return std::isfinite(v);
   });
+}
+
+void TableReader::boolean(const char* key, bool& out) {
+  const toml::node* n = find(key);
+  if (!n) return;
+  if (!n->is_boolean()) fail(key, "true or false", describe(*n));
+  out = n->as_boolean()->get();
+}
+
+const toml::table* TableReader::table(const char* key) {
+  const toml::node* n = find(key);
+  if (!n) return nullptr;
+  if (!n->is_table()) fail(key, fmt::format("a table [{}.{}]", path_, key), describe(*n));
+  return n->as_table();
 }
 
 void TableReader::flags(const char* key, std::array<bool, 3>& out) {

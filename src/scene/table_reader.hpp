@@ -34,8 +34,10 @@ std::string describe(const toml::node& n);
 struct Range {
   double lo = -kInf, hi = kInf;
   bool lo_open = false, hi_open = false;
+  bool infinity_ok = false;  // +inf accepted (e.g. an unbreakable bond)
 
   bool contains(double v) const {
+    if (infinity_ok && v == kInf) return true;
     return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
   }
   std::string text() const;
@@ -43,6 +45,7 @@ struct Range {
 inline constexpr Range kFinite{};
 inline constexpr Range kPositive{0.0, kInf, true, false};
 inline constexpr Range kNonNegative{0.0, kInf, false, false};
+inline constexpr Range kNonNegativeOrInf{0.0, kInf, false, false, true};
 inline constexpr Range kUnitClosed{0.0, 1.0, false, false};    // [0, 1]
 inline constexpr Range kUnitBelowOne{0.0, 1.0, false, true};   // [0, 1)
 inline constexpr Range kUnitOpen{0.0, 1.0, true, true};        // (0, 1)
@@ -67,6 +70,14 @@ class TableReader {
   void choice(const char* key, std::string& out, std::initializer_list<std::string_view> allowed);
 
   void name(const char* key, std::string& out);
+
+  void boolean(const char* key, bool& out);
+
+  // A nested table (nullptr when absent); its keys are read by a TableReader of its own.
+  const toml::table* table(const char* key);
+
+  // Whether the key is set in the table (without reading it).
+  bool has(const char* key) const { return table_ && table_->get(key); }
 
   void vector(const char* key, Vec3d& out);
 

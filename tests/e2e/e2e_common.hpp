@@ -44,6 +44,9 @@ inline std::string compress_smoke() {
 inline std::string periodic_smoke() {
   return (configs_dir() / "smoke" / "periodic_small.toml").string();
 }
+inline std::string burgers_smoke() {
+  return (configs_dir() / "smoke" / "burgers_bonded_small.toml").string();
+}
 
 // A fresh empty directory for the running test: <DEM_TEST_TMP>/e2e/<Suite>.<Test>.
 inline fs::path test_dir() {

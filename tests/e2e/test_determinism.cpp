@@ -1,6 +1,7 @@
 // End-to-end determinism (ARCHITECTURE.md: results are bit-identical for any thread count
 // and backend): the smoke scenes run on the serial backend, on OpenMP with 1 thread and twice
-// with 2 threads; every history.h5 dataset must match bit for bit across all runs.
+// with 2 threads; every dataset of history.h5 (and breaks.h5, for bonded scenes) must match
+// bit for bit across all runs.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -54,6 +55,8 @@ std::size_t first_difference(const std::vector<unsigned char>& a,
   return a.size() / 8;
 }
 
+void expect_same_datasets(const std::vector<fs::path>& histories);
+
 void expect_bit_identical_across_backends(const std::string& scene, const fs::path& dir) {
   std::vector<fs::path> histories;
   for (const Variant& v : kVariants) {
@@ -65,9 +68,17 @@ void expect_bit_identical_across_backends(const std::string& scene, const fs::pa
     const std::string s = read_text_file(out / "summary.json");
     EXPECT_EQ(json_string(s, "backend"), v.backend) << v.tag;
     EXPECT_EQ(json_number(s, "threads"), v.threads) << v.tag;
-    histories.push_back(out / "history.h5");
+    histories.push_back(out);
   }
+  for (const char* file : {"history.h5", "breaks.h5"}) {
+    if (!fs::exists(histories[0] / file)) continue;
+    std::vector<fs::path> files;
+    for (const fs::path& h : histories) files.push_back(h / file);
+    expect_same_datasets(files);
+  }
+}
 
+void expect_same_datasets(const std::vector<fs::path>& histories) {
   const std::string ref = histories[0].string();
   const std::vector<std::string> names = HistoryWriter::list_datasets(ref);
   ASSERT_FALSE(names.empty());
@@ -93,6 +104,17 @@ TEST(Determinism, CompressSmokeIsBitIdenticalAcrossBackendsAndThreads) {
 TEST(Determinism, PeriodicSmokeIsBitIdenticalAcrossBackendsAndThreads) {
   DEM_REQUIRE_OPENMP();
   expect_bit_identical_across_backends(periodic_smoke(), test_dir());
+}
+
+// Bonded modified-Burgers contacts with the film factor, random strengths, removed bonds and
+// progressive breakage (the break log is filled with atomics and sorted afterwards).
+TEST(Determinism, BondedBurgersSmokeIsBitIdenticalAcrossBackendsAndThreads) {
+  DEM_REQUIRE_OPENMP();
+  const fs::path dir = test_dir();
+  expect_bit_identical_across_backends(burgers_smoke(), dir);
+  const std::vector<double> broken =
+      HistoryWriter::read_column((dir / "serial" / "breaks.h5").string(), "time");
+  EXPECT_GT(broken.size(), 10u) << "the smoke scene should break bonds";
 }
 
 // Control for the comparisons above: another packing seed gives another history, so a

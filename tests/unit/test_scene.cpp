@@ -1,6 +1,9 @@
 // Scene loading, validation, overrides and printing (src/scene/, docs/scene-reference.md).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -51,6 +54,7 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_DOUBLE_EQ(a.material.density, b.material.density);
   EXPECT_DOUBLE_EQ(a.material.density_scale, b.material.density_scale);
   EXPECT_DOUBLE_EQ(a.material.kn, b.material.kn);
+  EXPECT_EQ(a.material.kt, b.material.kt);
   EXPECT_DOUBLE_EQ(a.material.ks, b.material.ks);
   EXPECT_DOUBLE_EQ(a.material.friction, b.material.friction);
 
@@ -58,6 +62,35 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.contact.stiffness, b.contact.stiffness);
   EXPECT_DOUBLE_EQ(a.contact.normal_damping, b.contact.normal_damping);
   EXPECT_DOUBLE_EQ(a.contact.shear_damping, b.contact.shear_damping);
+  auto same_set = [](const BurgersSet& x, const BurgersSet& y, const char* what) {
+    EXPECT_EQ(x.given, y.given) << what;
+    EXPECT_DOUBLE_EQ(x.km, y.km) << what;
+    EXPECT_DOUBLE_EQ(x.cm, y.cm) << what;
+    EXPECT_DOUBLE_EQ(x.kk, y.kk) << what;
+    EXPECT_DOUBLE_EQ(x.ck, y.ck) << what;
+  };
+  same_set(a.contact.burgers.compression, b.contact.burgers.compression, "compression");
+  same_set(a.contact.burgers.tension, b.contact.burgers.tension, "tension");
+  same_set(a.contact.burgers.shear, b.contact.burgers.shear, "shear");
+  EXPECT_DOUBLE_EQ(a.contact.burgers.compression_stiffness,
+                   b.contact.burgers.compression_stiffness);
+  EXPECT_EQ(a.contact.film.enabled, b.contact.film.enabled);
+  EXPECT_DOUBLE_EQ(a.contact.film.half_thickness, b.contact.film.half_thickness);
+  EXPECT_DOUBLE_EQ(a.contact.film.aspect_ratio, b.contact.film.aspect_ratio);
+  EXPECT_DOUBLE_EQ(a.contact.film.a0, b.contact.film.a0);
+  EXPECT_DOUBLE_EQ(a.contact.film.creep_exponent, b.contact.film.creep_exponent);
+
+  EXPECT_EQ(a.bonds.enabled, b.bonds.enabled);
+  EXPECT_DOUBLE_EQ(a.bonds.normal_strength, b.bonds.normal_strength);
+  EXPECT_DOUBLE_EQ(a.bonds.shear_strength, b.bonds.shear_strength);
+  EXPECT_DOUBLE_EQ(a.bonds.grain_normal_strength, b.bonds.grain_normal_strength);
+  EXPECT_DOUBLE_EQ(a.bonds.grain_shear_strength, b.bonds.grain_shear_strength);
+  EXPECT_DOUBLE_EQ(a.bonds.normal_strength_sd, b.bonds.normal_strength_sd);
+  EXPECT_DOUBLE_EQ(a.bonds.shear_strength_sd, b.bonds.shear_strength_sd);
+  EXPECT_EQ(a.bonds.seed, b.bonds.seed);
+  EXPECT_EQ(a.bonds.bond_new_contacts, b.bonds.bond_new_contacts);
+  EXPECT_DOUBLE_EQ(a.bonds.remove_fraction, b.bonds.remove_fraction);
+  EXPECT_EQ(a.bonds.removed_friction, b.bonds.removed_friction);
 
   expect_vec_eq(a.motion.gravity, b.motion.gravity, "motion.gravity");
   EXPECT_DOUBLE_EQ(a.motion.local_damping, b.motion.local_damping);
@@ -162,7 +195,7 @@ TEST(Scene, ShowLoadRoundTripOfDefault) {
   const Scene a = load_default_scene();
   const std::string text = show_scene(a);
   EXPECT_NE(text.find("kn = 20000000.0"), std::string::npos) << text;  // a float, not an int
-  EXPECT_NE(text.find("# N/m, ball normal stiffness"), std::string::npos) << text;
+  EXPECT_NE(text.find("# N/m, ball normal (compressive) stiffness"), std::string::npos) << text;
   const Scene b = load_scene_text(text, "shown.toml");
   expect_same_scene(a, b);
   EXPECT_EQ(b.source, "shown.toml");
@@ -175,7 +208,7 @@ TEST(Scene, ShowLoadRoundTripOfDefault) {
 TEST(Scene, ShowLoadRoundTripWithEveryFieldChanged) {
   Scene a;
   a.run = {"all \"fields\"", "cycle", 123, 0.25, 0.01, 7, "openmp", 42};
-  a.material = {1.1e-3, 0.2, 2700.5, 1e4, 3e7, 4e6, 0.35};
+  a.material = {1.1e-3, 0.2, 2700.5, 1e4, 3e7, std::nullopt, 4e6, 0.35};
   a.contact = {"linear", "contact", 0.05, 0.07};
   a.motion = {{0.0, -0.5, -9.81}, 0.3};
   a.timestep = {0.5, 1e-7, 50};
@@ -204,6 +237,90 @@ TEST(Scene, ShowLoadRoundTripWithEveryFieldChanged) {
   cylinder.remove_at_step = 0;
   a.walls = {platen, cylinder};
   expect_same_scene(a, load_scene_text(show_scene(a), "shown.toml"));
+}
+
+// The bitumen laws' tables (SPEC 5.2-5.5): modified Burgers with film and bonds from grain
+// strengths, then the default model and the bonded linear law with its own Kt.
+TEST(Scene, ShowLoadRoundTripOfBitumenLaws) {
+  Scene a;
+  a.run.steps = 10;
+  a.contact.model = "burgers-modified";
+  a.contact.burgers.compression_stiffness = 0.7e6;
+  a.contact.burgers.tension = {0.36e6, 2.4e6, 0.09e6, 2.4e6, true};
+  a.contact.burgers.shear = {0.12e6, 0.8e6, 0.03e6, 0.8e6, true};
+  a.contact.film = {true, 4e-5, 12.0, 3.0, 1.5};
+  a.bonds.enabled = true;
+  a.bonds.grain_normal_strength = 2e8;
+  a.bonds.grain_shear_strength = 1.5e8;
+  a.bonds.normal_strength_sd = 0.03;
+  a.bonds.seed = 99;
+  a.bonds.bond_new_contacts = true;
+  a.bonds.remove_fraction = 0.2;
+  a.bonds.removed_friction = 0.7;
+  expect_same_scene(a, load_scene_text(show_scene(a), "shown.toml"));
+
+  a.contact.model = "burgers";
+  a.contact.burgers.compression_stiffness = 0;
+  a.contact.burgers.compression = {1e6, 1e7, 1e6, 5e6, true};
+  a.contact.film.enabled = false;
+  expect_same_scene(a, load_scene_text(show_scene(a), "shown.toml"));
+
+  Scene b;
+  b.run.steps = 10;
+  b.material.kt = 1e5;
+  b.bonds.enabled = true;
+  b.bonds.normal_strength = 2.0;
+  b.bonds.shear_strength = std::numeric_limits<double>::infinity();
+  expect_same_scene(b, load_scene_text(show_scene(b), "shown.toml"));
+}
+
+// Bitumen-law settings that are missing, contradictory or meaningless together are errors
+// naming the key (SPEC 5.2-5.5), never silently ignored.
+TEST(Scene, BitumenLawErrorsNameTheKey) {
+  const std::string burgers = std::string(kMinimal) + R"(
+[contact]
+model = "burgers-modified"
+[contact.burgers]
+compression_stiffness = 6e5
+[contact.burgers.tension]
+km = 6e5
+cm = 4.5e6
+kk = 4.5e5
+ck = 3.5e6
+[contact.burgers.shear]
+km = 6e5
+cm = 4.5e6
+kk = 4.5e5
+ck = 3.5e6
+)";
+  EXPECT_NO_THROW(load_scene_text(burgers, "b.toml"));
+  expect_scene_error(burgers, "contact.burgers.shear.ck", {"contact.burgers.shear.ck=0"});
+  expect_scene_error(burgers, "contact.burgers.tension.spring",
+                     {"contact.burgers.tension.spring=1"});
+  expect_scene_error(burgers, "contact.burgers.compression_stiffness",
+                     {"contact.burgers.compression_stiffness=0"});
+  expect_scene_error(burgers, "contact.burgers.compression",
+                     {"contact.burgers.compression={km=1,cm=1,kk=1,ck=1}"});
+  expect_scene_error(burgers, "contact.burgers.compression", {"contact.model=\"burgers\""});
+  expect_scene_error(burgers, "contact.film.enabled", {"contact.film.enabled=true"});
+  expect_scene_error(burgers, "contact.normal_damping", {"contact.normal_damping=0.1"});
+  expect_scene_error(burgers, "material.kt", {"material.kt=1e5"});
+  expect_scene_error(kMinimal, "contact.burgers", {"contact.burgers.compression_stiffness=1"});
+  expect_scene_error(kMinimal, "contact.film.enabled", {"contact.film.enabled=true"});
+  expect_scene_error(kMinimal, "material.kt", {"material.kt=1e5"});
+  expect_scene_error(kMinimal, "bonds.normal_strength", {"bonds.enabled=true"});
+  expect_scene_error(kMinimal, "bonds.normal_strength",
+                     {"bonds.enabled=true", "bonds.normal_strength=1", "bonds.shear_strength=1",
+                      "bonds.grain_normal_strength=1e8"});
+  expect_scene_error(kMinimal, "bonds.remove_fraction",
+                     {"bonds.enabled=true", "bonds.normal_strength=1", "bonds.shear_strength=1",
+                      "bonds.remove_fraction=1.5"});
+  expect_scene_error(kMinimal, "bonds.normal_strength_sd", {"bonds.normal_strength_sd=-1"});
+  const Scene ok = load_scene_text(kMinimal, "ok.toml",
+                                   {"bonds.enabled=true", "bonds.normal_strength=inf",
+                                    "bonds.grain_shear_strength=2e8", "material.kt=1e5"});
+  EXPECT_TRUE(std::isinf(ok.bonds.normal_strength));
+  EXPECT_EQ(ok.material.kt, 1e5);
 }
 
 TEST(Scene, OverridesChangeValues) {

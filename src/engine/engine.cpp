@@ -424,18 +424,9 @@ void Engine::replicate(int nx, int ny, int nz) {
   *this = std::move(fresh);
 }
 
-Measurements Engine::measure() {
-  Measurements m;
+std::vector<WallLoad> Engine::wall_loads() {
+  std::vector<WallLoad> loads;
   with_backend(settings_.backend, [&](auto exec) {
-    const BallSums bs = ball_sums(exec, particles_);
-    const PairSums ps = std::visit([](auto& c) { return c.sums(); }, contacts_);
-    m.bonds = static_cast<int>(ps.bonded);
-    m.removed_bonds = static_cast<int>(ps.removed);
-    m.broken_bonds = static_cast<std::int64_t>(breaks_.size());
-    m.kinetic_energy = bs.kinetic + bs.rotational;
-    m.stored_energy = ps.stored;
-    m.contacts = static_cast<int>(ps.touching);
-    double force_sum = ps.force_sum, force_count = ps.touching;
     const WallSet ws = device_walls();
     const double gap = platen_gap();
     double cylinder_radius = 0;
@@ -449,20 +440,41 @@ Measurements Engine::measure() {
         load.force = {s.force[0], s.force[1], s.force[2]};
         load.normal = s.radial;
         load.contacts = static_cast<int>(s.contacts);
-        m.stored_energy += s.stored;
-        force_sum += s.magnitude_sum;
-        force_count += s.contacts;
-        double area = 0;
+        load.stored_energy = s.stored;
+        load.force_magnitude_sum = s.magnitude_sum;
+        // SPEC 6: platen area = current sample cross-section; cylinder 2 pi R H.
         if (walls_[w].type == kPlaten) {
           const double r = cylinder_radius > 0 ? cylinder_radius : walls_[w].radius;
-          area = std::numbers::pi * r * r;
+          load.area = std::numbers::pi * r * r;
         } else {
           const double h = gap > 0 ? gap : walls_[w].height;
-          area = 2.0 * std::numbers::pi * walls_[w].radius * h;
+          load.area = 2.0 * std::numbers::pi * walls_[w].radius * h;
         }
-        load.stress = area > 0 ? load.normal / area : 0.0;
+        load.stress = load.area > 0 ? load.normal / load.area : 0.0;
       }
-      m.walls.push_back(load);
+      loads.push_back(load);
+    }
+  });
+  return loads;
+}
+
+Measurements Engine::measure() {
+  Measurements m;
+  with_backend(settings_.backend, [&](auto exec) {
+    const BallSums bs = ball_sums(exec, particles_);
+    const PairSums ps = std::visit([](auto& c) { return c.sums(); }, contacts_);
+    m.bonds = static_cast<int>(ps.bonded);
+    m.removed_bonds = static_cast<int>(ps.removed);
+    m.broken_bonds = static_cast<std::int64_t>(breaks_.size());
+    m.kinetic_energy = bs.kinetic + bs.rotational;
+    m.stored_energy = ps.stored;
+    m.contacts = static_cast<int>(ps.touching);
+    double force_sum = ps.force_sum, force_count = ps.touching;
+    m.walls = wall_loads();
+    for (const WallLoad& load : m.walls) {
+      m.stored_energy += load.stored_energy;
+      force_sum += load.force_magnitude_sum;
+      force_count += load.contacts;
     }
     const int n = particles_.n;
     m.mean_unbalanced = n ? bs.net_force / n : 0.0;

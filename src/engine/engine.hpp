@@ -51,7 +51,10 @@ struct WallLoad {
   Vec3 force{0, 0, 0};  // N, total force of the balls on the wall
   double normal = 0;    // N, compressive normal load (platen: along -n; cylinder: outward)
   double stress = 0;    // Pa, normal load / area (SPEC 6)
+  double area = 0;      // m^2, platen: sample cross-section; cylinder: 2 pi R H
   int contacts = 0;
+  double stored_energy = 0;        // J, in the wall's contacts
+  double force_magnitude_sum = 0;  // N, sum of |F| over its contacts
 };
 
 struct Measurements {
@@ -115,6 +118,8 @@ class Engine {
   double platen_gap() const;
 
   Measurements measure();
+  // Loads of the walls alone (cheaper than measure(); the servo's input).
+  std::vector<WallLoad> wall_loads();
 
   int ball_count() const { return particles_.n; }
   std::int64_t step_count() const { return step_; }

@@ -17,6 +17,14 @@ double AxialStrainGauge::strain(const Engine& engine) const {
   return length0_ > 0 ? (length(engine) - length0_) / length0_ : 0.0;
 }
 
+std::vector<ServoTarget> servo_targets(const Scene& scene) {
+  std::vector<ServoTarget> targets;
+  for (const WallSettings& w : scene.walls)
+    if (w.servo_stress)
+      targets.push_back({w.name, *w.servo_stress, w.servo_relaxation, w.servo_max_speed});
+  return targets;
+}
+
 namespace {
 
 void check_finite(const Engine& engine, const Measurements& m) {
@@ -44,6 +52,7 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
     engine.walls()[w].radial_velocity = scene.walls[w].radial_velocity;
   }
   engine.set_strain_rate(scene.domain.strain_rate);
+  WallServo servo(engine, servo_targets(scene));
   const AxialStrainGauge gauge(engine);
   MainStageReport report;
   report.timestep = choose_timestep(engine, scene.timestep, false);
@@ -58,6 +67,8 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
   };
   for (const WallSettings& w : scene.walls)
     if (w.remove_at_step == 0) engine.remove_wall(w.name);
+  const std::int64_t servo_every = run.servo_every;
+  servo.update(engine, servo_every);
   measure_and_record();
   // Stop checks every few steps keep strain/time limits sharp without a host sync per step.
   constexpr std::int64_t kCheckEvery = 10;
@@ -81,6 +92,7 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
       const std::int64_t at = scene.walls[w].remove_at_step;
       if (at > done) chunk = std::min(chunk, at - done);
     }
+    if (!servo.empty()) chunk = std::min(chunk, servo_every - done % servo_every);
     if (scene.timestep.update_every > 0) {
       const std::int64_t to_update =
           scene.timestep.update_every - done % scene.timestep.update_every;
@@ -90,6 +102,7 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
     done += chunk;
     for (std::size_t w = 0; w < scene.walls.size(); ++w)
       if (scene.walls[w].remove_at_step == done) engine.remove_wall(scene.walls[w].name);
+    if (!servo.empty() && done % servo_every == 0) servo.update(engine, servo_every);
     if (scene.timestep.update_every > 0 && done % scene.timestep.update_every == 0)
       report.timestep = choose_timestep(engine, scene.timestep, false);
     if (done % run.history_every == 0) measure_and_record();
@@ -98,6 +111,7 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
   report.steps = engine.step_count() - start_step;
   report.simulated_time = engine.time() - start_time;
   report.axial_strain = gauge.strain(engine);
+  report.servo_error = servo.relative_error();
   return report;
 }
 

@@ -1,5 +1,6 @@
-// Main stage of the "compress" protocol: walls move at their prescribed velocities and the
-// periodic box deforms at its strain rate until the step, time or axial-strain limit.
+// Main stage of the "compress" protocol: walls move at their prescribed velocities (or under
+// servo control, SPEC 6) and the periodic box deforms at its strain rate until the step,
+// time or axial-strain limit.
 #pragma once
 
 #include <cstdint>
@@ -7,6 +8,7 @@
 #include <string>
 
 #include "engine/engine.hpp"
+#include "protocol/servo.hpp"
 #include "protocol/timestep_choice.hpp"
 #include "scene/scene.hpp"
 
@@ -31,7 +33,11 @@ struct MainStageReport {
   double axial_strain = 0;
   std::string stop_reason;
   TimestepChoice timestep;
+  double servo_error = 0;  // relative stress error of the servo-controlled walls at the end
 };
+
+// The scene's servo-controlled walls (wall.servo_stress set).
+std::vector<ServoTarget> servo_targets(const Scene& scene);
 
 using Recorder = std::function<void(Engine&, const Measurements&, double axial_strain)>;
 

@@ -58,6 +58,7 @@ RunSettings read_run(const std::string& file, const toml::table& root) {
   r.number("time", s.time, kNonNegative);
   r.number("max_axial_strain", s.max_axial_strain, kUnitBelowOne);
   r.integer("history_every", s.history_every, 1);
+  r.integer("servo_every", s.servo_every, 1);
   r.choice("backend", s.backend, {"default", "serial", "openmp", "cuda"});
   r.seed("seed", s.seed);
   r.finish("[run]");
@@ -306,6 +307,21 @@ WallSettings read_wall(const std::string& file, const toml::node& node, std::siz
   if (platen) r.vector("velocity", w.velocity);
   if (!platen) r.number("radial_velocity", w.radial_velocity, kFinite);
   r.integer("remove_at_step", w.remove_at_step, -1);
+  if (r.has("servo_stress")) {
+    double target = 0;
+    r.number("servo_stress", target, kNonNegative);
+    w.servo_stress = target;
+    const bool moving = platen ? (w.velocity != Vec3d{0.0, 0.0, 0.0}) : w.radial_velocity != 0;
+    if (moving)
+      r.fail(platen ? "velocity" : "radial_velocity",
+             "no prescribed motion on a servo-controlled wall (servo_stress is set)",
+             platen ? vector_text(w.velocity) : fmt::format("{}", w.radial_velocity));
+  } else {
+    double unused = 0;
+    r.number("servo_stress", unused, kNonNegative);
+  }
+  r.number("servo_relaxation", w.servo_relaxation, kUnitAboveZero);
+  r.number("servo_max_speed", w.servo_max_speed, kPositive);
   r.finish(platen ? "a platen wall" : "a cylinder wall");
   if (platen) {
     const double norm = std::hypot(w.normal[0], w.normal[1], w.normal[2]);

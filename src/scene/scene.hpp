@@ -21,6 +21,7 @@ struct RunSettings {
   double time = 0.0;                  // s, simulated time of the main stage (0: use steps)
   double max_axial_strain = 0.0;      // stop when |platen strain| reaches this (0: off)
   std::int64_t history_every = 100;   // steps between history records
+  std::int64_t servo_every = 1;       // steps between servo updates (SPEC 6)
   std::string backend = "default";    // "default" | "serial" | "openmp" | "cuda"
   std::uint64_t seed = 1;             // random seed (packing)
 };
@@ -134,6 +135,11 @@ struct WallSettings {
   Vec3d velocity{0.0, 0.0, 0.0};     // m/s, platen translation velocity
   double radial_velocity = 0.0;      // m/s, cylinder radius rate (positive = opening)
   std::int64_t remove_at_step = -1;  // delete the wall at this step of the main stage (-1: never)
+  // Servo control (SPEC 6) in the main stage: the wall moves so that its stress reaches
+  // servo_stress; unset: the wall follows velocity / radial_velocity.
+  std::optional<double> servo_stress;  // Pa, compressive target
+  double servo_relaxation = 0.5;       // alpha of G = alpha A / (kn Nc dt), (0, 1]
+  double servo_max_speed = 0.5;        // m/s, cap on |v|
 };
 
 struct Scene {

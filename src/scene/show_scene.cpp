@@ -88,6 +88,10 @@ void show_wall(Printer& p, const WallSettings& w) {
     p.key("radial_velocity", real(w.radial_velocity),
           "m/s, cylinder radius rate, positive = opening (main stage)");
   p.key("remove_at_step", w.remove_at_step, "steps, delete at this main-stage step (-1: never)");
+  if (w.servo_stress)
+    p.key("servo_stress", real(*w.servo_stress), "Pa, servo target stress (SPEC 6)");
+  p.key("servo_relaxation", real(w.servo_relaxation), "-, servo relaxation factor alpha");
+  p.key("servo_max_speed", real(w.servo_max_speed), "m/s, servo speed cap");
 }
 
 void show_burgers_set(Printer& p, std::string_view table, const BurgersSet& b) {
@@ -164,6 +168,7 @@ std::string show_scene(const Scene& s) {
   p.key("max_axial_strain", real(s.run.max_axial_strain),
         "-, stop when |platen strain| reaches this (0: off)");
   p.key("history_every", s.run.history_every, "steps, between history records");
+  p.key("servo_every", s.run.servo_every, "steps, between servo updates");
   p.key("backend", text(s.run.backend), "-, \"default\" | \"serial\" | \"openmp\" | \"cuda\"");
   p.key("seed", s.run.seed, "-, random seed (packing)");
 

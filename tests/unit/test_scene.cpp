@@ -46,6 +46,7 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_DOUBLE_EQ(a.run.time, b.run.time);
   EXPECT_DOUBLE_EQ(a.run.max_axial_strain, b.run.max_axial_strain);
   EXPECT_EQ(a.run.history_every, b.run.history_every);
+  EXPECT_EQ(a.run.servo_every, b.run.servo_every);
   EXPECT_EQ(a.run.backend, b.run.backend);
   EXPECT_EQ(a.run.seed, b.run.seed);
 
@@ -133,6 +134,9 @@ void expect_same_scene(const Scene& a, const Scene& b) {
     expect_vec_eq(x.velocity, y.velocity, "wall.velocity");
     EXPECT_DOUBLE_EQ(x.radial_velocity, y.radial_velocity);
     EXPECT_EQ(x.remove_at_step, y.remove_at_step);
+    EXPECT_EQ(x.servo_stress, y.servo_stress);
+    EXPECT_DOUBLE_EQ(x.servo_relaxation, y.servo_relaxation);
+    EXPECT_DOUBLE_EQ(x.servo_max_speed, y.servo_max_speed);
   }
 }
 
@@ -207,7 +211,7 @@ TEST(Scene, ShowLoadRoundTripOfDefault) {
 
 TEST(Scene, ShowLoadRoundTripWithEveryFieldChanged) {
   Scene a;
-  a.run = {"all \"fields\"", "cycle", 123, 0.25, 0.01, 7, "openmp", 42};
+  a.run = {"all \"fields\"", "cycle", 123, 0.25, 0.01, 7, 3, "openmp", 42};
   a.material = {1.1e-3, 0.2, 2700.5, 1e4, 3e7, std::nullopt, 4e6, 0.35};
   a.contact = {"linear", "contact", 0.05, 0.07};
   a.motion = {{0.0, -0.5, -9.81}, 0.3};
@@ -235,7 +239,13 @@ TEST(Scene, ShowLoadRoundTripWithEveryFieldChanged) {
   cylinder.friction = 0.2;
   cylinder.radial_velocity = -1e-4;
   cylinder.remove_at_step = 0;
-  a.walls = {platen, cylinder};
+  cylinder.servo_relaxation = 0.3;
+  cylinder.servo_max_speed = 0.02;
+  WallSettings servo = cylinder;
+  servo.name = "servo-ring";
+  servo.radial_velocity = 0;
+  servo.servo_stress = 1e5;
+  a.walls = {platen, cylinder, servo};
   expect_same_scene(a, load_scene_text(show_scene(a), "shown.toml"));
 }
 

@@ -1,5 +1,7 @@
 #include "bench_pack.hpp"
 
+#include "protocol/contact_stage.hpp"
+
 #include <fmt/format.h>
 
 #include <chrono>
@@ -152,6 +154,7 @@ TimestepChoice start_main_stage(Engine& engine, const Scene& scene) {
     engine.walls()[w].radial_velocity = scene.walls[w].radial_velocity;
   }
   engine.set_strain_rate(scene.domain.strain_rate);
+  install_contact_model(engine, scene);
   return choose_timestep(engine, scene.timestep, false);
 }
 

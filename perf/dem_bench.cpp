@@ -11,7 +11,8 @@
 // 3. the main stage's set-up (strain rate, timestep via choose_timestep), W untimed steps,
 //    then S timed steps of Engine::cycle; prints one machine-readable line
 //      DEM_BENCH N=... threads=... steps=... seconds=... pps=... contacts_per_ball=... ...
-//    pps = N x S / seconds (particle-steps per second).
+//    pps = N x S / seconds (particle-steps per second); ns_per_contact_update = seconds /
+//    (S x touching-or-bonded contacts at the end), the whole step's cost per contact.
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
@@ -77,10 +78,11 @@ int run(const dem::Scene& scene, int threads, std::int64_t warmup, std::int64_t 
   fmt::print(
       "DEM_BENCH N={} threads={} steps={} seconds={:.6f} pps={:.0f} contacts_per_ball={:.3f} "
       "pairs_per_ball={:.3f} builds={} warmup={} warmup_seconds={:.3f} dt={:.6g} "
-      "t_crit={:.6g} backend={}\n",
+      "t_crit={:.6g} backend={} model={} bonds={} ns_per_contact_update={:.3f}\n",
       n, concurrency, steps, seconds, pps, m.coordination,
       static_cast<double>(engine->pair_count()) / n, builds, warmup, warm_s, dt.dt, dt.t_crit,
-      dem::backend_name(backend));
+      dem::backend_name(backend), scene.contact.model, m.bonds,
+      m.contacts > 0 ? seconds * 1e9 / (static_cast<double>(steps) * m.contacts) : 0.0);
   return 0;
 }
 

@@ -506,6 +506,18 @@ void Engine::set_positions(const std::vector<Vec3>& x) {
   rebuild_pending_ = true;
 }
 
+std::vector<int> Engine::contact_counts() const {
+  std::vector<int> count(particles_.n, 0);
+  for (const ContactRecord& c : contacts()) ++count[c.i], ++count[c.j];
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    if (!walls_[w].active) continue;
+    auto f = host_copy(wall_state_.force[w]);
+    for (int b = 0; b < particles_.n; ++b)
+      if (f(b, 0) != 0 || f(b, 1) != 0 || f(b, 2) != 0) ++count[b];
+  }
+  return count;
+}
+
 std::vector<Engine::ContactRecord> Engine::contacts() const {
   return std::visit([&](const auto& c) { return c.records(particles_); }, contacts_);
 }

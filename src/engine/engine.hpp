@@ -144,6 +144,8 @@ class Engine {
   // Touching or bonded ball-ball contacts: (i, j), force on j, stored shear force on j.
   using ContactRecord = dem::ContactRecord;
   std::vector<ContactRecord> contacts() const;
+  // Contacts per ball: engaged ball-ball contacts plus touching walls (SPEC 7, step 6).
+  std::vector<int> contact_counts() const;
 
   const ParticleViews& particles() const { return particles_; }
 

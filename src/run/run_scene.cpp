@@ -13,6 +13,7 @@
 #include "protocol/compress.hpp"
 #include "protocol/contact_stage.hpp"
 #include "protocol/pack_stage.hpp"
+#include "protocol/prepare_stage.hpp"
 #include "protocol/scene_setup.hpp"
 #include "scene/show_scene.hpp"
 
@@ -145,10 +146,29 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   const PackReport pack = grow_and_settle(engine, scene);
   say(fmt::format("pack: {} balls, solid fraction {:.4f}, coordination {:.3f}, {:.1f} s",
                   engine.ball_count(), pack.solid_fraction, pack.coordination, pack.wall_time_s));
+  PrepareReport prep;
+  if (scene.prepare.enabled) {
+    say("preparing the specimen (SPEC 7: radius reduction, >= 4 contacts)");
+    prep = prepare_specimen(engine, scene);
+    say(
+        fmt::format("specimen: isotropic stress {:.4g} Pa after {} reductions (radius x {:.5f}), "
+                    "{:.1f} % of balls had < {} contacts, {} enlargement rounds, coordination "
+                    "{:.3f}, {:.1f} s",
+                    prep.isotropic_stress, prep.reduction.rounds, prep.reduction.radius_factor,
+                    100 * prep.enlarge.initial_fraction, scene.prepare.min_contacts,
+                    prep.enlarge.rounds, prep.coordination, prep.wall_time_s));
+  }
   const ContactStageReport contacts = install_contact_model(engine, scene);
   if (scene.bonds.enabled)
     say(fmt::format("contacts: model {}, {} bonds made, {} removed", contacts.model,
                     contacts.bonds_made, contacts.bonds_removed));
+  if (scene.prepare.enabled) {
+    prep.finish = finish_specimen(engine, scene);
+    prep.finish_mode = scene.prepare.finish;
+    say(fmt::format("specimen finished ({}): {} steps, unbalanced ratio {:.3g}{}",
+                    scene.prepare.finish, prep.finish.steps, prep.finish.unbalanced_ratio,
+                    prep.finish.reached ? "" : " (equilibrium NOT reached)"));
+  }
   // A fixed timestep above the critical one is bad input: refuse it before any output.
   choose_timestep(engine, scene.timestep, false);
   prepare_run_directory(opt.out_dir);
@@ -226,6 +246,25 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   cj["bonds_made"] = contacts.bonds_made;
   cj["bonds_removed"] = contacts.bonds_removed;
   summary["contacts"] = cj;
+  if (scene.prepare.enabled) {
+    JsonValue sj = JsonValue::object();
+    sj["isotropic_stress_Pa"] = prep.isotropic_stress;
+    sj["target_stress_Pa"] = scene.prepare.target_stress;
+    sj["coordination_number"] = prep.coordination;
+    sj["min_contacts_per_ball"] = prep.min_contacts_found;
+    sj["fraction_below_min_contacts"] = prep.enlarge.initial_fraction;
+    sj["radius_reductions"] = prep.reduction.rounds;
+    sj["radius_factor"] = prep.reduction.radius_factor;
+    sj["stress_before_reduction_Pa"] = prep.reduction.stress_before;
+    sj["enlarge_rounds"] = prep.enlarge.rounds;
+    sj["steps"] = prep.reduction.steps + prep.enlarge.steps + prep.finish.steps;
+    sj["finish"] = prep.finish_mode;
+    sj["finish_unbalanced_ratio"] = prep.finish.unbalanced_ratio;
+    sj["finish_equilibrium_reached"] = prep.finish.reached;
+    sj["equilibrium_ratio"] = scene.prepare.equilibrium_ratio;
+    sj["wall_time_s"] = prep.wall_time_s;
+    summary["preparation"] = sj;
+  }
 
   const Measurements m = engine.measure();
   JsonValue results = JsonValue::object();

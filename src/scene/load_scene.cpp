@@ -289,6 +289,34 @@ PackSettings read_pack(const std::string& file, const toml::table& root,
 
 // Platens and cylinders share the common keys; each type has its own motion and shape keys,
 // and a key of the other type is rejected rather than ignored.
+PrepareSettings read_prepare(const std::string& file, const toml::table& root) {
+  PrepareSettings s;
+  TableReader r(file, "prepare", section(file, root, "prepare"));
+  r.boolean("enabled", s.enabled);
+  r.number("target_stress", s.target_stress, kNonNegative);
+  r.number("equilibrium_ratio", s.equilibrium_ratio, kPositive);
+  r.integer("check_every", s.check_every, 1);
+  r.integer("max_settle_steps", s.max_settle_steps, 1);
+  std::int64_t reductions = s.max_reductions, contacts = s.min_contacts,
+               rounds = s.max_enlarge_rounds;
+  r.integer("max_reductions", reductions, 0);
+  r.integer("min_contacts", contacts, 0);
+  r.integer("max_enlarge_rounds", rounds, 0);
+  s.max_reductions = static_cast<int>(std::min<std::int64_t>(reductions, 1 << 20));
+  s.min_contacts = static_cast<int>(std::min<std::int64_t>(contacts, 64));
+  s.max_enlarge_rounds = static_cast<int>(std::min<std::int64_t>(rounds, 1 << 20));
+  r.number("enlarge_factor", s.enlarge_factor, {1.0, 2.0, true, false});
+  r.choice("finish", s.finish, {"remove-lateral", "isotropic-servo", "none"});
+  r.name("lateral_wall", s.lateral_wall);
+  r.number("confining_stress", s.confining_stress, kNonNegative);
+  r.finish("[prepare]");
+  if (s.enabled && s.finish == "isotropic-servo" && !(s.confining_stress > 0))
+    throw SceneError(file, "prepare.confining_stress",
+                     "a number > 0 (Pa) for finish = \"isotropic-servo\"",
+                     fmt::format("{}", s.confining_stress));
+  return s;
+}
+
 WallSettings read_wall(const std::string& file, const toml::node& node, std::size_t index) {
   const std::string path = fmt::format("wall[{}]", index);
   if (!node.is_table()) throw SceneError(file, path, "a table ([[wall]] entry)", describe(node));
@@ -375,13 +403,12 @@ void check_contact_combination(const std::string& file, const Scene& scene) {
 Scene read_scene(const std::string& file, const toml::table& root) {
   static constexpr std::string_view kTables[] = {"run",    "material", "contact",   "bonds",
                                                  "motion", "timestep", "neighbour", "domain",
-                                                 "pack",   "wall"};
+                                                 "pack",   "prepare",  "wall"};
   for (auto&& [k, v] : root) {
     if (std::find(std::begin(kTables), std::end(kTables), k.str()) == std::end(kTables))
       throw SceneError(file, std::string(k.str()),
                        "a top-level table ([run], [material], [contact], [bonds], [motion], "
-                       "[timestep], "
-                       "[neighbour], [domain], [pack]) or [[wall]]",
+                       "[timestep], [neighbour], [domain], [pack], [prepare]) or [[wall]]",
                        "an unknown key");
   }
   Scene scene;
@@ -394,8 +421,16 @@ Scene read_scene(const std::string& file, const toml::table& root) {
   scene.neighbour = read_neighbour(file, root);
   scene.domain = read_domain(file, root);
   scene.pack = read_pack(file, root, scene.domain);
+  scene.prepare = read_prepare(file, root);
   scene.walls = read_walls(file, root);
   check_contact_combination(file, scene);
+  if (scene.prepare.enabled && scene.prepare.finish == "remove-lateral") {
+    const auto& w = scene.walls;
+    if (std::none_of(w.begin(), w.end(),
+                     [&](const WallSettings& x) { return x.name == scene.prepare.lateral_wall; }))
+      throw SceneError(file, "prepare.lateral_wall", "the name of a [[wall]]",
+                       in_quotes(scene.prepare.lateral_wall));
+  }
   return scene;
 }
 

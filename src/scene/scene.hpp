@@ -122,6 +122,22 @@ struct PackSettings {
   std::array<int, 3> tile{1, 1, 1};      // replicate a periodic box pack nx x ny x nz times
 };
 
+// Specimen preparation after packing (SPEC 7, steps 4-8), run when enabled.
+struct PrepareSettings {
+  bool enabled = false;
+  double target_stress = 100.0;       // Pa, isotropic wall stress to reduce the radii to (step 5)
+  double equilibrium_ratio = 1.0e-3;  // unbalanced / mean contact force that counts as equilibrium
+  std::int64_t check_every = 200;     // steps between equilibrium checks
+  std::int64_t max_settle_steps = 200000;  // steps allowed for one equilibration
+  int max_reductions = 60;                 // radius-reduction rounds allowed (step 5)
+  int min_contacts = 4;                    // step 6: every ball ends with at least this many
+  double enlarge_factor = 1.01;            // step 6: radius factor of a ball with too few contacts
+  int max_enlarge_rounds = 100;            // step 6: rounds allowed
+  std::string finish = "remove-lateral";   // step 8: "remove-lateral" | "isotropic-servo" | "none"
+  std::string lateral_wall = "lateral";    // the wall deleted by "remove-lateral"
+  double confining_stress = 0.0;           // Pa, step 8 "isotropic-servo": every wall's target
+};
+
 struct WallSettings {
   std::string name;                  // unique, e.g. "top", "bottom", "lateral"
   std::string type = "platen";       // "platen" (finite disc) or "cylinder" (inward facing)
@@ -153,6 +169,7 @@ struct Scene {
   NeighbourSettings neighbour;
   DomainSettings domain;
   PackSettings pack;
+  PrepareSettings prepare;
   std::vector<WallSettings> walls;
 };
 

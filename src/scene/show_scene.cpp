@@ -220,6 +220,22 @@ std::string show_scene(const Scene& s) {
   p.key("local_damping", real(s.pack.local_damping), "-, local damping while growing and settling");
   p.key("tile", counts(s.pack.tile), "-, replicate a periodic box pack nx, ny, nz times");
 
+  p.header("[prepare]");
+  const PrepareSettings& q = s.prepare;
+  p.key("enabled", fmt::format("{}", q.enabled), "-, specimen preparation after packing (SPEC 7)");
+  p.key("target_stress", real(q.target_stress), "Pa, isotropic stress the radii are reduced to");
+  p.key("equilibrium_ratio", real(q.equilibrium_ratio),
+        "-, unbalanced / mean contact force counted as equilibrium");
+  p.key("check_every", q.check_every, "steps, between equilibrium checks");
+  p.key("max_settle_steps", q.max_settle_steps, "steps, allowed for one equilibration");
+  p.key("max_reductions", q.max_reductions, "-, radius-reduction rounds allowed");
+  p.key("min_contacts", q.min_contacts, "-, contacts every ball must end with");
+  p.key("enlarge_factor", real(q.enlarge_factor), "-, radius factor for a ball with too few");
+  p.key("max_enlarge_rounds", q.max_enlarge_rounds, "-, enlargement rounds allowed");
+  p.key("finish", text(q.finish), "-, \"remove-lateral\" | \"isotropic-servo\" | \"none\"");
+  p.key("lateral_wall", text(q.lateral_wall), "-, wall deleted by \"remove-lateral\"");
+  p.key("confining_stress", real(q.confining_stress), "Pa, \"isotropic-servo\" target");
+
   for (const WallSettings& w : s.walls) show_wall(p, w);
   return p.take();
 }

@@ -118,6 +118,19 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_DOUBLE_EQ(a.pack.local_damping, b.pack.local_damping);
   EXPECT_EQ(a.pack.tile, b.pack.tile);
 
+  EXPECT_EQ(a.prepare.enabled, b.prepare.enabled);
+  EXPECT_DOUBLE_EQ(a.prepare.target_stress, b.prepare.target_stress);
+  EXPECT_DOUBLE_EQ(a.prepare.equilibrium_ratio, b.prepare.equilibrium_ratio);
+  EXPECT_EQ(a.prepare.check_every, b.prepare.check_every);
+  EXPECT_EQ(a.prepare.max_settle_steps, b.prepare.max_settle_steps);
+  EXPECT_EQ(a.prepare.max_reductions, b.prepare.max_reductions);
+  EXPECT_EQ(a.prepare.min_contacts, b.prepare.min_contacts);
+  EXPECT_DOUBLE_EQ(a.prepare.enlarge_factor, b.prepare.enlarge_factor);
+  EXPECT_EQ(a.prepare.max_enlarge_rounds, b.prepare.max_enlarge_rounds);
+  EXPECT_EQ(a.prepare.finish, b.prepare.finish);
+  EXPECT_EQ(a.prepare.lateral_wall, b.prepare.lateral_wall);
+  EXPECT_DOUBLE_EQ(a.prepare.confining_stress, b.prepare.confining_stress);
+
   ASSERT_EQ(a.walls.size(), b.walls.size());
   for (std::size_t i = 0; i < a.walls.size(); ++i) {
     const WallSettings& x = a.walls[i];
@@ -246,6 +259,7 @@ TEST(Scene, ShowLoadRoundTripWithEveryFieldChanged) {
   servo.radial_velocity = 0;
   servo.servo_stress = 1e5;
   a.walls = {platen, cylinder, servo};
+  a.prepare = {true, 50.0, 2e-3, 100, 5000, 10, 5, 1.02, 7, "isotropic-servo", "ring", 1e4};
   expect_same_scene(a, load_scene_text(show_scene(a), "shown.toml"));
 }
 

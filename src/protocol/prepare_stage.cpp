@@ -1,0 +1,189 @@
+#include "protocol/prepare_stage.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "protocol/servo.hpp"
+
+namespace dem {
+
+EquilibriumReport settle_to_equilibrium(Engine& engine, const PrepareSettings& p) {
+  EquilibriumReport r;
+  while (r.steps < p.max_settle_steps) {
+    const std::int64_t n = std::min(p.check_every, p.max_settle_steps - r.steps);
+    engine.cycle(n);
+    r.steps += n;
+    r.unbalanced_ratio = engine.measure().unbalanced_ratio;
+    if (r.unbalanced_ratio <= p.equilibrium_ratio) {
+      r.reached = true;
+      break;
+    }
+  }
+  return r;
+}
+
+double isotropic_wall_stress(Engine& engine) {
+  double load = 0, area = 0;
+  const std::vector<WallLoad> loads = engine.wall_loads();
+  for (std::size_t w = 0; w < loads.size(); ++w) {
+    if (!engine.walls()[w].active) continue;
+    load += loads[w].normal;
+    area += loads[w].area;
+  }
+  return area > 0 ? load / area : 0.0;
+}
+
+namespace {
+
+// Mean overlap / mean diameter of the touching ball-ball contacts.
+double mean_relative_overlap(const Engine& engine) {
+  const auto contacts = engine.contacts();
+  const auto radii = engine.radii();
+  double overlap = 0, diameter = 0;
+  int n = 0;
+  for (const auto& c : contacts) {
+    if (!(c.overlap > 0)) continue;
+    overlap += c.overlap;
+    diameter += radii[c.i] + radii[c.j];
+    ++n;
+  }
+  return n > 0 && diameter > 0 ? overlap / diameter : 0.0;
+}
+
+}  // namespace
+
+ReductionReport reduce_to_target_stress(Engine& engine, const PrepareSettings& p) {
+  ReductionReport r;
+  r.stress_before = r.stress_after = isotropic_wall_stress(engine);
+  while (r.stress_after > p.target_stress) {
+    if (r.rounds >= p.max_reductions)
+      throw std::runtime_error(fmt::format(
+          "preparation: the isotropic stress is still {:.4g} Pa after {} radius reductions "
+          "(target prepare.target_stress = {:.4g} Pa); raise prepare.max_reductions or "
+          "prepare.max_settle_steps",
+          r.stress_after, r.rounds, p.target_stress));
+    // The stress is carried by the overlaps: remove half the mean overlap (relative to the
+    // diameter) per round, so that the reduction converges geometrically without
+    // overshooting into a loose pack.
+    const double shrink = 1.0 - 0.5 * std::max(mean_relative_overlap(engine), 1e-7);
+    engine.scale_radii(shrink);
+    r.radius_factor *= shrink;
+    r.steps += settle_to_equilibrium(engine, p).steps;
+    r.stress_after = isotropic_wall_stress(engine);
+    ++r.rounds;
+  }
+  return r;
+}
+
+namespace {
+
+// The radius increase that closes the `need`-th smallest surface gap between ball b and
+// the balls it does not touch, plus a sliver (1e-5 R) so that the contact forms with an
+// almost zero force: the smallest enlargement that gives b its missing contacts.
+double growth_to_touch(int b, int need, const std::vector<Vec3>& x, const std::vector<double>& r) {
+  std::vector<double> gaps;
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    if (static_cast<int>(j) == b) continue;
+    const double dx = x[j][0] - x[b][0], dy = x[j][1] - x[b][1], dz = x[j][2] - x[b][2];
+    const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - r[j] - r[b];
+    if (gap > 0 && gap < 2 * r[b]) gaps.push_back(gap);
+  }
+  if (static_cast<int>(gaps.size()) < need) return 2 * r[b];
+  std::nth_element(gaps.begin(), gaps.begin() + (need - 1), gaps.end());
+  return gaps[need - 1] + 1e-5 * r[b];
+}
+
+}  // namespace
+
+EnlargeReport enlarge_loose_balls(Engine& engine, const PrepareSettings& p) {
+  EnlargeReport r;
+  bool first = true;
+  while (true) {
+    const std::vector<int> counts = engine.contact_counts();
+    const std::vector<Vec3> x = engine.positions();
+    std::vector<double> radii = engine.radii();
+    const std::vector<double> before = radii;
+    int loose = 0;
+    for (std::size_t b = 0; b < counts.size(); ++b) {
+      if (counts[b] >= p.min_contacts) continue;
+      // Grow just enough to touch the missing neighbours, at most by enlarge_factor.
+      const double grow =
+          growth_to_touch(static_cast<int>(b), p.min_contacts - counts[b], x, before);
+      radii[b] = std::min(before[b] + grow, before[b] * p.enlarge_factor);
+      ++loose;
+    }
+    if (first) r.initial_fraction = counts.empty() ? 0.0 : double(loose) / counts.size();
+    first = false;
+    if (loose == 0) break;
+    if (r.rounds >= p.max_enlarge_rounds)
+      throw std::runtime_error(fmt::format(
+          "preparation: {} balls still have fewer than prepare.min_contacts = {} contacts "
+          "after {} enlargement rounds; raise prepare.max_enlarge_rounds or "
+          "prepare.enlarge_factor",
+          loose, p.min_contacts, r.rounds));
+    engine.set_radii(radii);
+    r.enlarged += loose;
+    r.steps += settle_to_equilibrium(engine, p).steps;
+    ++r.rounds;
+  }
+  return r;
+}
+
+PrepareReport prepare_specimen(Engine& engine, const Scene& scene) {
+  const auto start = std::chrono::steady_clock::now();
+  const PrepareSettings& p = scene.prepare;
+  PrepareReport report;
+  const double mu = engine.friction();
+  const double alpha = engine.local_damping();
+  engine.set_friction(0.0);  // SPEC 7 step 4: frictionless so the pack becomes isotropic
+  engine.set_local_damping(scene.pack.local_damping);
+  settle_to_equilibrium(engine, p);
+  report.reduction = reduce_to_target_stress(engine, p);
+  report.enlarge = enlarge_loose_balls(engine, p);
+  report.isotropic_stress = isotropic_wall_stress(engine);
+  report.coordination = engine.measure().coordination;
+  const std::vector<int> counts = engine.contact_counts();
+  report.min_contacts_found = counts.empty() ? 0 : *std::min_element(counts.begin(), counts.end());
+  engine.set_friction(mu);
+  engine.set_local_damping(alpha);
+  report.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+EquilibriumReport finish_specimen(Engine& engine, const Scene& scene) {
+  const PrepareSettings& p = scene.prepare;
+  const double alpha = engine.local_damping();
+  engine.set_local_damping(scene.pack.local_damping);
+  EquilibriumReport r;
+  if (p.finish == "remove-lateral") {
+    engine.remove_wall(p.lateral_wall);
+    r = settle_to_equilibrium(engine, p);
+  } else if (p.finish == "isotropic-servo") {
+    std::vector<ServoTarget> targets;
+    for (const WallState& w : engine.walls())
+      if (w.active) targets.push_back({w.name, p.confining_stress, 0.5, 0.5});
+    WallServo servo(engine, targets);
+    while (r.steps < p.max_settle_steps) {
+      for (std::int64_t k = 0; k < p.check_every; ++k) {
+        servo.update(engine, 1);
+        engine.cycle(1);
+      }
+      r.steps += p.check_every;
+      r.unbalanced_ratio = engine.measure().unbalanced_ratio;
+      if (r.unbalanced_ratio <= p.equilibrium_ratio && servo.relative_error() < 0.01) {
+        r.reached = true;
+        break;
+      }
+    }
+    for (WallState& w : engine.walls()) w.velocity = {0, 0, 0}, w.radial_velocity = 0;
+  }
+  engine.set_local_damping(alpha);
+  return r;
+}
+
+}  // namespace dem

@@ -22,6 +22,7 @@ struct ContactRecord {
   double overlap;  // m
   int bond;        // BondState
   int gi, gj;      // global ids
+  int pair;        // index in the current pair list
 };
 
 // The law-independent part of a contact set, handed to the next law when it changes.
@@ -58,8 +59,9 @@ class BallContacts {
 
   // Bonds every touching contact that has never been bonded; returns how many.
   int bond_touching(const ParticleViews& p, const Box& box);
-  // Sets the bond state of the given pairs (indices into the current list).
-  void set_bond_state(const std::vector<int>& pairs, int state);
+  // Sets the bond state of the given pairs (indices into the current list); kBonded pairs
+  // get strengths drawn from the law's BondStrength.
+  void set_bond_state(const std::vector<int>& pairs, int state, const ParticleViews& p);
   // Breaks recorded since the last drain, sorted by (time, gi, gj).
   std::vector<BreakEvent> drain_breaks();
 

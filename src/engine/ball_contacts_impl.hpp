@@ -195,7 +195,8 @@ std::vector<ContactRecord> BallContacts<Law>::records(const ParticleViews& p) co
                    overlap(k),
                    bond(k),
                    gid(first(k)),
-                   gid(second(k))});
+                   gid(second(k)),
+                   k});
   }
   return out;
 }
@@ -228,11 +229,30 @@ int BallContacts<Law>::bond_touching(const ParticleViews& p, const Box& box) {
 }
 
 template <class Law>
-void BallContacts<Law>::set_bond_state(const std::vector<int>& pairs, int state) {
+void BallContacts<Law>::set_bond_state(const std::vector<int>& pairs, int state,
+                                       const ParticleViews& p) {
   if constexpr (Law::kBonds) {
-    auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), set_.history.b.state);
-    for (int k : pairs) h(k) = state;
-    Kokkos::deep_copy(set_.history.b.state, h);
+    const BondHistory& b = set_.history.b;
+    auto hs = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b.state);
+    auto hn = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b.phi_n);
+    auto hp = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b.phi_s);
+    auto first = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), set_.pairs.first);
+    auto second = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), set_.pairs.second);
+    auto gid = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.gid);
+    for (int k : pairs) {
+      hs(k) = state;
+      if (state == kBonded) {
+        const BondStrength& s = law_.bonds.strength;
+        const int gi = gid(first(k)), gj = gid(second(k));
+        hn(k) = s.normal_sd > 0 ? s.normal_mean + s.normal_sd * pair_normal(s.seed, gi, gj, 0)
+                                : s.normal_mean;
+        hp(k) = s.shear_sd > 0 ? s.shear_mean + s.shear_sd * pair_normal(s.seed, gi, gj, 1)
+                               : s.shear_mean;
+      }
+    }
+    Kokkos::deep_copy(b.state, hs);
+    Kokkos::deep_copy(b.phi_n, hn);
+    Kokkos::deep_copy(b.phi_s, hp);
   }
 }
 

@@ -314,20 +314,10 @@ int Engine::remove_bonds(double fraction, std::uint64_t seed) {
     throw std::invalid_argument("bond removal needs a contact model with bonds");
   std::vector<std::tuple<double, std::uint64_t, int>> bonded;  // (draw, key, pair index)
   const auto records = std::visit([&](const auto& c) { return c.records(particles_); }, contacts_);
-  // records() lists engaged contacts only; bonded ones always are. Pair indices come from
-  // the order of the list, so recover them from (i, j).
-  {
-    const PairList pairs = std::visit([](const auto& c) { return c.set().pairs; }, contacts_);
-    auto offset = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), pairs.offset);
-    auto second = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), pairs.second);
-    for (const ContactRecord& r : records) {
-      if (r.bond != kBonded) continue;
-      int k = -1;
-      for (int q = offset(r.i); q < offset(r.i + 1); ++q)
-        if (second(q) == r.j) k = q;
-      bonded.emplace_back(pair_uniform(seed, r.gi, r.gj, 3), pair_key(r.gi, r.gj), k);
-    }
-  }
+  // records() lists engaged contacts, bonded ones always among them.
+  for (const ContactRecord& r : records)
+    if (r.bond == kBonded)
+      bonded.emplace_back(pair_uniform(seed, r.gi, r.gj, 3), pair_key(r.gi, r.gj), r.pair);
   const std::size_t m =
       static_cast<std::size_t>(std::llround(fraction * static_cast<double>(bonded.size())));
   std::sort(bonded.begin(), bonded.end());
@@ -337,9 +327,67 @@ int Engine::remove_bonds(double fraction, std::uint64_t seed) {
     chosen.push_back(std::get<2>(bonded[q]));
     keys.push_back(std::get<1>(bonded[q]));
   }
-  std::visit([&](auto& c) { c.set_bond_state(chosen, kRemoved); }, contacts_);
+  std::visit([&](auto& c) { c.set_bond_state(chosen, kRemoved, particles_); }, contacts_);
   remember_bonds(keys, kRemoved);
   return static_cast<int>(m);
+}
+
+std::vector<BondRecord> Engine::bond_list() const {
+  std::vector<BondRecord> out;
+  for (const ContactRecord& r : contacts())
+    if (r.bond == kBonded) out.push_back({r.gi, r.gj, kBonded});
+  for (const auto& [key, state] : memory_host_)
+    out.push_back({static_cast<int>(key >> 32), static_cast<int>(key & 0xffffffffu), state});
+  return out;
+}
+
+void Engine::restore_bonds(const std::vector<BondRecord>& bonds) {
+  if (!has_bonds(ball_law()))
+    throw std::invalid_argument("restoring bonds needs a contact model with bonds");
+  with_backend(settings_.backend, [&](auto exec) {
+    if (rebuild_pending_) rebuild(exec);
+  });
+  // Pair index of every (gi, gj) of the current list (gid = index in this engine).
+  const PairList pairs = std::visit([](const auto& c) { return c.set().pairs; }, contacts_);
+  auto offset = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), pairs.offset);
+  auto second = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), pairs.second);
+  auto find = [&](int a, int b) {
+    const int i = std::min(a, b), j = std::max(a, b);
+    if (pairs.count == 0 || i < 0 || j >= particles_.n) return -1;
+    for (int q = offset(i); q < offset(i + 1); ++q)
+      if (second(q) == j) return q;
+    return -1;
+  };
+  std::vector<int> bonded;
+  std::vector<std::uint64_t> broken, removed;
+  for (const BondRecord& b : bonds) {
+    if (b.state == kBonded) {
+      const int k = find(b.gi, b.gj);
+      if (k < 0)
+        throw std::runtime_error("bond between balls " + std::to_string(b.gi) + " and " +
+                                 std::to_string(b.gj) +
+                                 " is not within the neighbour cut-off of the restored state");
+      bonded.push_back(k);
+    } else {
+      (b.state == kBroken ? broken : removed).push_back(pair_key(b.gi, b.gj));
+    }
+  }
+  std::visit([&](auto& c) { c.set_bond_state(bonded, kBonded, particles_); }, contacts_);
+  if (!broken.empty()) remember_bonds(broken, kBroken);
+  if (!removed.empty()) remember_bonds(removed, kRemoved);
+  // Remembered pairs in the current list take their state now.
+  std::vector<int> now_broken, now_removed;
+  for (const BondRecord& b : bonds) {
+    if (b.state == kBonded) continue;
+    const int k = find(b.gi, b.gj);
+    if (k >= 0) (b.state == kBroken ? now_broken : now_removed).push_back(k);
+  }
+  std::visit(
+      [&](auto& c) {
+        c.set_bond_state(now_broken, kBroken, particles_);
+        c.set_bond_state(now_removed, kRemoved, particles_);
+      },
+      contacts_);
 }
 
 int Engine::pair_count() const {

@@ -47,6 +47,11 @@ struct EngineSettings {
   double local_damping = 0;
 };
 
+struct BondRecord {
+  int gi = -1, gj = -1;  // global ball ids
+  int state = 0;         // BondState
+};
+
 struct WallLoad {
   Vec3 force{0, 0, 0};  // N, total force of the balls on the wall
   double normal = 0;    // N, compressive normal load (platen: along -n; cylinder: outward)
@@ -95,6 +100,11 @@ class Engine {
   // Removes round(fraction x intact bonds) bonds chosen by a seeded hash of the pairs;
   // those contacts use the law's removed-bond friction from now on. Returns how many.
   int remove_bonds(double fraction, std::uint64_t seed);
+  // Bonded pairs and the remembered broken / removed ones (a prepared specimen's bonds).
+  std::vector<BondRecord> bond_list() const;
+  // Sets those states again on this engine's pairs (bonded ones get strengths from the
+  // current law); bonded pairs must be within the neighbour cut-off.
+  void restore_bonds(const std::vector<BondRecord>& bonds);
   // Every break so far, in (time, gi, gj) order.
   const std::vector<BreakEvent>& breaks() const { return breaks_; }
   void set_local_damping(double alpha) { settings_.local_damping = alpha; }

@@ -12,10 +12,13 @@
 // each piece, then bisected to machine precision). On each piece A is either a quadratic
 // (one disc inside the other) or smooth with (t - t0)^(3/2) ends, and is integrated by
 // globally adaptive Gauss-Kronrod 7/15 to an estimated absolute error of 1e-13 x the lens
-// volume (at most 400 panels; the estimate |K15 - G7| is far above the true error). Accuracy:
-// agrees with the closed form of a lens just inside S, with an exact piecewise-quadratic
-// integral for S centred on the lens axis to ~1e-15 relative, and with an independent 2-D
-// chord integration (tests/unit/test_measurement_sphere.cpp) to its own accuracy (~1e-7).
+// volume (at most 400 panels; the estimate |K15 - G7| is far above the true error).
+// Accuracy: against the same scheme at tolerance 1e-19 (20000 panels) over 11,000 random
+// boundary-crossing lenses, the largest error is 1.1e-13 of the lens volume (median 6e-16),
+// at about 25 us per lens; it matches the exact piecewise-quadratic integral for S centred
+// on the lens axis to 1e-12 of the lens, and an independent 2-D chord integration
+// (tests/unit/test_measurement_sphere.cpp) to that grid's own error (~5e-6 at 3000^2,
+// shrinking as the grid is refined).
 #include "measure/measurement_sphere.hpp"
 
 #include <algorithm>
@@ -35,16 +38,19 @@ double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 double ball_vol(double r) { return 4.0 / 3.0 * kPi * r * r * r; }
 
 // Gauss-Kronrod 7/15 nodes and weights (QUADPACK qk15).
-constexpr double kXgk[8] = {0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
-                            0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
-                            0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
-                            0.207784955007898467600689403773245, 0.0};
-constexpr double kWgk[8] = {0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
-                            0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
-                            0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
-                            0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
+constexpr double kXgk[8] = {
+    0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
+    0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
+    0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
+    0.207784955007898467600689403773245, 0.0};
+constexpr double kWgk[8] = {
+    0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
+    0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
+    0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
+    0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
 constexpr double kWg[4] = {0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
-                           0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
+                           0.381830050505118944950369775488975,
+                           0.417959183673469387755102040816327};
 
 struct Panel {
   double a, b, value, error;
@@ -170,14 +176,17 @@ double triple_intersection_volume(const Vec3& ci, double ri, const Vec3& cj, dou
 
   const Vec3 cc = sub(centre, ci);
   const double tc = dot(cc, u);  // S's centre along the axis
-  const Vec3 cross{cc[1] * u[2] - cc[2] * u[1], cc[2] * u[0] - cc[0] * u[2], cc[0] * u[1] - cc[1] * u[0]};
+  const Vec3 cross{cc[1] * u[2] - cc[2] * u[1], cc[2] * u[0] - cc[0] * u[2],
+                   cc[0] * u[1] - cc[1] * u[0]};
   const double e = norm(cross);  // S's centre from the axis (no cancellation near the axis)
   const double t0 = std::max(d - rj, tc - radius), t1 = std::min(ri, tc + radius);
   if (t0 >= t1) return 0.0;
   auto rho = [&](double t) {
     return std::sqrt(std::max(0.0, std::min(ri * ri - t * t, rj * rj - (d - t) * (d - t))));
   };
-  auto sigma = [&](double t) { return std::sqrt(std::max(0.0, radius * radius - (t - tc) * (t - tc))); };
+  auto sigma = [&](double t) {
+    return std::sqrt(std::max(0.0, radius * radius - (t - tc) * (t - tc)));
+  };
   auto area = [&](double t) { return circle_intersection_area(rho(t), sigma(t), e); };
 
   std::vector<double> cuts{t0, t1};
@@ -207,7 +216,8 @@ Vec3 MeasurementSphere::near_image(const Vec3& p) const {
   Vec3 out = p;
   for (int a = 0; a < 3; ++a)
     if (period_[a] > 0)
-      out[a] = centre_[a] + (p[a] - centre_[a]) - period_[a] * std::round((p[a] - centre_[a]) / period_[a]);
+      out[a] = centre_[a] + (p[a] - centre_[a]) -
+               period_[a] * std::round((p[a] - centre_[a]) / period_[a]);
   return out;
 }
 
@@ -218,7 +228,8 @@ Vec3 MeasurementSphere::branch(const Vec3& a, const Vec3& b) const {
   return l;
 }
 
-double MeasurementSphere::ball_volume(const std::vector<Vec3>& x, const std::vector<double>& r) const {
+double MeasurementSphere::ball_volume(const std::vector<Vec3>& x,
+                                      const std::vector<double>& r) const {
   if (x.size() != r.size()) throw std::invalid_argument("measurement sphere: x and r sizes differ");
   // Balls that reach into S, at their image nearest the centre.
   std::vector<Vec3> p;
@@ -299,7 +310,8 @@ Tensor3 MeasurementSphere::stress(const std::vector<Vec3>& x, const std::vector<
   return s;
 }
 
-SphereMeasurement MeasurementSphere::measure(const std::vector<Vec3>& x, const std::vector<double>& r,
+SphereMeasurement MeasurementSphere::measure(const std::vector<Vec3>& x,
+                                             const std::vector<double>& r,
                                              const std::vector<ContactRecord>& c) const {
   SphereMeasurement m;
   m.ball_volume = ball_volume(x, r);

@@ -21,7 +21,7 @@ double sphere_intersection_volume(double r1, double r2, double d);
 double circle_intersection_area(double a, double b, double e);
 // Volume of B_i ∩ B_j ∩ S (the overlap lens of balls i and j cut by the sphere S). Closed
 // form when the lens is wholly inside or outside S (or one ball contains the other);
-// otherwise the quadrature described in measurement_sphere.cpp (relative error ~1e-12).
+// otherwise the quadrature described in measurement_sphere.cpp (error ~1e-13 x lens volume).
 double triple_intersection_volume(const Vec3& ci, double ri, const Vec3& cj, double rj,
                                   const Vec3& centre, double radius);
 
@@ -71,7 +71,7 @@ class MeasurementSphere {
                             const std::vector<ContactRecord>& c) const;
 
  private:
-  Vec3 near_image(const Vec3& p) const;  // the image of p nearest the centre
+  Vec3 near_image(const Vec3& p) const;             // the image of p nearest the centre
   Vec3 branch(const Vec3& a, const Vec3& b) const;  // b - a, nearest image
   // Whether the contact point of k lies inside; l = its branch vector x_j - x_i.
   bool contact_inside(const ContactRecord& k, const std::vector<Vec3>& x,
@@ -85,9 +85,9 @@ class MeasurementSphere {
 // A cylindrical sample whose axis is parallel to z through (axis_x, axis_y), between platens
 // at z_bottom and z_top.
 struct CylinderSample {
-  double axis_x = 0, axis_y = 0;  // m
+  double axis_x = 0, axis_y = 0;   // m
   double z_bottom = 0, z_top = 0;  // m
-  double radius = 0;              // m, sample (lateral wall) radius
+  double radius = 0;               // m, sample (lateral wall) radius
   double height() const { return z_top - z_bottom; }
 };
 

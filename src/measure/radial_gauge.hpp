@@ -33,7 +33,7 @@ class RadialGauges {
   RadialGauges(const std::vector<Vec3>& x, const std::vector<double>& r, const CylinderSample& s,
                const GaugeOptions& options = {});
 
-  const std::vector<int>& balls() const { return balls_; }  // indices into positions()
+  const std::vector<int>& balls() const { return balls_; }               // indices into positions()
   const std::vector<double>& initial_distance() const { return rho0_; }  // m
 
   // Strain of each gauge, (rho - rho0) / rho0, in balls() order.

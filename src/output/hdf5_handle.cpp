@@ -103,4 +103,44 @@ Handle open_file_read(const std::string& path) {
   return check_id(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get()), Kind::file, "open file", path);
 }
 
+static void delete_attribute_if_present(hid_t obj, const std::string& name,
+                                        const std::string& file) {
+  if (check_tri(H5Aexists(obj, name.c_str()), "H5Aexists " + name, file))
+    check(H5Adelete(obj, name.c_str()), "H5Adelete " + name, file);
+}
+
+// Variable-length UTF-8: h5py reads it back as str rather than bytes.
+void write_string_attribute(hid_t obj, const std::string& name, const std::string& value,
+                            const std::string& file) {
+  delete_attribute_if_present(obj, name, file);
+  const Handle type = check_id(H5Tcopy(H5T_C_S1), Kind::datatype, "H5Tcopy", file);
+  check(H5Tset_size(type.get(), H5T_VARIABLE), "H5Tset_size", file);
+  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "H5Tset_cset", file);
+  const Handle space = check_id(H5Screate(H5S_SCALAR), Kind::dataspace, "H5Screate", file);
+  const Handle attr =
+      check_id(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+               Kind::attribute, "create attribute " + name, file);
+  const char* text = value.c_str();
+  check(H5Awrite(attr.get(), type.get(), &text), "write attribute " + name, file);
+}
+
+void write_double_attribute(hid_t obj, const std::string& name, double value,
+                            const std::string& file) {
+  delete_attribute_if_present(obj, name, file);
+  const Handle space = check_id(H5Screate(H5S_SCALAR), Kind::dataspace, "H5Screate", file);
+  const Handle attr =
+      check_id(H5Acreate2(obj, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+               Kind::attribute, "create attribute " + name, file);
+  check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value), "write attribute " + name, file);
+}
+
+// Parent groups of "a/b/c" are created as needed (link creation property).
+Handle create_dataset(hid_t file, const std::string& name, hid_t type, hid_t space,
+                      const std::string& path) {
+  const Handle lcpl = check_id(H5Pcreate(H5P_LINK_CREATE), Kind::property_list, "H5Pcreate", path);
+  check(H5Pset_create_intermediate_group(lcpl.get(), 1), "H5Pset_create_intermediate_group", path);
+  return check_id(H5Dcreate2(file, name.c_str(), type, space, lcpl.get(), H5P_DEFAULT, H5P_DEFAULT),
+                  Kind::dataset, "create dataset " + name, path);
+}
+
 }  // namespace dem::h5

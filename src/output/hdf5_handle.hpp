@@ -50,7 +50,16 @@ void silence_error_printing() noexcept;
 // be read by another process (h5py, h5dump) while the run is writing it; HDF5 1.10 refuses
 // to open one file twice in a process with different locking settings, hence one list.
 Handle file_access_plist(std::string_view file);
-Handle create_file(const std::string& path);     // truncates
+Handle create_file(const std::string& path);  // truncates
+Handle create_dataset(hid_t file, const std::string& name, hid_t type, hid_t space,
+                      const std::string& path);
+
+// Attributes of a file, group or dataset; setting a name again replaces it. Strings are
+// variable-length UTF-8 (h5py reads them as str).
+void write_string_attribute(hid_t obj, const std::string& name, const std::string& value,
+                            const std::string& file);
+void write_double_attribute(hid_t obj, const std::string& name, double value,
+                            const std::string& file);
 Handle open_file_read(const std::string& path);  // read-only
 
 }  // namespace dem::h5

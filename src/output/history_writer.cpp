@@ -18,6 +18,8 @@ using h5::check_id;
 using h5::check_tri;
 using h5::Handle;
 using h5::Kind;
+using h5::write_double_attribute;
+using h5::write_string_attribute;
 
 // Rows per chunk: large enough that a long run does not drown in chunk index entries, small
 // enough (2 KiB per scalar column) that a short history stays small.
@@ -27,36 +29,6 @@ void validate_name(const std::string& name) {
   const bool empty_part = name.empty() || name.front() == '/' || name.back() == '/' ||
                           name.find("//") != std::string::npos;
   if (empty_part) throw std::invalid_argument("history column name '" + name + "' is malformed");
-}
-
-void delete_attribute_if_present(hid_t obj, const std::string& name, const std::string& file) {
-  if (check_tri(H5Aexists(obj, name.c_str()), "H5Aexists " + name, file))
-    check(H5Adelete(obj, name.c_str()), "H5Adelete " + name, file);
-}
-
-// Variable-length UTF-8: h5py reads it back as str rather than bytes.
-void write_string_attribute(hid_t obj, const std::string& name, const std::string& value,
-                            const std::string& file) {
-  delete_attribute_if_present(obj, name, file);
-  const Handle type = check_id(H5Tcopy(H5T_C_S1), Kind::datatype, "H5Tcopy", file);
-  check(H5Tset_size(type.get(), H5T_VARIABLE), "H5Tset_size", file);
-  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "H5Tset_cset", file);
-  const Handle space = check_id(H5Screate(H5S_SCALAR), Kind::dataspace, "H5Screate", file);
-  const Handle attr =
-      check_id(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
-               Kind::attribute, "create attribute " + name, file);
-  const char* text = value.c_str();
-  check(H5Awrite(attr.get(), type.get(), &text), "write attribute " + name, file);
-}
-
-void write_double_attribute(hid_t obj, const std::string& name, double value,
-                            const std::string& file) {
-  delete_attribute_if_present(obj, name, file);
-  const Handle space = check_id(H5Screate(H5S_SCALAR), Kind::dataspace, "H5Screate", file);
-  const Handle attr =
-      check_id(H5Acreate2(obj, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-               Kind::attribute, "create attribute " + name, file);
-  check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value), "write attribute " + name, file);
 }
 
 Handle open_attribute(hid_t file_id, const std::string& object, const std::string& name,

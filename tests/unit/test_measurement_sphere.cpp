@@ -21,7 +21,8 @@ struct Ball {
 
 // Independent volume of (union of balls) ∩ S: a midpoint grid in (x, z) with, at each point,
 // the exact length along y of the union of the balls' chords intersected with S's chord.
-// Converges like h^1.5 (square-root edges); n = 3000 gives about 1e-6 relative.
+// Converges like h^1.5 to h^2.5 (square-root edges); n = 3000 is within about 5e-6 of a
+// boundary lens' volume and 3e-7 of the lattice volumes below.
 double chord_integral(const std::vector<Ball>& balls, const Ball& s, int n) {
   const double lo_x = s.c[0] - s.r, lo_z = s.c[2] - s.r, h = 2.0 * s.r / n;
   double v = 0;
@@ -37,7 +38,8 @@ double chord_integral(const std::vector<Ball>& balls, const Ball& s, int n) {
       for (const Ball& k : balls) {
         const double w = k.r * k.r - (x - k.c[0]) * (x - k.c[0]) - (z - k.c[2]) * (z - k.c[2]);
         if (w <= 0) continue;
-        const double l = std::max(slo, k.c[1] - std::sqrt(w)), u = std::min(shi, k.c[1] + std::sqrt(w));
+        const double l = std::max(slo, k.c[1] - std::sqrt(w)),
+                     u = std::min(shi, k.c[1] + std::sqrt(w));
         if (u > l) iv.push_back({l, u});
       }
       std::sort(iv.begin(), iv.end());
@@ -67,7 +69,8 @@ double on_axis_exact(const double a[3], const double r[3]) {
   for (int k = 0; k < 3; ++k)
     for (int m = k + 1; m < 3; ++m)
       if (a[k] != a[m]) {  // r_k^2 - (t-a_k)^2 = r_m^2 - (t-a_m)^2, linear in t
-        const double t = (r[m] * r[m] - r[k] * r[k] + a[k] * a[k] - a[m] * a[m]) / (2.0 * (a[k] - a[m]));
+        const double t =
+            (r[m] * r[m] - r[k] * r[k] + a[k] * a[k] - a[m] * a[m]) / (2.0 * (a[k] - a[m]));
         if (t > lo && t < hi) cuts.push_back(t);
       }
   std::sort(cuts.begin(), cuts.end());
@@ -76,7 +79,8 @@ double on_axis_exact(const double a[3], const double r[3]) {
     const double mid = 0.5 * (cuts[s] + cuts[s + 1]);
     int k = 0;
     for (int m = 1; m < 3; ++m)
-      if (r[m] * r[m] - (mid - a[m]) * (mid - a[m]) < r[k] * r[k] - (mid - a[k]) * (mid - a[k])) k = m;
+      if (r[m] * r[m] - (mid - a[m]) * (mid - a[m]) < r[k] * r[k] - (mid - a[k]) * (mid - a[k]))
+        k = m;
     auto prim = [&](double t) { return (r[k] * r[k]) * t - std::pow(t - a[k], 3) / 3.0; };
     v += kPi * (prim(cuts[s + 1]) - prim(cuts[s]));
   }
@@ -88,10 +92,11 @@ TEST(MeasurementSphere, ClosedFormVolumesAndAreas) {
   EXPECT_NEAR(sphere_intersection_volume(0.5, 2.0, 1.0), 4.0 / 3.0 * kPi * 0.125, 1e-15);
   // Equal balls: pi (4r + d)(2r - d)^2 / 12.
   const double r = 1.3, d = 1.7;
-  EXPECT_NEAR(sphere_intersection_volume(r, r, d), kPi * (4 * r + d) * (2 * r - d) * (2 * r - d) / 12.0,
-              1e-14);
+  EXPECT_NEAR(sphere_intersection_volume(r, r, d),
+              kPi * (4 * r + d) * (2 * r - d) * (2 * r - d) / 12.0, 1e-14);
   // Equal discs whose centres are one radius apart: (2 pi / 3 - sqrt 3 / 2) a^2.
-  EXPECT_NEAR(circle_intersection_area(2.0, 2.0, 2.0), (2 * kPi / 3 - std::sqrt(3.0) / 2) * 4.0, 1e-14);
+  EXPECT_NEAR(circle_intersection_area(2.0, 2.0, 2.0), (2 * kPi / 3 - std::sqrt(3.0) / 2) * 4.0,
+              1e-14);
   EXPECT_NEAR(circle_intersection_area(1.0, 3.0, 0.5), kPi, 1e-15);
   EXPECT_EQ(circle_intersection_area(1.0, 1.0, 2.5), 0.0);
 }
@@ -116,13 +121,14 @@ TEST(MeasurementSphere, LensCutOffAxisMatchesChordIntegration) {
   // S's centre off the lens axis so the slices are partially overlapping discs.
   const Ball bi{{0.0, 0.0, 0.0}, 1.0}, bj{{1.6, 0.3, -0.2}, 0.9};
   const double lens = sphere_intersection_volume(1.0, 0.9, std::hypot(1.6, 0.3, 0.2));
-  for (const Ball& s : {Ball{{0.9, 0.9, 0.4}, 1.0}, Ball{{0.5, -0.6, 0.2}, 0.8}, Ball{{2.0, 0.1, 0.3}, 1.3}}) {
+  for (const Ball& s :
+       {Ball{{0.9, 0.9, 0.4}, 1.0}, Ball{{0.5, -0.6, 0.2}, 0.8}, Ball{{2.0, 0.1, 0.3}, 1.3}}) {
     const double v = triple_intersection_volume(bi.c, bi.r, bj.c, bj.r, s.c, s.r);
     // The chord integral of the union minus the two single-ball parts gives the triple part.
     const double u = chord_integral({bi, bj}, s, 3000);
-    const double single = sphere_intersection_volume(bi.r, s.r, std::hypot(s.c[0], s.c[1], s.c[2])) +
-                          sphere_intersection_volume(bj.r, s.r,
-                                                     std::hypot(s.c[0] - 1.6, s.c[1] - 0.3, s.c[2] + 0.2));
+    const double single =
+        sphere_intersection_volume(bi.r, s.r, std::hypot(s.c[0], s.c[1], s.c[2])) +
+        sphere_intersection_volume(bj.r, s.r, std::hypot(s.c[0] - 1.6, s.c[1] - 0.3, s.c[2] + 0.2));
     EXPECT_GT(v, 0.01 * lens);
     EXPECT_LT(v, 0.99 * lens);
     // Stated tolerance: the chord grid's own accuracy (relative to the lens volume).
@@ -134,7 +140,8 @@ std::vector<Vec3> cubic_lattice(double spacing, Vec3 o) {
   std::vector<Vec3> x;
   for (int a = -1; a <= 1; ++a)
     for (int b = -1; b <= 1; ++b)
-      for (int c = -1; c <= 1; ++c) x.push_back({o[0] + a * spacing, o[1] + b * spacing, o[2] + c * spacing});
+      for (int c = -1; c <= 1; ++c)
+        x.push_back({o[0] + a * spacing, o[1] + b * spacing, o[2] + c * spacing});
   return x;
 }
 
@@ -160,11 +167,12 @@ TEST(MeasurementSphere, PorosityOfALatticeCutBySphere) {
     const MeasurementSphere m(s.c, s.r);
     const double v = m.ball_volume(x, r);
     const double ref = chord_integral(balls, s, 3000);
-    EXPECT_NEAR(v, ref, 2e-6 * ref);  // stated tolerance: the chord grid's accuracy
+    EXPECT_NEAR(v, ref, 1e-6 * ref);  // stated tolerance: the chord grid's accuracy
     // The centre test (whole balls for centres inside) is far off: the cut matters.
     double centre_test = 0;
     for (const Vec3& p : x)
-      if (std::hypot(p[0] - s.c[0], p[1] - s.c[1], p[2] - s.c[2]) < s.r) centre_test += 4.0 / 3.0 * kPi;
+      if (std::hypot(p[0] - s.c[0], p[1] - s.c[1], p[2] - s.c[2]) < s.r)
+        centre_test += 4.0 / 3.0 * kPi;
     EXPECT_GT(std::abs(centre_test - ref), 1e-2 * ref);
   }
 }
@@ -180,13 +188,18 @@ TEST(MeasurementSphere, PeriodicImagesGiveTheSameVolume) {
 }
 
 ContactRecord record(int i, int j, Vec3 f, double overlap) {
-  return {i, j, f, {0, 0, 0}, overlap, 0, i, j};
+  ContactRecord c{};  // members set by name: the record may grow
+  c.i = c.gi = i;
+  c.j = c.gj = j;
+  c.force = f;
+  c.overlap = overlap;
+  return c;
 }
 
 TEST(MeasurementSphere, CoordinationCountsContactsOfBallsInside) {
   const std::vector<Vec3> x{{0, 0, 0}, {1.9, 0, 0}, {0, 1.9, 0}, {5, 0, 0}, {6.9, 0, 0}};
-  const std::vector<ContactRecord> c{record(0, 1, {}, 0.1), record(0, 2, {}, 0.1), record(1, 3, {}, -0.1),
-                                     record(3, 4, {}, 0.1)};
+  const std::vector<ContactRecord> c{record(0, 1, {}, 0.1), record(0, 2, {}, 0.1),
+                                     record(1, 3, {}, -0.1), record(3, 4, {}, 0.1)};
   const MeasurementSphere s({0.5, 0.5, 0}, 2.5);  // balls 0, 1, 2 inside: 2 + 2 + 1 contacts
   EXPECT_DOUBLE_EQ(s.coordination(x, c), 5.0 / 3.0);
   EXPECT_EQ(MeasurementSphere({20, 0, 0}, 1.0).coordination(x, c), 0.0);

@@ -9,9 +9,10 @@
 namespace dem {
 
 struct PairResults {
-  Vec3View force;    // N, force on the second ball of each pair
-  Vec3View moment;   // N m, moment on the second ball of each pair
-  RealView overlap;  // m, <= 0 when apart
+  Vec3View force;         // N, force on the second ball of each pair
+  Vec3View moment;        // N m, moment on the second ball of each pair
+  Vec3View moment_first;  // N m, minus the moment on the first ball of each pair
+  RealView overlap;       // m, <= 0 when apart
 };
 
 template <class Law>
@@ -27,6 +28,7 @@ struct ContactSet {
     const int cap = count + count / 4 + 64;
     results.force = Vec3View("pair_force", cap);
     results.moment = Vec3View("pair_moment", cap);
+    results.moment_first = Vec3View("pair_moment_first", cap);
     results.overlap = RealView("pair_overlap", cap);
     history = Law::allocate(cap);
     capacity = cap;

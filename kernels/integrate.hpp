@@ -47,13 +47,23 @@ double integrate(const Exec& exec, const ParticleViews& p, const ContactSet<Law>
   auto rev_pairs = set.reverse.pairs;
   auto force = set.results.force;
   auto moment = set.results.moment;
+  auto moment_first = set.results.moment_first;
+  auto offset = set.pairs.offset;
+  const bool have_pairs = set.pairs.count > 0;
   const int nwalls = walls.count;
   double max_disp2 = 0;
   Kokkos::parallel_reduce(
       "integrate", Kokkos::RangePolicy<Exec>(exec, 0, p.n),
       KOKKOS_LAMBDA(const int b, double& disp2) {
         const Real rb = p.radius(b);
-        V3 f = load3(p.f_own, b), m = load3(p.m_own, b);
+        // Pairs in which b is first (ascending second ball), then those in which it is second
+        // (ascending pair index): the same order for any thread count.
+        V3 f{0, 0, 0}, m{0, 0, 0};
+        const int own_end = have_pairs ? offset(b + 1) : 0;
+        for (int k = have_pairs ? offset(b) : 0; k < own_end; ++k) {
+          f = f - load3(force, k);
+          m = m - load3(moment_first, k);
+        }
         for (int q = rev_offset(b); q < rev_offset(b + 1); ++q) {
           const int k = rev_pairs(q);
           f = f + load3(force, k);

@@ -17,8 +17,6 @@ struct ParticleViews {
   Vec3View f;        // N, net force of the last step (before damping)
   Vec3View m;        // N m, net moment of the last step (before damping)
   Vec3View x_ref;    // m, position at the last neighbour-list build
-  Vec3View f_own;    // N, force from the pairs in which the ball is first (pair kernel)
-  Vec3View m_own;    // N m, moment from those pairs
   RealView radius;   // m
   RealView mass;     // kg (density scaling applied)
   RealView inertia;  // kg m^2, 2/5 m R^2 for a sphere
@@ -32,8 +30,6 @@ struct ParticleViews {
     f = Vec3View("f", count);
     m = Vec3View("m", count);
     x_ref = Vec3View("x_ref", count);
-    f_own = Vec3View("f_own", count);
-    m_own = Vec3View("m_own", count);
     radius = RealView("radius", count);
     mass = RealView("mass", count);
     inertia = RealView("inertia", count);

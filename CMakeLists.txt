@@ -10,6 +10,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # Backends compiled into the engine (run-time choice among them: `dem run --backend`).
 set(DEM_BACKENDS "Serial;OpenMP" CACHE STRING "Kokkos execution spaces the engine dispatches to")
 option(DEM_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
+option(DEM_SIMD "CPU SIMD fast paths of the kernels (AVX-512 when the target has it)" ON)
 option(DEM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(DEM_BUILD_PERF "Build the Google Benchmark programs" ON)
 
@@ -51,6 +52,9 @@ target_compile_options(dem_flags INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off -fno-math-errno -Wall -Wextra>)
 if(DEM_NATIVE AND NOT "Cuda" IN_LIST DEM_BACKENDS)
   target_compile_options(dem_flags INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang>:-march=native>)
+endif()
+if(NOT DEM_SIMD)
+  target_compile_definitions(dem_flags INTERFACE DEM_NO_SIMD=1)
 endif()
 foreach(backend IN LISTS DEM_BACKENDS)
   string(TOUPPER ${backend} BACKEND_UPPER)

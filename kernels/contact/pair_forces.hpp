@@ -4,8 +4,11 @@
 // in a fixed order. No atomics, so the sums do not depend on the thread count.
 #pragma once
 
+#include <type_traits>
+
 #include "kernels/box.hpp"
 #include "kernels/contact/geometry.hpp"
+#include "kernels/contact/linear_avx512.hpp"
 #include "kernels/contact_set.hpp"
 #include "kernels/particles.hpp"
 
@@ -75,6 +78,16 @@ void compute_pair_forces(const Exec& exec, const Law& law, const ParticleViews& 
                            dt,
                            law.uses_mass()};
   if (set.pairs.count == 0) return;
+#ifdef DEM_HAVE_LINEAR_AVX512
+  if constexpr (std::is_same_v<Law, LinearLaw>) {
+    auto first = set.pairs.first;
+    linear_pair_forces_avx512(exec, law, p, set, box, dt, [=](int k) {
+      const int i = first(k);
+      pk(k, load3(p.x, i), load3(p.v, i), load3(p.w, i), p.radius(i), p.mass(i));
+    });
+    return;
+  }
+#endif
   auto offset = set.pairs.offset;
   Kokkos::parallel_for(
       "pair_forces", Kokkos::RangePolicy<Exec>(exec, 0, p.n), KOKKOS_LAMBDA(const int i) {

@@ -9,6 +9,7 @@
 
 #include "kernels/box.hpp"
 #include "kernels/contact_set.hpp"
+#include "kernels/integrate_avx512.hpp"
 #include "kernels/walls.hpp"
 
 namespace dem {
@@ -52,65 +53,67 @@ double integrate(const Exec& exec, const ParticleViews& p, const ContactSet<Law>
   const bool have_pairs = set.pairs.count > 0;
   const int nwalls = walls.count;
   double max_disp2 = 0;
-  Kokkos::parallel_reduce(
-      "integrate", Kokkos::RangePolicy<Exec>(exec, 0, p.n),
-      KOKKOS_LAMBDA(const int b, double& disp2) {
-        const Real rb = p.radius(b);
-        // Pairs in which b is first (ascending second ball), then those in which it is second
-        // (ascending pair index): the same order for any thread count.
-        V3 f{0, 0, 0}, m{0, 0, 0};
-        const int own_end = have_pairs ? offset(b + 1) : 0;
-        for (int k = have_pairs ? offset(b) : 0; k < own_end; ++k) {
-          f = f - load3(force, k);
-          m = m - load3(moment_first, k);
-        }
-        for (int q = rev_offset(b); q < rev_offset(b + 1); ++q) {
-          const int k = rev_pairs(q);
-          f = f + load3(force, k);
-          m = m + load3(moment, k);
-        }
-        const V3 xb = load3(p.x, b);
-        V3 vb = load3(p.v, b), wb = load3(p.w, b);
-        const Real mb = p.mass(b);
-        for (int w = 0; w < nwalls; ++w) {
-          const WallContact c = wall_contact(walls.wall[w], xb, rb);
-          if (!c.touching) {
-            WallLaw::reset(wall_state.history[w], b);
-            store3(wall_state.force[w], b, V3{0, 0, 0});
-            continue;
-          }
-          ContactGeometry g;
-          g.n = c.n;
-          g.overlap = c.overlap;
-          g.li = rb - Real(0.5) * c.overlap;
-          g.lj = 0;
-          g.vrel = contact_point_velocity(vb, wb, g.li, c.wall_velocity, V3{0, 0, 0}, 0, c.n);
-          g.spin = Real(0.5) * wb;
-          g.m_eff = mb;
-          const V3 fw = laws.l[w].force(wall_state.history[w], b, g, mp.dt);
-          store3(wall_state.force[w], b, fw);
-          f = f - fw;
-          m = m - g.li * cross(c.n, fw);
-        }
-        f = f + mb * V3{mp.gravity[0], mp.gravity[1], mp.gravity[2]};
-        store3(p.f, b, f);
-        store3(p.m, b, m);
-        const Real dtm = mp.dt / mb, dti = mp.dt / p.inertia(b);
-        vb = vb + dtm * V3{damp(f.x, vb.x, mp.alpha), damp(f.y, vb.y, mp.alpha),
-                           damp(f.z, vb.z, mp.alpha)};
-        wb = wb + dti * V3{damp(m.x, wb.x, mp.alpha), damp(m.y, wb.y, mp.alpha),
-                           damp(m.z, wb.z, mp.alpha)};
-        store3(p.v, b, vb);
-        store3(p.w, b, wb);
-        V3 xn = xb + mp.dt * vb;
-        xn = V3{box.lo[0] + (xn.x - box.lo[0]) * mp.remap[0],
-                box.lo[1] + (xn.y - box.lo[1]) * mp.remap[1],
-                box.lo[2] + (xn.z - box.lo[2]) * mp.remap[2]};
-        store3(p.x, b, V3{box.wrap(0, xn.x), box.wrap(1, xn.y), box.wrap(2, xn.z)});
-        const double d2 = norm2(box.delta(load3(p.x_ref, b), xn));
-        if (d2 > disp2) disp2 = d2;
-      },
-      Kokkos::Max<double>(max_disp2));
+  auto step = KOKKOS_LAMBDA(const int b, double& disp2) {
+    const Real rb = p.radius(b);
+    // Pairs in which b is first (ascending second ball), then those in which it is second
+    // (ascending pair index): the same order for any thread count.
+    V3 f{0, 0, 0}, m{0, 0, 0};
+    const int own_end = have_pairs ? offset(b + 1) : 0;
+    for (int k = have_pairs ? offset(b) : 0; k < own_end; ++k) {
+      f = f - load3(force, k);
+      m = m - load3(moment_first, k);
+    }
+    for (int q = rev_offset(b); q < rev_offset(b + 1); ++q) {
+      const int k = rev_pairs(q);
+      f = f + load3(force, k);
+      m = m + load3(moment, k);
+    }
+    const V3 xb = load3(p.x, b);
+    V3 vb = load3(p.v, b), wb = load3(p.w, b);
+    const Real mb = p.mass(b);
+    for (int w = 0; w < nwalls; ++w) {
+      const WallContact c = wall_contact(walls.wall[w], xb, rb);
+      if (!c.touching) {
+        WallLaw::reset(wall_state.history[w], b);
+        store3(wall_state.force[w], b, V3{0, 0, 0});
+        continue;
+      }
+      ContactGeometry g;
+      g.n = c.n;
+      g.overlap = c.overlap;
+      g.li = rb - Real(0.5) * c.overlap;
+      g.lj = 0;
+      g.vrel = contact_point_velocity(vb, wb, g.li, c.wall_velocity, V3{0, 0, 0}, 0, c.n);
+      g.spin = Real(0.5) * wb;
+      g.m_eff = mb;
+      const V3 fw = laws.l[w].force(wall_state.history[w], b, g, mp.dt);
+      store3(wall_state.force[w], b, fw);
+      f = f - fw;
+      m = m - g.li * cross(c.n, fw);
+    }
+    f = f + mb * V3{mp.gravity[0], mp.gravity[1], mp.gravity[2]};
+    store3(p.f, b, f);
+    store3(p.m, b, m);
+    const Real dtm = mp.dt / mb, dti = mp.dt / p.inertia(b);
+    vb = vb +
+         dtm * V3{damp(f.x, vb.x, mp.alpha), damp(f.y, vb.y, mp.alpha), damp(f.z, vb.z, mp.alpha)};
+    wb = wb +
+         dti * V3{damp(m.x, wb.x, mp.alpha), damp(m.y, wb.y, mp.alpha), damp(m.z, wb.z, mp.alpha)};
+    store3(p.v, b, vb);
+    store3(p.w, b, wb);
+    V3 xn = xb + mp.dt * vb;
+    xn = V3{box.lo[0] + (xn.x - box.lo[0]) * mp.remap[0],
+            box.lo[1] + (xn.y - box.lo[1]) * mp.remap[1],
+            box.lo[2] + (xn.z - box.lo[2]) * mp.remap[2]};
+    store3(p.x, b, V3{box.wrap(0, xn.x), box.wrap(1, xn.y), box.wrap(2, xn.z)});
+    const double d2 = norm2(box.delta(load3(p.x_ref, b), xn));
+    if (d2 > disp2) disp2 = d2;
+  };
+#ifdef DEM_HAVE_LINEAR_AVX512
+  if (nwalls == 0) return integrate_avx512(exec, p, set, box, mp, step);
+#endif
+  Kokkos::parallel_reduce("integrate", Kokkos::RangePolicy<Exec>(exec, 0, p.n), step,
+                          Kokkos::Max<double>(max_disp2));
   return max_disp2;
 }
 

@@ -1,0 +1,158 @@
+// CPU-only fast path of kernels/integrate.hpp for scenes without walls: eight consecutive
+// balls per AVX-512 iteration. Each lane is one ball and performs the generic kernel's
+// floating-point operations in the same order (its own pairs, then its reverse pairs, each in
+// ascending order, as masked gathers), so the results are bit-identical to the generic path
+// and independent of the thread count. The last n % 8 balls take the generic code.
+#pragma once
+
+#include "kernels/contact/linear_avx512.hpp"
+
+#ifdef DEM_HAVE_LINEAR_AVX512
+
+namespace dem {
+
+// `step(b, disp2)` is the generic per-ball kernel (used for the tail); mp: MotionParams.
+template <class Exec, class Law, class Params, class Step>
+double integrate_avx512(const Exec& exec, const ParticleViews& p, const ContactSet<Law>& set,
+                        const Box& box, const Params& mp, const Step& step) {
+  using namespace simd;
+  const int n = p.n;
+  const int blocks = n / 8;
+  const bool have_pairs = set.pairs.count > 0;
+  const int* offset = have_pairs ? set.pairs.offset.data() : nullptr;
+  const int* rev_offset = set.reverse.offset.data();
+  const int* rev_pairs = set.reverse.pairs.data();
+  const double* force = set.results.force.data();
+  const double* moment = set.results.moment.data();
+  const double* moment_first = set.results.moment_first.data();
+  double* x = p.x.data();
+  double* v = p.v.data();
+  double* w = p.w.data();
+  double* fo = p.f.data();
+  double* mo = p.m.data();
+  const double* x_ref = p.x_ref.data();
+  const double* mass = p.mass.data();
+  const double* inertia = p.inertia.data();
+  const double dt = mp.dt, alpha = mp.alpha;
+  double g[3], lo[3], hi[3], len[3], half[3], remap[3];
+  int periodic[3];
+  for (int a = 0; a < 3; ++a) {
+    g[a] = mp.gravity[a];
+    lo[a] = box.lo[a];
+    len[a] = box.len[a];
+    hi[a] = box.lo[a] + box.len[a];
+    half[a] = Real(0.5) * box.len[a];
+    remap[a] = mp.remap[a];
+    periodic[a] = box.periodic[a];
+  }
+  double max_disp2 = 0;
+  Kokkos::parallel_reduce(
+      "integrate_avx512", Kokkos::RangePolicy<Exec>(exec, 0, blocks + 1),
+      [=](const int blk, double& disp2) {
+        const int b0 = 8 * blk;
+        if (blk == blocks) {
+          for (int b = b0; b < n; ++b) step(b, disp2);
+          return;
+        }
+        const __m512d zero = _mm512_setzero_pd();
+        W3 f = zero3(), m = zero3();
+        if (have_pairs) {
+          const __m256i o0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(offset + b0));
+          const __m256i o1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(offset + b0 + 1));
+          const __m256i cnt = _mm256_sub_epi32(o1, o0);
+          const __m256i o3 = _mm256_add_epi32(_mm256_add_epi32(o0, o0), o0);
+          for (int t = 0;; ++t) {
+            const __mmask8 on = _mm256_cmpgt_epi32_mask(cnt, _mm256_set1_epi32(t));
+            if (!on) break;
+            const __m256i k3 = _mm256_add_epi32(o3, _mm256_set1_epi32(3 * t));
+            f.x =
+                _mm512_mask_sub_pd(f.x, on, f.x, _mm512_mask_i32gather_pd(zero, on, k3, force, 8));
+            f.y = _mm512_mask_sub_pd(f.y, on, f.y,
+                                     _mm512_mask_i32gather_pd(zero, on, k3, force + 1, 8));
+            f.z = _mm512_mask_sub_pd(f.z, on, f.z,
+                                     _mm512_mask_i32gather_pd(zero, on, k3, force + 2, 8));
+            m.x = _mm512_mask_sub_pd(m.x, on, m.x,
+                                     _mm512_mask_i32gather_pd(zero, on, k3, moment_first, 8));
+            m.y = _mm512_mask_sub_pd(m.y, on, m.y,
+                                     _mm512_mask_i32gather_pd(zero, on, k3, moment_first + 1, 8));
+            m.z = _mm512_mask_sub_pd(m.z, on, m.z,
+                                     _mm512_mask_i32gather_pd(zero, on, k3, moment_first + 2, 8));
+          }
+        }
+        {
+          const __m256i r0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(rev_offset + b0));
+          const __m256i r1 =
+              _mm256_loadu_si256(reinterpret_cast<const __m256i*>(rev_offset + b0 + 1));
+          const __m256i cnt = _mm256_sub_epi32(r1, r0);
+          for (int t = 0;; ++t) {
+            const __mmask8 on = _mm256_cmpgt_epi32_mask(cnt, _mm256_set1_epi32(t));
+            if (!on) break;
+            const __m256i q = _mm256_add_epi32(r0, _mm256_set1_epi32(t));
+            const __m256i k =
+                _mm256_mmask_i32gather_epi32(_mm256_setzero_si256(), on, q, rev_pairs, 4);
+            const __m256i k3 = _mm256_add_epi32(_mm256_add_epi32(k, k), k);
+            f.x =
+                _mm512_mask_add_pd(f.x, on, f.x, _mm512_mask_i32gather_pd(zero, on, k3, force, 8));
+            f.y = _mm512_mask_add_pd(f.y, on, f.y,
+                                     _mm512_mask_i32gather_pd(zero, on, k3, force + 1, 8));
+            f.z = _mm512_mask_add_pd(f.z, on, f.z,
+                                     _mm512_mask_i32gather_pd(zero, on, k3, force + 2, 8));
+            m.x =
+                _mm512_mask_add_pd(m.x, on, m.x, _mm512_mask_i32gather_pd(zero, on, k3, moment, 8));
+            m.y = _mm512_mask_add_pd(m.y, on, m.y,
+                                     _mm512_mask_i32gather_pd(zero, on, k3, moment + 1, 8));
+            m.z = _mm512_mask_add_pd(m.z, on, m.z,
+                                     _mm512_mask_i32gather_pd(zero, on, k3, moment + 2, 8));
+          }
+        }
+        const __m512d mb = _mm512_loadu_pd(mass + b0);
+        f = add(f, W3{mul(mb, set1(g[0])), mul(mb, set1(g[1])), mul(mb, set1(g[2]))});
+        store_aos(fo + 3 * b0, f);
+        store_aos(mo + 3 * b0, m);
+        const __m512d dtm = _mm512_div_pd(set1(dt), mb);
+        const __m512d dti = _mm512_div_pd(set1(dt), _mm512_loadu_pd(inertia + b0));
+        // damp(f, v): f - (alpha |f|) sign(v), with dabs and dsign as in kernels/math.hpp.
+        const __m512d va = set1(alpha), one = set1(1.0), mone = set1(-1.0);
+        auto damp = [&](__m512d fc, __m512d vc) {
+          const __mmask8 neg = _mm512_cmp_pd_mask(fc, zero, _CMP_LT_OQ);
+          const __m512d af = _mm512_mask_sub_pd(fc, neg, zero, fc);
+          const __mmask8 gt = _mm512_cmp_pd_mask(vc, zero, _CMP_GT_OQ);
+          const __mmask8 lt = _mm512_cmp_pd_mask(vc, zero, _CMP_LT_OQ);
+          const __m512d s = _mm512_mask_blend_pd(gt, _mm512_mask_blend_pd(lt, zero, mone), one);
+          return sub(fc, mul(mul(va, af), s));
+        };
+        W3 vb = load_aos(v + 3 * b0), wb = load_aos(w + 3 * b0);
+        vb = add(vb, mul(dtm, W3{damp(f.x, vb.x), damp(f.y, vb.y), damp(f.z, vb.z)}));
+        wb = add(wb, mul(dti, W3{damp(m.x, wb.x), damp(m.y, wb.y), damp(m.z, wb.z)}));
+        store_aos(v + 3 * b0, vb);
+        store_aos(w + 3 * b0, wb);
+        const W3 xb = load_aos(x + 3 * b0);
+        W3 xn = add(xb, mul(set1(dt), vb));
+        auto affine = [&](__m512d c, int a) {
+          return add(set1(lo[a]), mul(sub(c, set1(lo[a])), set1(remap[a])));
+        };
+        xn = W3{affine(xn.x, 0), affine(xn.y, 1), affine(xn.z, 2)};
+        auto wrap = [&](__m512d c, int a) {
+          if (!periodic[a]) return c;
+          const __mmask8 above = _mm512_cmp_pd_mask(c, set1(hi[a]), _CMP_GE_OQ);
+          const __mmask8 below = _mm512_cmp_pd_mask(c, set1(lo[a]), _CMP_LT_OQ);
+          const __m512d up = _mm512_mask_sub_pd(c, above, c, set1(len[a]));
+          return _mm512_mask_add_pd(up, below, c, set1(len[a]));
+        };
+        store_aos(x + 3 * b0, W3{wrap(xn.x, 0), wrap(xn.y, 1), wrap(xn.z, 2)});
+        W3 d = sub(xn, load_aos(x_ref + 3 * b0));
+        if (periodic[0]) d.x = image(d.x, half[0], len[0]);
+        if (periodic[1]) d.y = image(d.y, half[1], len[1]);
+        if (periodic[2]) d.z = image(d.z, half[2], len[2]);
+        alignas(64) double d2[8];
+        _mm512_store_pd(d2, dot(d, d));
+        for (int l = 0; l < 8; ++l)
+          if (d2[l] > disp2) disp2 = d2[l];
+      },
+      Kokkos::Max<double>(max_disp2));
+  return max_disp2;
+}
+
+}  // namespace dem
+
+#endif

@@ -220,19 +220,17 @@ void Engine::cycle_impl(const Exec& exec, std::int64_t steps) {
   const Real half_skin = 0.5 * settings_.skin;
   for (std::int64_t s = 0; s < steps; ++s) {
     if (rebuild_pending_) rebuild(exec);
-    const ReverseIndex* reverse = nullptr;
-    const PairResults* results = nullptr;
+    PairData pd;
     std::visit(
         [&](auto& c) {
           c.compute_forces(particles_, box_, dt_, time_);
-          reverse = &c.set().reverse;
-          results = &c.set().results;
+          pd = {c.set().pairs, c.set().reverse, c.set().results};
         },
         contacts_);
     const WallSet ws = device_walls();
     const Box next = deformed_box(mp);
     const double d2 =
-        integrate(exec, particles_, *reverse, *results, ws, laws, wall_state_, next, mp);
+        integrate(exec, particles_, pd, ws, laws, wall_state_, next, mp);
     box_ = next;
     for (WallState& w : walls_) {
       if (!w.active) continue;

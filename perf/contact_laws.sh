@@ -3,8 +3,8 @@
 # linear, linear with bonds and Kc/Kt, default Burgers, modified Burgers, modified Burgers
 # with the film factor, on the same prepared dense pack (the LAMMPS peer scene tiled to
 # 1e4 and 1e5 balls), 2 threads; plus the plain linear scene on the engine before the
-# bitumen laws ($BASELINE_REV) from the same pack, so the two linear figures are measured
-# in one invocation, round-robin.
+# bitumen laws ($BASELINE_REV) and on this engine with DEM_SIMD=OFF (the generic kernels
+# every law uses) from the same pack, all measured in one invocation, round-robin.
 #
 #   perf/contact_laws.sh [REPS=3] [SIZES="10k 100k"]
 #   BASELINE_REV=9cb02ee (default) | "" to skip; REUSE_PACKS=1; SKIP_BUILD=1
@@ -18,6 +18,7 @@ SIZES="${2:-10k 100k}"
 BASELINE_REV="${BASELINE_REV-9cb02ee}"
 BUILD="${BUILD:-/tmp/build-laws}"
 BUILD_BASE="${BUILD_BASE:-/tmp/build-laws-base}"
+BUILD_GENERIC="${BUILD_GENERIC:-/tmp/build-laws-generic}"  # DEM_SIMD=OFF: the generic kernels
 RESULTS="$HERE/results/laws"
 WORK="$RESULTS/work"
 SCENE="$ROOT/configs/bench/periodic_1k.toml"
@@ -40,16 +41,18 @@ declare -A MEMBER=(
   [burgers_modified]="$MODIFIED"
   [burgers_modified_film]="$MODIFIED --set contact.film.enabled=true"
 )
-ORDER=(linear_before linear linear_bonds_kckt burgers_default burgers_modified burgers_modified_film)
+ORDER=(linear_before linear_generic linear linear_bonds_kckt burgers_default burgers_modified
+  burgers_modified_film)
 
-build() {  # src dir
+build() {  # src dir [cmake options]
   log "building dem_bench in $2 from $1"
-  cmake -S "$1" -B "$2" -G Ninja -DCMAKE_BUILD_TYPE=Release -DDEM_BUILD_TESTS=OFF \
+  cmake -S "$1" -B "$2" -G Ninja -DCMAKE_BUILD_TYPE=Release -DDEM_BUILD_TESTS=OFF "${@:3}" \
     > "$2.configure.log" 2>&1 || { cat "$2.configure.log"; exit 1; }
   cmake --build "$2" -j2 --target dem_bench > "$2.build.log" 2>&1 || { tail -40 "$2.build.log"; exit 1; }
 }
 if [ "${SKIP_BUILD:-0}" != 1 ]; then
   build "$ROOT" "$BUILD"
+  build "$ROOT" "$BUILD_GENERIC" -DDEM_SIMD=OFF
   if [ -n "$BASELINE_REV" ]; then
     rm -rf "$BUILD_BASE.src" && mkdir -p "$BUILD_BASE.src"
     git -C "$ROOT" archive "$BASELINE_REV" | tar -x -C "$BUILD_BASE.src"
@@ -79,7 +82,11 @@ for rep in $(seq 1 "$REPS"); do
   for size in $SIZES; do
     for m in "${ORDER[@]}"; do
       bin="$BUILD/bin/dem_bench"; args=""
-      if [ "$m" = linear_before ]; then bin="$BUILD_BASE/bin/dem_bench"; else args="${MEMBER[$m]}"; fi
+      case "$m" in
+        linear_before) bin="$BUILD_BASE/bin/dem_bench" ;;
+        linear_generic) bin="$BUILD_GENERIC/bin/dem_bench" ;;
+        *) args="${MEMBER[$m]}" ;;
+      esac
       out="$WORK/logs/${m}_${size}_$rep.log"
       eval "\"$bin\" --scene \"$SCENE\" --threads $THREADS --read-lammps-data \"$WORK/pack$size.data\" \
         --warmup ${WARMUP[$size]} --steps ${STEPS[$size]} $args" > "$out" 2>&1 ||

@@ -30,9 +30,11 @@ for s in sizes:
         print(f"| {m} | {rs[0]['N']} | {float(rs[0]['contacts_per_ball']):.2f} | "
               f"{med:.2f} ({min(ns):.2f}-{max(ns):.2f}) | {pps:.2f} | {rel} |")
     before = runs.get((s, "linear_before"))
-    now = runs.get((s, "linear"))
-    if before and now:
-        b = statistics.median(float(r["pps"]) for r in before)
-        n = statistics.median(float(r["pps"]) for r in now)
-        print(f"\nN = {now[0]['N']}: plain linear now / before = {n / b:.3f} "
-              f"({n / 1e6:.2f} vs {b / 1e6:.2f} Mpps, median of {len(now)})\n")
+    for label in ("linear", "linear_generic"):
+        now = runs.get((s, label))
+        if before and now:
+            b = statistics.median(float(r["pps"]) for r in before)
+            n = statistics.median(float(r["pps"]) for r in now)
+            print(f"\nN = {now[0]['N']}: {label} now / before = {n / b:.3f} "
+                  f"({n / 1e6:.2f} vs {b / 1e6:.2f} Mpps, median of {len(now)})")
+    print()

@@ -58,6 +58,19 @@ int main(int argc, char** argv) {
   cmd_run->add_option("--backend", backend, "serial | openmp | cuda (overrides run.backend)");
   cmd_run->add_option("--threads", threads, "threads of the OpenMP backend")
       ->check(CLI::NonNegativeNumber);
+  std::string specimen;
+  cmd_run
+      ->add_option("--specimen", specimen,
+                   "start from a prepared specimen (DIR/specimen.h5 of `dem prepare`)")
+      ->check(CLI::ExistingFile);
+  auto* cmd_prepare = app.add_subcommand(
+      "prepare", "pack and prepare a specimen (SPEC 7) and write DIR/specimen.h5");
+  cmd_prepare->add_option("scene", scene_path, "scene file (TOML)")->check(CLI::ExistingFile);
+  cmd_prepare->add_option("--out", out_dir, "output directory (default: runs/<run.name>-specimen)");
+  cmd_prepare->add_option("--set", overrides, "override a scene key: key.path=value (repeatable)");
+  cmd_prepare->add_option("--backend", backend, "serial | openmp | cuda (overrides run.backend)");
+  cmd_prepare->add_option("--threads", threads, "threads of the OpenMP backend")
+      ->check(CLI::NonNegativeNumber);
   auto* cmd_check = app.add_subcommand("check", "validate a scene file and exit");
   cmd_check->add_option("scene", scene_path, "scene file (TOML)")
       ->required()
@@ -87,7 +100,7 @@ int main(int argc, char** argv) {
     }
     // Validate the scene before Kokkos starts or any output directory is touched.
     std::optional<dem::Scene> scene;
-    if (*cmd_run) {
+    if (*cmd_run || *cmd_prepare) {
       if (!backend.empty()) overrides.push_back("run.backend=\"" + backend + "\"");
       scene = load(scene_path, overrides);
       dem::parse_backend(scene->run.backend);
@@ -95,7 +108,13 @@ int main(int argc, char** argv) {
     dem::KokkosRuntime runtime(threads);
     if (*cmd_info) return info();
     dem::RunOptions opt;
+    if (*cmd_prepare) {
+      opt.out_dir = out_dir.empty() ? "runs/" + scene->run.name + "-specimen" : out_dir;
+      dem::prepare_scene(*scene, opt);
+      return 0;
+    }
     opt.out_dir = out_dir.empty() ? "runs/" + scene->run.name : out_dir;
+    opt.specimen = specimen;
     const dem::RunOutcome outcome = dem::run_scene(*scene, opt);
     if (outcome.exit_code != 0) std::fprintf(stderr, "dem: %s\n", outcome.message.c_str());
     fmt::print("output: {}/summary.json, {}/history.h5\n", opt.out_dir, opt.out_dir);

@@ -97,6 +97,13 @@ JsonValue& JsonValue::operator[](std::string_view key) {
   return members.emplace_back(std::string(key), JsonValue()).second;
 }
 
+const JsonValue* JsonValue::find(std::string_view key) const {
+  if (!is_object()) return nullptr;
+  for (const auto& [k, v] : std::get<Object>(v_))
+    if (k == key) return &v;
+  return nullptr;
+}
+
 void JsonValue::push_back(JsonValue value) {
   if (is_null()) v_ = Array{};
   if (!is_array()) throw std::logic_error("JsonValue: push_back on a non-array");

@@ -44,6 +44,8 @@ class JsonValue {
 
   // Object member, appended (as null) if missing; a null value becomes an empty object first.
   JsonValue& operator[](std::string_view key);
+  // Object member or nullptr (also for a non-object).
+  const JsonValue* find(std::string_view key) const;
   // Appends to an array; a null value becomes an empty array first.
   void push_back(JsonValue value);
   // Throws std::logic_error when this is not an object/array.

@@ -9,12 +9,14 @@
 #include "engine/engine.hpp"
 #include "output/history_writer.hpp"
 #include "output/run_directory.hpp"
+#include "output/specimen_file.hpp"
 #include "pack/random_pack.hpp"
 #include "protocol/compress.hpp"
 #include "protocol/contact_stage.hpp"
 #include "protocol/pack_stage.hpp"
 #include "protocol/prepare_stage.hpp"
 #include "protocol/scene_setup.hpp"
+#include "run/specimen_stage.hpp"
 #include "scene/show_scene.hpp"
 
 namespace dem {
@@ -118,16 +120,6 @@ class BreakRecorder {
   std::size_t written_ = 0;
 };
 
-JsonValue timestep_json(const TimestepChoice& t) {
-  JsonValue j = JsonValue::object();
-  j["timestep_s"] = t.dt;
-  j["critical_timestep_s"] = t.t_crit;
-  j["fraction_of_critical"] = t.safety;
-  j["method"] = t.method;
-  j["limiting_ball"] = t.limiting_ball;
-  return j;
-}
-
 }  // namespace
 
 RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
@@ -139,36 +131,9 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   };
 
   const auto t0 = std::chrono::steady_clock::now();
-  const PackRequest req = pack_request(scene);
-  say(fmt::format("packing {} balls ({} region, seed {})", req.count,
-                  req.region.cylinder ? "cylinder" : "periodic box", req.seed));
-  Engine engine(engine_settings(scene, backend), random_pack(req), scene_walls(scene));
-  const PackReport pack = grow_and_settle(engine, scene);
-  say(fmt::format("pack: {} balls, solid fraction {:.4f}, coordination {:.3f}, {:.1f} s",
-                  engine.ball_count(), pack.solid_fraction, pack.coordination, pack.wall_time_s));
-  PrepareReport prep;
-  if (scene.prepare.enabled) {
-    say("preparing the specimen (SPEC 7: radius reduction, >= 4 contacts)");
-    prep = prepare_specimen(engine, scene);
-    say(
-        fmt::format("specimen: isotropic stress {:.4g} Pa after {} reductions (radius x {:.5f}), "
-                    "{:.1f} % of balls had < {} contacts, {} enlargement rounds, coordination "
-                    "{:.3f}, {:.1f} s",
-                    prep.isotropic_stress, prep.reduction.rounds, prep.reduction.radius_factor,
-                    100 * prep.enlarge.initial_fraction, scene.prepare.min_contacts,
-                    prep.enlarge.rounds, prep.coordination, prep.wall_time_s));
-  }
-  const ContactStageReport contacts = install_contact_model(engine, scene);
-  if (scene.bonds.enabled)
-    say(fmt::format("contacts: model {}, {} bonds made, {} removed", contacts.model,
-                    contacts.bonds_made, contacts.bonds_removed));
-  if (scene.prepare.enabled) {
-    prep.finish = finish_specimen(engine, scene);
-    prep.finish_mode = scene.prepare.finish;
-    say(fmt::format("specimen finished ({}): {} steps, unbalanced ratio {:.3g}{}",
-                    scene.prepare.finish, prep.finish.steps, prep.finish.unbalanced_ratio,
-                    prep.finish.reached ? "" : " (equilibrium NOT reached)"));
-  }
+  SpecimenBuild built = opt.specimen.empty() ? build_specimen(scene, backend, say)
+                                             : load_specimen(scene, backend, opt.specimen, say);
+  Engine& engine = *built.engine;
   // A fixed timestep above the critical one is bad input: refuse it before any output.
   choose_timestep(engine, scene.timestep, false);
   prepare_run_directory(opt.out_dir);
@@ -229,42 +194,10 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   summary["neighbour_builds"] = engine.neighbour_builds();
   summary["local_damping"] = scene.motion.local_damping;
   summary["density_scale"] = scene.material.density_scale;
-  JsonValue pj = JsonValue::object();
-  pj["balls"] = pack.balls;
-  pj["grow_steps"] = pack.grow_steps;
-  pj["settle_steps"] = pack.settle_steps;
-  pj["local_damping"] = scene.pack.local_damping;
-  pj["solid_fraction_region"] = pack.solid_fraction;
-  pj["coordination_number"] = pack.coordination;
-  pj["unbalanced_force_ratio"] = pack.unbalanced_ratio;
-  pj["wall_time_s"] = pack.wall_time_s;
-  pj["timestep"] = timestep_json(pack.timestep);
-  summary["pack"] = pj;
-  JsonValue cj = JsonValue::object();
-  cj["model"] = contacts.model;
-  cj["film_factor"] = contacts.film;
-  cj["bonds_made"] = contacts.bonds_made;
-  cj["bonds_removed"] = contacts.bonds_removed;
-  summary["contacts"] = cj;
-  if (scene.prepare.enabled) {
-    JsonValue sj = JsonValue::object();
-    sj["isotropic_stress_Pa"] = prep.isotropic_stress;
-    sj["target_stress_Pa"] = scene.prepare.target_stress;
-    sj["coordination_number"] = prep.coordination;
-    sj["min_contacts_per_ball"] = prep.min_contacts_found;
-    sj["fraction_below_min_contacts"] = prep.enlarge.initial_fraction;
-    sj["radius_reductions"] = prep.reduction.rounds;
-    sj["radius_factor"] = prep.reduction.radius_factor;
-    sj["stress_before_reduction_Pa"] = prep.reduction.stress_before;
-    sj["enlarge_rounds"] = prep.enlarge.rounds;
-    sj["steps"] = prep.reduction.steps + prep.enlarge.steps + prep.finish.steps;
-    sj["finish"] = prep.finish_mode;
-    sj["finish_unbalanced_ratio"] = prep.finish.unbalanced_ratio;
-    sj["finish_equilibrium_reached"] = prep.finish.reached;
-    sj["equilibrium_ratio"] = scene.prepare.equilibrium_ratio;
-    sj["wall_time_s"] = prep.wall_time_s;
-    summary["preparation"] = sj;
-  }
+  summary["specimen_source"] = built.source;
+  for (const char* key : {"pack", "preparation", "contacts", "specimen_file",
+                          "specimen_engine_version", "specimen_preparation"})
+    if (const JsonValue* v = built.preparation.find(key)) summary[key] = *v;
 
   const Measurements m = engine.measure();
   JsonValue results = JsonValue::object();
@@ -291,6 +224,31 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
                   main_wall, pps, outcome.message));
   outcome.summary = summary;
   return outcome;
+}
+
+JsonValue prepare_scene(const Scene& scene, const RunOptions& opt) {
+  const Backend backend = parse_backend(scene.run.backend);
+  auto say = [&](const std::string& line) {
+    if (opt.verbose) fmt::print("{}\n", line);
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  SpecimenBuild built = build_specimen(scene, backend, say);
+  prepare_run_directory(opt.out_dir);
+  JsonValue summary = JsonValue::object();
+  summary["engine_version"] = engine_version();
+  summary["kokkos_version"] = kokkos_version();
+  summary["backend"] = backend_name(backend);
+  summary["threads"] = backend_concurrency(backend);
+  summary["scene"] = scene.source;
+  summary["n_particles"] = built.engine->ball_count();
+  for (const auto& [key, value] : built.preparation.as_object()) summary[key] = value;
+  summary["wall_time_s"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  write_specimen(opt.out_dir + "/specimen.h5", *built.engine, show_scene(scene),
+                 built.preparation.dump(), engine_version());
+  write_json_file_atomically(opt.out_dir + "/summary.json", summary);
+  say(fmt::format("prepared: {}/specimen.h5 ({} balls)", opt.out_dir, built.engine->ball_count()));
+  return summary;
 }
 
 }  // namespace dem

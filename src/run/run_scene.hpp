@@ -12,7 +12,8 @@ namespace dem {
 
 struct RunOptions {
   std::string out_dir;
-  bool verbose = true;  // progress lines on stdout
+  std::string specimen;  // a prepared specimen file (dem prepare) to start from instead of packing
+  bool verbose = true;   // progress lines on stdout
 };
 
 struct RunOutcome {
@@ -23,6 +24,10 @@ struct RunOutcome {
 
 // The backend named by scene.run.backend must be compiled in (parse_backend throws).
 RunOutcome run_scene(const Scene& scene, const RunOptions& options);
+
+// `dem prepare`: pack and prepare (SPEC 7, bonds included), then write DIR/specimen.h5 and
+// DIR/summary.json (the preparation report). Returns the summary.
+JsonValue prepare_scene(const Scene& scene, const RunOptions& options);
 
 std::string engine_version();
 std::string kokkos_version();

@@ -1,0 +1,157 @@
+#include "run/specimen_stage.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <stdexcept>
+
+#include "output/specimen_file.hpp"
+#include "pack/random_pack.hpp"
+#include "protocol/scene_setup.hpp"
+#include "protocol/timestep_choice.hpp"
+
+namespace dem {
+
+namespace {
+
+JsonValue report_json(const SpecimenBuild& b, const Scene& scene) {
+  JsonValue out = JsonValue::object();
+  const PackReport& pack = b.pack;
+  JsonValue pj = JsonValue::object();
+  pj["balls"] = pack.balls;
+  pj["grow_steps"] = pack.grow_steps;
+  pj["settle_steps"] = pack.settle_steps;
+  pj["local_damping"] = scene.pack.local_damping;
+  pj["solid_fraction_region"] = pack.solid_fraction;
+  pj["coordination_number"] = pack.coordination;
+  pj["unbalanced_force_ratio"] = pack.unbalanced_ratio;
+  pj["wall_time_s"] = pack.wall_time_s;
+  pj["timestep"] = timestep_json(pack.timestep);
+  out["pack"] = pj;
+  if (scene.prepare.enabled) {
+    const PrepareReport& prep = b.prep;
+    JsonValue sj = JsonValue::object();
+    sj["isotropic_stress_Pa"] = prep.isotropic_stress;
+    sj["target_stress_Pa"] = scene.prepare.target_stress;
+    sj["coordination_number"] = prep.coordination;
+    sj["min_contacts_per_ball"] = prep.min_contacts_found;
+    sj["fraction_below_min_contacts"] = prep.enlarge.initial_fraction;
+    sj["radius_reductions"] = prep.reduction.rounds;
+    sj["radius_factor"] = prep.reduction.radius_factor;
+    sj["stress_before_reduction_Pa"] = prep.reduction.stress_before;
+    sj["enlarge_rounds"] = prep.enlarge.rounds;
+    sj["steps"] = prep.reduction.steps + prep.enlarge.steps + prep.finish.steps;
+    sj["finish"] = prep.finish_mode;
+    sj["finish_unbalanced_ratio"] = prep.finish.unbalanced_ratio;
+    sj["finish_equilibrium_reached"] = prep.finish.reached;
+    sj["equilibrium_ratio"] = scene.prepare.equilibrium_ratio;
+    sj["wall_time_s"] = prep.wall_time_s;
+    out["preparation"] = sj;
+  }
+  return out;
+}
+
+JsonValue contacts_json(const ContactStageReport& c) {
+  JsonValue cj = JsonValue::object();
+  cj["model"] = c.model;
+  cj["film_factor"] = c.film;
+  cj["bonds_made"] = c.bonds_made;
+  cj["bonds_removed"] = c.bonds_removed;
+  return cj;
+}
+
+}  // namespace
+
+JsonValue timestep_json(const TimestepChoice& t) {
+  JsonValue j = JsonValue::object();
+  j["timestep_s"] = t.dt;
+  j["critical_timestep_s"] = t.t_crit;
+  j["fraction_of_critical"] = t.safety;
+  j["method"] = t.method;
+  j["limiting_ball"] = t.limiting_ball;
+  return j;
+}
+
+SpecimenBuild build_specimen(const Scene& scene, Backend backend, const Say& say) {
+  SpecimenBuild b;
+  b.source = "scene";
+  const PackRequest req = pack_request(scene);
+  say(fmt::format("packing {} balls ({} region, seed {})", req.count,
+                  req.region.cylinder ? "cylinder" : "periodic box", req.seed));
+  b.engine = std::make_unique<Engine>(engine_settings(scene, backend), random_pack(req),
+                                      scene_walls(scene));
+  Engine& engine = *b.engine;
+  b.pack = grow_and_settle(engine, scene);
+  say(fmt::format("pack: {} balls, solid fraction {:.4f}, coordination {:.3f}, {:.1f} s",
+                  engine.ball_count(), b.pack.solid_fraction, b.pack.coordination,
+                  b.pack.wall_time_s));
+  if (scene.prepare.enabled) {
+    say("preparing the specimen (SPEC 7: radius reduction, >= 4 contacts)");
+    b.prep = prepare_specimen(engine, scene);
+    const PrepareReport& p = b.prep;
+    say(
+        fmt::format("specimen: isotropic stress {:.4g} Pa after {} reductions (radius x {:.5f}), "
+                    "{:.1f} % of balls had < {} contacts, {} enlargement rounds, coordination "
+                    "{:.3f}, {:.1f} s",
+                    p.isotropic_stress, p.reduction.rounds, p.reduction.radius_factor,
+                    100 * p.enlarge.initial_fraction, scene.prepare.min_contacts, p.enlarge.rounds,
+                    p.coordination, p.wall_time_s));
+  }
+  b.contacts = install_contact_model(engine, scene);
+  if (scene.bonds.enabled)
+    say(fmt::format("contacts: model {}, {} bonds made, {} removed", b.contacts.model,
+                    b.contacts.bonds_made, b.contacts.bonds_removed));
+  if (scene.prepare.enabled) {
+    b.prep.finish = finish_specimen(engine, scene);
+    b.prep.finish_mode = scene.prepare.finish;
+    say(fmt::format("specimen finished ({}): {} steps, unbalanced ratio {:.3g}{}",
+                    scene.prepare.finish, b.prep.finish.steps, b.prep.finish.unbalanced_ratio,
+                    b.prep.finish.reached ? "" : " (equilibrium NOT reached)"));
+  }
+  b.preparation = report_json(b, scene);
+  b.preparation["contacts"] = contacts_json(b.contacts);
+  return b;
+}
+
+SpecimenBuild load_specimen(const Scene& scene, Backend backend, const std::string& path,
+                            const Say& say) {
+  const Specimen s = read_specimen(path);
+  SpecimenBuild b;
+  b.source = path;
+  std::vector<WallState> walls = scene_walls(scene);
+  for (WallState& w : walls) {
+    const SpecimenWall* found = nullptr;
+    for (const SpecimenWall& sw : s.walls)
+      if (sw.name == w.name) found = &sw;
+    if (!found)
+      throw std::invalid_argument("specimen '" + path + "' has no wall named '" + w.name +
+                                  "' (the scene's walls must be those of the specimen)");
+    w.point = found->point;
+    w.normal = found->normal;
+    w.radius = found->radius;
+    w.height = found->height;
+    w.active = found->active;
+  }
+  b.engine = std::make_unique<Engine>(engine_settings(scene, backend), s.balls, walls);
+  Engine& engine = *b.engine;
+  const BallLaw law = scene_ball_law(scene);
+  if (!std::holds_alternative<LinearLaw>(law)) engine.set_ball_law(law);
+  b.contacts.model = scene.contact.model;
+  b.contacts.film = scene.contact.film.enabled;
+  if (scene.bonds.enabled) {
+    engine.restore_bonds(s.bonds);
+    b.contacts.bonds_made = engine.measure().bonds;
+    if (scene.bonds.remove_fraction > 0)
+      b.contacts.bonds_removed = engine.remove_bonds(scene.bonds.remove_fraction, scene.bonds.seed);
+  }
+  say(fmt::format("specimen {}: {} balls, {} bonds restored, {} removed", path, engine.ball_count(),
+                  b.contacts.bonds_made, b.contacts.bonds_removed));
+  b.preparation = JsonValue::object();
+  b.preparation["specimen_file"] = path;
+  b.preparation["specimen_engine_version"] = s.engine_version;
+  b.preparation["specimen_preparation"] = s.preparation;
+  b.preparation["contacts"] = contacts_json(b.contacts);
+  return b;
+}
+
+}  // namespace dem

@@ -1,0 +1,40 @@
+// The specimen a main stage starts from: built from the scene (pack, SPEC 7 preparation,
+// contact model and bonds) or read from a prepared specimen file (`dem prepare`), so that
+// a sweep prepares once. Progress lines go through `say`.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "engine/engine.hpp"
+#include "output/json_writer.hpp"
+#include "protocol/contact_stage.hpp"
+#include "protocol/pack_stage.hpp"
+#include "protocol/prepare_stage.hpp"
+#include "protocol/timestep_choice.hpp"
+#include "scene/scene.hpp"
+
+namespace dem {
+
+using Say = std::function<void(const std::string&)>;
+
+struct SpecimenBuild {
+  std::unique_ptr<Engine> engine;
+  PackReport pack;
+  PrepareReport prep;
+  ContactStageReport contacts;
+  std::string source;     // "scene" or the specimen file's path
+  JsonValue preparation;  // the report (pack, preparation, contacts) as written to outputs
+};
+
+// The summary.json record of a timestep choice.
+JsonValue timestep_json(const TimestepChoice& t);
+
+SpecimenBuild build_specimen(const Scene& scene, Backend backend, const Say& say);
+// The balls, walls and bonds of `path` with the scene's materials, contact model and
+// bonds (strengths drawn from the scene's [bonds]; bond removal applied per the scene).
+SpecimenBuild load_specimen(const Scene& scene, Backend backend, const std::string& path,
+                            const Say& say);
+
+}  // namespace dem

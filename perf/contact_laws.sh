@@ -13,6 +13,9 @@
 set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 ROOT="$(dirname "$HERE")"
+# Sources to build: a snapshot of HEAD by default, so edits in the working tree during a
+# long measurement cannot leak into the binaries.
+SRC="${SRC:-}"
 REPS="${1:-3}"
 SIZES="${2:-10k 100k}"
 BASELINE_REV="${BASELINE_REV-9cb02ee}"
@@ -51,8 +54,13 @@ build() {  # src dir [cmake options]
   cmake --build "$2" -j2 --target dem_bench > "$2.build.log" 2>&1 || { tail -40 "$2.build.log"; exit 1; }
 }
 if [ "${SKIP_BUILD:-0}" != 1 ]; then
-  build "$ROOT" "$BUILD"
-  build "$ROOT" "$BUILD_GENERIC" -DDEM_SIMD=OFF
+  if [ -z "$SRC" ]; then
+    SRC="$BUILD.src"
+    rm -rf "$SRC" && mkdir -p "$SRC"
+    git -C "$ROOT" archive HEAD | tar -x -C "$SRC"
+  fi
+  build "$SRC" "$BUILD"
+  build "$SRC" "$BUILD_GENERIC" -DDEM_SIMD=OFF
   if [ -n "$BASELINE_REV" ]; then
     rm -rf "$BUILD_BASE.src" && mkdir -p "$BUILD_BASE.src"
     git -C "$ROOT" archive "$BASELINE_REV" | tar -x -C "$BUILD_BASE.src"

@@ -16,6 +16,8 @@
 #include "protocol/pack_stage.hpp"
 #include "protocol/prepare_stage.hpp"
 #include "protocol/scene_setup.hpp"
+#include "run/sample_gauges.hpp"
+#include "run/sample_results.hpp"
 #include "run/specimen_stage.hpp"
 #include "scene/show_scene.hpp"
 
@@ -33,6 +35,30 @@ std::string kokkos_version() {
 namespace {
 
 // Declares the history columns for the engine's walls and box.
+void declare_sample_columns(HistoryWriter& h) {
+  h.add_column("radial_strain", "1");
+  h.add_column("volumetric_strain", "1");
+  h.add_column("distortional_strain", "1");
+  for (const char* s : {"spheres/lower/", "spheres/upper/"}) {
+    h.add_column(std::string(s) + "porosity", "1");
+    h.add_column(std::string(s) + "coordination_number", "1");
+    h.add_column(std::string(s) + "mean_stress", "Pa");
+  }
+}
+
+void write_sample_columns(HistoryWriter& h, const SampleReading& r) {
+  h.set("radial_strain", r.radial_strain);
+  h.set("volumetric_strain", r.volumetric_strain);
+  h.set("distortional_strain", r.distortional_strain);
+  for (const auto& [prefix, m] :
+       {std::pair{"spheres/lower/", &r.lower}, {"spheres/upper/", &r.upper}}) {
+    h.set(std::string(prefix) + "porosity", m->porosity);
+    h.set(std::string(prefix) + "coordination_number", m->coordination);
+    h.set(std::string(prefix) + "mean_stress",
+          (m->stress[0][0] + m->stress[1][1] + m->stress[2][2]) / 3);
+  }
+}
+
 void declare_columns(HistoryWriter& h, const Engine& e) {
   h.add_column("time", "s");
   h.add_int_column("step", "1");
@@ -58,8 +84,10 @@ void declare_columns(HistoryWriter& h, const Engine& e) {
   h.add_column("box/length", "m", 3);
 }
 
-void write_row(HistoryWriter& h, const Engine& e, const Measurements& m, double strain) {
+void write_row(HistoryWriter& h, const Engine& e, const Measurements& m, double strain,
+               const SampleReading* sample) {
   h.begin_row();
+  if (sample) write_sample_columns(h, *sample);
   h.set("time", e.time());
   h.set_int("step", e.step_count());
   h.set("timestep", e.timestep());
@@ -139,6 +167,10 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   prepare_run_directory(opt.out_dir);
   HistoryWriter history(history_path);
   declare_columns(history, engine);
+  const std::optional<SampleGauges> gauges =
+      SampleGauges::attach(engine, scene.run.gauge_thickness);
+  if (gauges) declare_sample_columns(history);
+  SampleSeries series(engine.wall_index("top"));
   std::optional<BreakRecorder> breaks;
   if (scene.bonds.enabled) breaks.emplace(opt.out_dir + "/breaks.h5");
   history.set_attribute("engine_version", engine_version());
@@ -160,7 +192,12 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   std::int64_t main_steps = 0;
   try {
     main = run_main_stage(engine, scene, [&](Engine& e, const Measurements& m, double strain) {
-      write_row(history, e, m, strain);
+      std::optional<SampleReading> reading;
+      if (gauges) {
+        reading = gauges->read(e, strain);
+        series.add(strain, *reading, m);
+      }
+      write_row(history, e, m, strain, reading ? &*reading : nullptr);
       if (breaks) breaks->append(e);
     });
     main_steps = main.steps;
@@ -217,6 +254,7 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
     walls[engine.walls()[w].name] = wj;
   }
   results["walls"] = walls;
+  if (gauges) series.report(results, scene);
   summary["results"] = results;
   write_json_file_atomically(summary_path, summary);
   say(fmt::format("{}: {} steps of {:.4g} s in {:.2f} s ({:.3g} particle-steps/s); {}",

@@ -59,6 +59,7 @@ RunSettings read_run(const std::string& file, const toml::table& root) {
   r.number("max_axial_strain", s.max_axial_strain, kUnitBelowOne);
   r.integer("history_every", s.history_every, 1);
   r.integer("servo_every", s.servo_every, 1);
+  r.number("gauge_thickness", s.gauge_thickness, kUnitAboveZero);
   r.choice("backend", s.backend, {"default", "serial", "openmp", "cuda"});
   r.seed("seed", s.seed);
   r.finish("[run]");

@@ -22,6 +22,7 @@ struct RunSettings {
   double max_axial_strain = 0.0;      // stop when |platen strain| reaches this (0: off)
   std::int64_t history_every = 100;   // steps between history records
   std::int64_t servo_every = 1;       // steps between servo updates (SPEC 6)
+  double gauge_thickness = 0.8;       // radial gauge band height / sample height (SPEC 8)
   std::string backend = "default";    // "default" | "serial" | "openmp" | "cuda"
   std::uint64_t seed = 1;             // random seed (packing)
 };

@@ -169,6 +169,8 @@ std::string show_scene(const Scene& s) {
         "-, stop when |platen strain| reaches this (0: off)");
   p.key("history_every", s.run.history_every, "steps, between history records");
   p.key("servo_every", s.run.servo_every, "steps, between servo updates");
+  p.key("gauge_thickness", real(s.run.gauge_thickness),
+        "-, radial gauge band height / sample height");
   p.key("backend", text(s.run.backend), "-, \"default\" | \"serial\" | \"openmp\" | \"cuda\"");
   p.key("seed", s.run.seed, "-, random seed (packing)");
 

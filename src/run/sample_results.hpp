@@ -1,0 +1,30 @@
+// The headline numbers of a specimen test (SPEC 8) from its recorded rows: final strains,
+// the dilation gradient s = dH/d|E| over the steady part of the record (|E| from half its
+// final value to the end, Eq. 6.2), sphere porosity and coordination, and for a test at
+// constant platen speed the moduli E, nu, K, G by regression with the mean-field bulk
+// modulus (Eq. 5.15) beside the measured one.
+#pragma once
+
+#include <vector>
+
+#include "engine/engine.hpp"
+#include "output/json_writer.hpp"
+#include "run/sample_gauges.hpp"
+#include "scene/scene.hpp"
+
+namespace dem {
+
+class SampleSeries {
+ public:
+  explicit SampleSeries(int top_wall) : top_wall_(top_wall) {}
+  void add(double axial_strain, const SampleReading& r, const Measurements& m);
+  // Adds the results to `results` (summary.json).
+  void report(JsonValue& results, const Scene& scene) const;
+
+ private:
+  int top_wall_;
+  std::vector<double> e33_, e11_, sigma33_;  // extension positive; Pa compression positive
+  SampleReading last_;
+};
+
+}  // namespace dem

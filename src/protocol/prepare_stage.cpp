@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "measure/engine_sample.hpp"
 #include "protocol/servo.hpp"
 
 namespace dem {
@@ -82,9 +83,10 @@ ReductionReport reduce_to_target_stress(Engine& engine, const PrepareSettings& p
 namespace {
 
 // The radius increase that closes the `need`-th smallest surface gap between ball b and
-// the balls it does not touch, plus a sliver (1e-5 R) so that the contact forms with an
-// almost zero force: the smallest enlargement that gives b its missing contacts.
-double growth_to_touch(int b, int need, const std::vector<Vec3>& x, const std::vector<double>& r) {
+// the balls and walls it does not touch, plus a sliver so that the contact forms with a
+// force below the target stress: the smallest enlargement that gives b its missing contacts.
+double growth_to_touch(int b, int need, const std::vector<Vec3>& x, const std::vector<double>& r,
+                       const std::vector<WallState>& walls, double sliver) {
   std::vector<double> gaps;
   for (std::size_t j = 0; j < x.size(); ++j) {
     if (static_cast<int>(j) == b) continue;
@@ -92,9 +94,21 @@ double growth_to_touch(int b, int need, const std::vector<Vec3>& x, const std::v
     const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - r[j] - r[b];
     if (gap > 0 && gap < 2 * r[b]) gaps.push_back(gap);
   }
+  for (const WallState& w : walls) {
+    if (!w.active) continue;
+    double gap;
+    if (w.type == kPlaten) {
+      gap = 0;
+      for (int a = 0; a < 3; ++a) gap += (x[b][a] - w.point[a]) * w.normal[a];
+      gap -= r[b];
+    } else {
+      gap = w.radius - std::hypot(x[b][0] - w.point[0], x[b][1] - w.point[1]) - r[b];
+    }
+    if (gap > 0 && gap < 2 * r[b]) gaps.push_back(gap);
+  }
   if (static_cast<int>(gaps.size()) < need) return 2 * r[b];
   std::nth_element(gaps.begin(), gaps.begin() + (need - 1), gaps.end());
-  return gaps[need - 1] + 1e-5 * r[b];
+  return gaps[need - 1] + sliver;
 }
 
 }  // namespace
@@ -108,11 +122,18 @@ EnlargeReport enlarge_loose_balls(Engine& engine, const PrepareSettings& p) {
     std::vector<double> radii = engine.radii();
     const std::vector<double> before = radii;
     int loose = 0;
+    // Overlap of a new contact: half the one whose force alone, over a (2R)^2 face,
+    // would reach the target stress (and at least 1e-9 R, so that it counts as touching).
+    const BallLaw law = engine.ball_law();
+    const double kn = std::holds_alternative<LinearLaw>(law) ? std::get<LinearLaw>(law).kn : 0.0;
     for (std::size_t b = 0; b < counts.size(); ++b) {
       if (counts[b] >= p.min_contacts) continue;
+      const double face = 4 * before[b] * before[b];
+      const double sliver =
+          std::max(kn > 0 ? 0.5 * p.target_stress * face / kn : 0.0, 1e-9 * before[b]);
       // Grow just enough to touch the missing neighbours, at most by enlarge_factor.
-      const double grow =
-          growth_to_touch(static_cast<int>(b), p.min_contacts - counts[b], x, before);
+      const double grow = growth_to_touch(static_cast<int>(b), p.min_contacts - counts[b], x,
+                                          before, engine.walls(), sliver);
       radii[b] = std::min(before[b] + grow, before[b] * p.enlarge_factor);
       ++loose;
     }
@@ -144,8 +165,29 @@ PrepareReport prepare_specimen(Engine& engine, const Scene& scene) {
   settle_to_equilibrium(engine, p);
   report.reduction = reduce_to_target_stress(engine, p);
   report.enlarge = enlarge_loose_balls(engine, p);
+  // The enlargements raise the stress again: alternate one uniform reduction round with
+  // the minimal enlargements until both criteria hold together.
   report.isotropic_stress = isotropic_wall_stress(engine);
+  for (int cycle = 0; report.isotropic_stress > p.target_stress && cycle < p.max_reductions;
+       ++cycle) {
+    const double shrink = 1.0 - 0.5 * std::max(mean_relative_overlap(engine), 1e-7);
+    engine.scale_radii(shrink);
+    report.reduction.radius_factor *= shrink;
+    report.reduction.steps += settle_to_equilibrium(engine, p).steps;
+    ++report.reduction.rounds;
+    const EnlargeReport again = enlarge_loose_balls(engine, p);
+    report.enlarge.rounds += again.rounds;
+    report.enlarge.enlarged += again.enlarged;
+    report.enlarge.steps += again.steps;
+    report.isotropic_stress = isotropic_wall_stress(engine);
+    ++report.alternations;
+  }
   report.coordination = engine.measure().coordination;
+  if (const auto sample = cylinder_sample(engine)) {
+    const SphereAverages a = sphere_averages(engine, *sample);
+    report.solid_fraction = a.solid_fraction;
+    report.sphere_coordination = a.coordination;
+  }
   const std::vector<int> counts = engine.contact_counts();
   report.min_contacts_found = counts.empty() ? 0 : *std::min_element(counts.begin(), counts.end());
   engine.set_friction(mu);

@@ -51,9 +51,12 @@ struct PrepareReport {
   EnlargeReport enlarge;
   EquilibriumReport finish;
   std::string finish_mode;
-  double isotropic_stress = 0;  // Pa, before bonding
-  double coordination = 0;      // 2 contacts / balls, before bonding
-  int min_contacts_found = 0;   // smallest contact count of any ball at the end
+  int alternations = 0;            // reduction + enlargement rounds after the first pass
+  double isotropic_stress = 0;     // Pa, before bonding
+  double coordination = 0;         // 2 contacts / balls, before bonding
+  double solid_fraction = 0;       // mean of the two measurement spheres (SPEC 8), before bonding
+  double sphere_coordination = 0;  // mean of the two measurement spheres
+  int min_contacts_found = 0;      // smallest contact count of any ball at the end
   double wall_time_s = 0;
 };
 // Steps 4-6 (frictionless equilibrium is kept from the pack stage: ball and wall friction 0).

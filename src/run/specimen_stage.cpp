@@ -34,6 +34,9 @@ JsonValue report_json(const SpecimenBuild& b, const Scene& scene) {
     sj["isotropic_stress_Pa"] = prep.isotropic_stress;
     sj["target_stress_Pa"] = scene.prepare.target_stress;
     sj["coordination_number"] = prep.coordination;
+    sj["solid_fraction_spheres"] = prep.solid_fraction;
+    sj["coordination_number_spheres"] = prep.sphere_coordination;
+    sj["alternations"] = prep.alternations;
     sj["min_contacts_per_ball"] = prep.min_contacts_found;
     sj["fraction_below_min_contacts"] = prep.enlarge.initial_fraction;
     sj["radius_reductions"] = prep.reduction.rounds;
@@ -92,10 +95,10 @@ SpecimenBuild build_specimen(const Scene& scene, Backend backend, const Say& say
     say(
         fmt::format("specimen: isotropic stress {:.4g} Pa after {} reductions (radius x {:.5f}), "
                     "{:.1f} % of balls had < {} contacts, {} enlargement rounds, coordination "
-                    "{:.3f}, {:.1f} s",
+                    "{:.3f}, solid fraction (spheres) {:.4f}, {:.1f} s",
                     p.isotropic_stress, p.reduction.rounds, p.reduction.radius_factor,
                     100 * p.enlarge.initial_fraction, scene.prepare.min_contacts, p.enlarge.rounds,
-                    p.coordination, p.wall_time_s));
+                    p.coordination, p.solid_fraction, p.wall_time_s));
   }
   b.contacts = install_contact_model(engine, scene);
   if (scene.bonds.enabled)

@@ -1,0 +1,73 @@
+// Specimens and laboratory tests end to end (SPEC 7-9): a prepared 1,000-ball specimen
+// meets the preparation criteria; the E1 smoke test is elastic; a specimen written by
+// `dem prepare` restarts `dem run` with its bonds.
+#include <gtest/gtest.h>
+
+#include "e2e/e2e_common.hpp"
+
+namespace dem::e2e {
+namespace {
+
+// The JSON text from the first `"key":` on, so that later lookups stay inside that member.
+std::string member(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\":");
+  EXPECT_NE(at, std::string::npos) << key << " missing";
+  return at == std::string::npos ? std::string() : json.substr(at);
+}
+
+TEST(Specimen, PreparedThousandBallSpecimenMeetsTheCriteria) {
+  DEM_REQUIRE_OPENMP();
+  const fs::path out = test_dir() / "v11";
+  const std::string scene =
+      (configs_dir() / "experiments" / "v11_calibrated_uniaxial.toml").string();
+  const DemResult r = run_dem({"prepare", scene, "--out", out.string(), "--threads", "2"});
+  ASSERT_EQ(r.status, 0) << r.describe();
+  ASSERT_TRUE(fs::exists(out / "specimen.h5"));
+  const std::string prep = member(read_text_file(out / "summary.json"), "preparation");
+  EXPECT_GE(json_number(prep, "min_contacts_per_ball"), 4);
+  EXPECT_LT(json_number(prep, "isotropic_stress_Pa"), json_number(prep, "target_stress_Pa"));
+  const double phi = json_number(prep, "solid_fraction_spheres");
+  EXPECT_GT(phi, 0.60);
+  EXPECT_LT(phi, 0.66);
+  const std::string all = read_text_file(out / "summary.json");
+  EXPECT_GT(json_number(all, "n_particles"), 800);
+  EXPECT_GT(json_number(all, "bonds_made"), 1000);
+}
+
+TEST(Specimen, ElasticSmokeIsLinearWithAPhysicalPoissonRatio) {
+  DEM_REQUIRE_OPENMP();
+  const fs::path out = test_dir() / "e1";
+  const DemResult r = run_dem({"run", (configs_dir() / "smoke" / "e1_smoke.toml").string(), "--out",
+                               out.string(), "--threads", "2"});
+  ASSERT_EQ(r.status, 0) << r.describe();
+  const std::string moduli = member(read_text_file(out / "summary.json"), "moduli");
+  EXPECT_GT(json_number(member(moduli, "stress_fit"), "r2"), 0.99);
+  const double nu = json_number(moduli, "poisson");
+  EXPECT_GT(nu, 0.0);
+  EXPECT_LT(nu, 0.5);
+  EXPECT_GT(json_number(moduli, "young_Pa"), 0.0);
+  // The mean-field bulk modulus (Eq. 5.15) is reported next to the measured one.
+  EXPECT_GT(json_number(moduli, "mean_field_bulk_Pa"), 0.0);
+}
+
+TEST(Specimen, PreparedSpecimenRestartsARunWithItsBonds) {
+  DEM_REQUIRE_OPENMP();
+  const fs::path dir = test_dir();
+  const std::string scene = burgers_smoke();
+  const DemResult p = run_dem(
+      {"prepare", scene, "--out", (dir / "spec").string(), "--set", "bonds.remove_fraction=0"});
+  ASSERT_EQ(p.status, 0) << p.describe();
+  const double made = json_number(read_text_file(dir / "spec" / "summary.json"), "bonds_made");
+  ASSERT_GT(made, 100);
+  const DemResult r = run_dem({"run", scene, "--specimen", (dir / "spec" / "specimen.h5").string(),
+                               "--out", (dir / "run").string(), "--set", "run.steps=50"});
+  ASSERT_EQ(r.status, 0) << r.describe();
+  const std::string s = read_text_file(dir / "run" / "summary.json");
+  EXPECT_EQ(json_string(s, "specimen_source"), (dir / "spec" / "specimen.h5").string());
+  // Every bond comes back; the scene's 20 % removal is then applied to them.
+  EXPECT_EQ(json_number(s, "bonds_made"), made);
+  EXPECT_EQ(json_number(s, "bonds_removed"), std::round(0.2 * made));
+}
+
+}  // namespace
+}  // namespace dem::e2e

@@ -229,8 +229,7 @@ void Engine::cycle_impl(const Exec& exec, std::int64_t steps) {
         contacts_);
     const WallSet ws = device_walls();
     const Box next = deformed_box(mp);
-    const double d2 =
-        integrate(exec, particles_, pd, ws, laws, wall_state_, next, mp);
+    const double d2 = integrate(exec, particles_, pd, ws, laws, wall_state_, next, mp);
     box_ = next;
     for (WallState& w : walls_) {
       if (!w.active) continue;

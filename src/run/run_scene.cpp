@@ -148,6 +148,19 @@ class BreakRecorder {
   std::size_t written_ = 0;
 };
 
+// What every summary.json starts with: versions, backend, threads, scene, size.
+JsonValue summary_header(const Scene& scene, Backend backend, int balls) {
+  JsonValue summary = JsonValue::object();
+  summary["engine_version"] = engine_version();
+  summary["kokkos_version"] = kokkos_version();
+  summary["backend"] = backend_name(backend);
+  summary["threads"] = backend_concurrency(backend);
+  summary["scene"] = scene.source;
+  summary["run_name"] = scene.run.name;
+  summary["n_particles"] = balls;
+  return summary;
+}
+
 }  // namespace
 
 RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
@@ -176,14 +189,7 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   history.set_attribute("engine_version", engine_version());
   history.set_attribute("scene", show_scene(scene));
 
-  JsonValue summary = JsonValue::object();
-  summary["engine_version"] = engine_version();
-  summary["kokkos_version"] = kokkos_version();
-  summary["backend"] = backend_name(backend);
-  summary["threads"] = backend_concurrency(backend);
-  summary["scene"] = scene.source;
-  summary["run_name"] = scene.run.name;
-  summary["n_particles"] = engine.ball_count();
+  JsonValue summary = summary_header(scene, backend, engine.ball_count());
 
   RunOutcome outcome;
   MainStageReport main;
@@ -272,13 +278,7 @@ JsonValue prepare_scene(const Scene& scene, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   SpecimenBuild built = build_specimen(scene, backend, say);
   prepare_run_directory(opt.out_dir);
-  JsonValue summary = JsonValue::object();
-  summary["engine_version"] = engine_version();
-  summary["kokkos_version"] = kokkos_version();
-  summary["backend"] = backend_name(backend);
-  summary["threads"] = backend_concurrency(backend);
-  summary["scene"] = scene.source;
-  summary["n_particles"] = built.engine->ball_count();
+  JsonValue summary = summary_header(scene, backend, built.engine->ball_count());
   for (const auto& [key, value] : built.preparation.as_object()) summary[key] = value;
   summary["wall_time_s"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "support/contact_driver.hpp"
+#include "support/held_pair.hpp"
 #include "support/physics_setup.hpp"
 
 namespace dem {
@@ -147,20 +148,27 @@ TEST(BurgersElement, CreepUnderConstantForceFollowsTheCreepCompliance) {
 // damping 0.7 within a few periods, much shorter than tau = 2 ms. Local damping only acts on
 // the unbalanced force, which vanishes in the quasi-static creep. The top ball starts at the
 // overlap f0/Km of the instantaneous response (a new contact is loaded by its initial overlap
-// in one step), which keeps the transient small; the comparison starts at tau/2.
-TEST(BurgersEngine, CreepOfABallRestingOnAnotherUnderGravityFollowsTheCompliance) {
+// in one step), which keeps the transient small; the samples start at t = 1 ms.
+struct CreepSample {
+  double t, overlap;  // s since the contact formed, m
+};
+std::vector<CreepSample> engine_gravity_creep(const Params& p, double duration, double& f0) {
   const double r = 1e-3, g = 9.81, kw = 1e7, scaling = 100;
-  const double m = scaling * ball_mass(r), f0 = m * g;  // 11 mN
+  const double m = scaling * ball_mass(r);
+  f0 = m * g;  // 11 mN
   EngineSettings s = plain_settings(0, 0, 0);
   s.density *= scaling;
-  s.ball_law = burgers_law<DefaultLaw>(kBase, kBase);
+  s.ball_law = burgers_law<DefaultLaw>(p, p);
   s.gravity = {0, 0, -g};
   s.local_damping = 0.7;
   const double zb = r - 2 * m * g / kw;
-  Engine e(s, BallInput{{{0, 0, zb}, {0, 0, zb + 2 * r - f0 / kKm}}, {r, r}},
+  Engine e(s, BallInput{{{0, 0, zb}, {0, 0, zb + 2 * r - f0 / p.km}}, {r, r}},
            {platen("bottom", {0, 0, 0}, {0, 0, 1}, 0.01, kw)});
   const double dt = 2e-6;
-  ASSERT_LT(dt, 0.5 * e.critical_timestep(false).t_crit);
+  if (!(dt < 0.5 * e.critical_timestep(false).t_crit)) {
+    ADD_FAILURE() << "dt " << dt << " above half the critical step";
+    return {};
+  }
   e.set_timestep(dt);
   // Contact forces of a step are computed at its start time (e.time() - dt after it).
   double t_load = -1;
@@ -168,19 +176,31 @@ TEST(BurgersEngine, CreepOfABallRestingOnAnotherUnderGravityFollowsTheCompliance
     e.cycle(1);
     if (!e.contacts().empty()) t_load = e.time() - dt;
   }
-  ASSERT_GE(t_load, 0);
-  double err = 0;
-  int samples = 0;
-  while (e.time() - dt - t_load < 10 * kTau) {
+  if (t_load < 0) {
+    ADD_FAILURE() << "the balls never touched";
+    return {};
+  }
+  std::vector<CreepSample> out;
+  while (e.time() - dt - t_load < duration) {
     e.cycle(20);
     const double t = e.time() - dt - t_load;
     const auto c = e.contacts();
-    ASSERT_EQ(c.size(), 1u);
-    if (t < 0.5 * kTau) continue;
-    err = std::max(err, std::abs(c[0].overlap / (f0 * creep_compliance(kBase, t)) - 1));
-    ++samples;
+    if (c.size() != 1u) {
+      ADD_FAILURE() << c.size() << " ball-ball contacts at t = " << t;
+      return {};
+    }
+    if (t >= 0.5 * kTau) out.push_back({t, c[0].overlap});
   }
-  EXPECT_GT(samples, 400);
+  return out;
+}
+
+TEST(BurgersEngine, CreepOfABallRestingOnAnotherUnderGravityFollowsTheCompliance) {
+  double f0 = 0;
+  const auto u = engine_gravity_creep(kBase, 10 * kTau, f0);
+  double err = 0;
+  for (const CreepSample& c : u)
+    err = std::max(err, std::abs(c.overlap / (f0 * creep_compliance(kBase, c.t)) - 1));
+  EXPECT_GT(u.size(), 400u);
   EXPECT_LT(err, 5e-3);  // measured 1.6e-5
 }
 
@@ -194,24 +214,28 @@ TEST(BurgersElement, RelaxationUnderHeldDisplacementIsTwoExponentials) {
   EXPECT_NEAR(f[0] / (kKm * u0), 1.0, 0.01);  // instantaneous Maxwell spring
 }
 
-// Through the engine: two balls held at a fixed overlap (positions and velocities set every
-// step), the contact forming with the overlap u0 in the first step.
+// Through the engine: two balls held at a fixed overlap (tests/support/held_pair.hpp), the
+// contact handed to the law with the overlap u0 and loaded by it in the first step.
 TEST(BurgersEngine, RelaxationOfAHeldPairIsTwoExponentials) {
-  const double r = 1e-3, u0 = 1e-6, dt = 8e-6;
-  Engine e(plain_settings(0, 0, 0), BallInput{{{0, 0, 0}, {2 * r - u0, 0, 0}}, {r, r}}, {});
-  e.set_ball_law(burgers_law<DefaultLaw>(kBase, kBase));
-  e.set_timestep(dt);
+  const double u0 = 1e-6, dt = 8e-6;
+  HeldPair pair(LinearLaw{}, dt, u0);
+  pair.engine().set_ball_law(burgers_law<DefaultLaw>(kBase, kBase));
   double err = 0;
   for (int s = 1; s <= 1000; ++s) {
-    e.set_positions({{0, 0, 0}, {2 * r - u0, 0, 0}});
-    e.set_velocities({{0, 0, 0}, {0, 0, 0}});
-    e.cycle(1);
-    const auto c = e.contacts();
-    ASSERT_EQ(c.size(), 1u);
+    const double fn = pair.normal_force(pair.step(u0));
     const double expected = u0 * relaxation_modulus(kBase, s * dt - 0.5 * dt);
-    err = std::max(err, std::abs(c[0].force[0] - expected) / (kKm * u0));
+    err = std::max(err, std::abs(fn - expected) / (kKm * u0));
   }
   EXPECT_LT(err, 1e-4);
+}
+
+// The held pair of the engine under a law from the start: the normal force after steps
+// 1..N at the overlap u0 (loaded by it in the first step).
+std::vector<double> engine_held_overlap_force(const BallLaw& law, double u0, double dt, int steps) {
+  HeldPair pair(law, dt, u0);
+  std::vector<double> f(steps);
+  for (int s = 0; s < steps; ++s) f[s] = pair.normal_force(pair.step(u0));
+  return f;
 }
 
 double maxwell_modulus(const Params& p, double t) { return p.km * std::exp(-p.km * t / p.cm); }
@@ -254,6 +278,51 @@ TEST(BurgersElement, RigidMaxwellDashpotGivesTheStandardSolidResponse) {
   EXPECT_LT(err, 5e-3);
 }
 
+// The two limits through the engine: a held pair (relaxation) and a ball resting on
+// another under gravity (creep), each with the limit law from the start.
+TEST(BurgersEngine, StiffKelvinSpringGivesTheMaxwellResponseOfTwoBalls) {
+  Params p = kBase;
+  p.kk = 1e6 * kKm;  // Kelvin element rigid (dt Kk/Ck = 4e4 for the held pair)
+  const double u0 = 1e-6, dt = 4e-5;
+  const auto f = engine_held_overlap_force(burgers_law<DefaultLaw>(p, p), u0, dt, 500);
+  // Two Maxwell times Cm/Km: a single exponential (at 0.6 ms it is 0.94 Km u0, the
+  // Burgers set with Kk = 5e6 is at 0.57 Km u0).
+  EXPECT_LT(max_relaxation_error(f, u0, dt, maxwell_modulus, p), 1e-4);  // measured 1e-6
+  EXPECT_NEAR(f.back() / (u0 * maxwell_modulus(p, 500 * dt - 0.5 * dt)), 1.0, 1e-3);
+  double f0 = 0;
+  const auto u = engine_gravity_creep(p, 2 * kCm / kKm, f0);
+  double err = 0;
+  for (const CreepSample& c : u)
+    err = std::max(err, std::abs(c.overlap / (f0 * (1 / p.km + c.t / p.cm)) - 1));
+  EXPECT_GT(u.size(), 400u);
+  EXPECT_LT(err, 5e-3);  // measured 8.5e-5
+  // The dashpot flowed: three times the instantaneous overlap after two Maxwell times.
+  ASSERT_FALSE(u.empty());
+  EXPECT_GT(u.back().overlap * kKm / f0, 2.9);
+}
+
+TEST(BurgersEngine, RigidMaxwellDashpotGivesTheStandardSolidResponseOfTwoBalls) {
+  Params p = kBase;
+  p.cm = 1e30;
+  const double u0 = 1e-6, dt = kTau / 250;
+  // 18 relaxation times Ck/(Km + Kk).
+  const auto f = engine_held_overlap_force(burgers_law<DefaultLaw>(p, p), u0, dt, 1500);
+  EXPECT_LT(max_relaxation_error(f, u0, dt, standard_solid_modulus, p), 1e-4);  // 1.2e-5
+  // Relaxes to the series stiffness Km Kk/(Km + Kk), not to zero.
+  EXPECT_NEAR(f.back() / (u0 * kKm * kKk / (kKm + kKk)), 1.0, 1e-6);
+  double f0 = 0;
+  const auto u = engine_gravity_creep(p, 10 * kTau, f0);
+  double err = 0;
+  for (const CreepSample& c : u)
+    err = std::max(
+        err, std::abs(c.overlap / (f0 * (1 / p.km + (1 - std::exp(-c.t / kTau)) / p.kk)) - 1));
+  EXPECT_GT(u.size(), 400u);
+  EXPECT_LT(err, 5e-3);  // measured 4e-5
+  // Bounded creep: the overlap settles at f0 (1/Km + 1/Kk), three times f0/Km.
+  ASSERT_FALSE(u.empty());
+  EXPECT_NEAR(u.back().overlap / (f0 * (1 / kKm + 1 / kKk)), 1.0, 1e-3);
+}
+
 TEST(BurgersElement, StiffKelvinStepStaysFiniteAndBelowTheElasticLimit) {
   const double dt = kTau / 500;
   Params p = kBase;
@@ -274,6 +343,59 @@ TEST(BurgersElement, StiffKelvinStepStaysFiniteAndBelowTheElasticLimit) {
   }
 }
 
+// The default model's normal force written out (SPEC 5.4): one Burgers element per side of
+// U = 0, each starting relaxed when the contact enters its side, advanced by the overlap
+// increment on its side.
+struct ReferenceNormal {
+  ReferenceBurgers compression, tension;
+  double u_prev = 0;
+
+  double step(double u, double dt) {
+    double f;
+    if (u > 0) {
+      if (u_prev <= 0) compression.relax();
+      compression.step(u - std::max(u_prev, 0.0), dt);
+      f = compression.f;
+    } else {
+      if (u_prev > 0) tension.relax();
+      tension.step(u - std::min(u_prev, 0.0), dt);
+      f = tension.f;
+    }
+    u_prev = u;
+    return f;
+  }
+};
+
+// Through the engine: a bonded pair (bonded at a small overlap) held at +-u0 for 300 steps,
+// then at U = 0.
+TEST(BurgersEngine, StiffKelvinStepOfABondedPairStaysFiniteAndBelowTheElasticLimit) {
+  const double dt = kTau / 500;
+  Params p = kBase;
+  p.ck = 1e-3 * p.kk * dt;  // dt Kk/Ck = 1e3 (retardation time dt/1000)
+  const ReferenceBurgers element{p.km, p.cm, p.kk, p.ck};
+  for (const double u0 : {1e-6, -1e-6}) {
+    HeldPair pair(burgers_law<DefaultBondedLaw>(p, p), dt, 1e-7);
+    ASSERT_EQ(pair.bond(), 1);
+    ReferenceNormal ref{element, element};
+    double worst = 0, ref_err = 0;
+    int bond = -1;
+    for (int s = 0; s < 600; ++s) {
+      const ContactRecord c = pair.step(s < 300 ? u0 : 0.0);
+      const double fn = pair.normal_force(c);
+      ASSERT_TRUE(std::isfinite(fn)) << "step " << s;
+      worst = std::max(worst, std::abs(fn) / (kKm * std::abs(u0)));
+      ref_err = std::max(ref_err, std::abs(fn - ref.step(c.overlap, dt)) / (kKm * 1e-6));
+      bond = c.bond;
+    }
+    EXPECT_EQ(bond, kBonded) << "u0 " << u0;
+    EXPECT_LE(worst, 1.0 + 1e-12) << "u0 " << u0;
+    EXPECT_LT(ref_err, 1e-9) << "u0 " << u0;  // measured 1e-14
+    // The stiff Kelvin element takes its share at once: the largest force is the first
+    // step's u0/C, C ~ 1/Km + 1/Kk (a third of the elastic limit), not Km u0.
+    EXPECT_NEAR(worst * kKm * coefficients(p, dt).c, 1.0, 1e-9) << "u0 " << u0;
+  }
+}
+
 TEST(BurgersElement, HugeViscositiesGiveTheElasticLaw) {
   Params c{2e7, 1e30, 3e6, 1e30}, t{4e6, 1e30, 1e6, 1e30};
   DefaultBondedLaw law = burgers_law<DefaultBondedLaw>(c, c);
@@ -291,10 +413,31 @@ TEST(BurgersElement, HugeViscositiesGiveTheElasticLaw) {
   EXPECT_LT(err, 1e-9);
 }
 
-V3 rotate(const double r[3][3], V3 v) {
+struct Rotation {
+  double m[3][3];
+};
+// Rotation by 0.9 rad about the unit axis (1, 2, 2)/3 (Rodrigues).
+Rotation test_rotation() {
+  const double ax[3] = {1 / 3.0, 2 / 3.0, 2 / 3.0}, th = 0.9;
+  Rotation rot;
+  const double c = std::cos(th), si = std::sin(th);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const int k = 3 - i - j;
+      const double skew = i == j ? 0 : ((j - i + 3) % 3 == 1 ? -1 : 1) * ax[k];
+      rot.m[i][j] = c * (i == j) + si * skew + (1 - c) * ax[i] * ax[j];
+    }
+  return rot;
+}
+V3 rotate(const Rotation& rot, V3 v) {
+  const auto& r = rot.m;
   return V3{r[0][0] * v.x + r[0][1] * v.y + r[0][2] * v.z,
             r[1][0] * v.x + r[1][1] * v.y + r[1][2] * v.z,
             r[2][0] * v.x + r[2][1] * v.y + r[2][2] * v.z};
+}
+Vec3 rotate(const Rotation& rot, const Vec3& v) {
+  const V3 w = rotate(rot, V3{v[0], v[1], v[2]});
+  return {w.x, w.y, w.z};
 }
 
 TEST(BurgersShear, SameLawPerComponentAndFrameInvariant) {
@@ -302,16 +445,7 @@ TEST(BurgersShear, SameLawPerComponentAndFrameInvariant) {
   const Params shear{3e6, 4e4, 2e6, 6e3};
   const DefaultLaw law = burgers_law<DefaultLaw>(kBase, shear);
   ContactDriver<DefaultLaw> a(law, dt), b(law, dt);
-  // Rotation by 0.9 rad about the unit axis (1, 2, 2)/3 (Rodrigues).
-  const double ax[3] = {1 / 3.0, 2 / 3.0, 2 / 3.0}, th = 0.9;
-  double rot[3][3];
-  const double c = std::cos(th), si = std::sin(th);
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      const int k = 3 - i - j;
-      const double skew = i == j ? 0 : ((j - i + 3) % 3 == 1 ? -1 : 1) * ax[k];
-      rot[i][j] = c * (i == j) + si * skew + (1 - c) * ax[i] * ax[j];
-    }
+  const Rotation rot = test_rotation();
   ReferenceBurgers ry{shear.km, shear.cm, shear.kk, shear.ck};
   ReferenceBurgers rz = ry;
   double comp_err = 0, frame_err = 0, scale = 0;
@@ -336,6 +470,52 @@ TEST(BurgersShear, SameLawPerComponentAndFrameInvariant) {
   ASSERT_GT(scale, 0);
   EXPECT_LT(comp_err / scale, 1e-9);
   EXPECT_LT(frame_err / scale, 1e-9);
+}
+
+// Through the engine: a bonded pair held at a fixed overlap and sheared by ball 1's
+// prescribed velocity (tangential part varying, a normal part that must not matter), and
+// the same pair rigidly rotated (positions and velocities) in a second engine.
+TEST(BurgersEngine, ShearOfABondedPairIsTheSameLawPerComponentAndFrameInvariant) {
+  const double dt = kTau / 200, overlap = 1e-6;
+  const Params shear{3e6, 4e4, 2e6, 6e3};
+  const DefaultBondedLaw law = burgers_law<DefaultBondedLaw>(kBase, shear);
+  const Rotation rot = test_rotation();
+  HeldPair a(law, dt, overlap), b(law, dt, overlap, rotate(rot, Vec3{1, 0, 0}));
+  ASSERT_EQ(a.bond(), 1);
+  ASSERT_EQ(b.bond(), 1);
+  ReferenceBurgers ry{shear.km, shear.cm, shear.kk, shear.ck};
+  ReferenceBurgers rz = ry;
+  double comp_err = 0, magnitude_err = 0, frame_err = 0, scale = 0;
+  for (int s = 0; s < 1000; ++s) {
+    const double t = s * dt;
+    const Vec3 v{0.3e-4, 1e-4 * std::sin(600 * t), 0.5e-4 * std::cos(250 * t) + 0.2e-4};
+    const ContactRecord ca = a.step(overlap, v);
+    const ContactRecord cb = b.step(overlap, rotate(rot, v));
+    // Force on ball 1: the element force for the displacement -v_s dt of each component.
+    ry.step(-v[1] * dt, dt);
+    rz.step(-v[2] * dt, dt);
+    const double fs = std::hypot(ry.f, rz.f);
+    scale = std::max(scale, fs);
+    comp_err = std::max({comp_err, std::abs(ca.force[1] - ry.f), std::abs(ca.force[2] - rz.f),
+                         std::abs(ca.shear[0]), std::abs(ca.shear[1] - ry.f),
+                         std::abs(ca.shear[2] - rz.f)});
+    // The rotated pair: the same |Fs| (the force less its normal part, and the stored
+    // shear), the force and stored shear vectors rotated.
+    const double fnb = b.normal_force(cb);
+    const Vec3 fsb{cb.force[0] - fnb * b.axis()[0], cb.force[1] - fnb * b.axis()[1],
+                   cb.force[2] - fnb * b.axis()[2]};
+    magnitude_err =
+        std::max({magnitude_err, std::abs(norm3(fsb) - fs), std::abs(norm3(cb.shear) - fs)});
+    const Vec3 fr = rotate(rot, ca.force), sr = rotate(rot, ca.shear);
+    for (int k = 0; k < 3; ++k)
+      frame_err =
+          std::max({frame_err, std::abs(cb.force[k] - fr[k]), std::abs(cb.shear[k] - sr[k])});
+    EXPECT_NEAR(fnb, a.normal_force(ca), 1e-9 * kKm * overlap) << "step " << s;
+  }
+  ASSERT_GT(scale, 0);
+  EXPECT_LT(comp_err / scale, 1e-9);       // measured 4e-14
+  EXPECT_LT(magnitude_err / scale, 1e-9);  // measured 5e-14
+  EXPECT_LT(frame_err / scale, 1e-9);      // measured 6e-15
 }
 
 TEST(ModifiedBurgers, ElasticInCompressionBurgersInTension) {
@@ -386,6 +566,62 @@ TEST(ModifiedBurgers, ElasticInCompressionBurgersInTension) {
   EXPECT_LT(compression_err, 1e-12);
   EXPECT_LT(tension_err, 1e-9);
   EXPECT_LT(relax_err, 1e-4);
+}
+
+// Through the engine: a bonded pair (bonded at a small overlap) driven through compression
+// (ramp, hold), held tension, compression and a tension ramp.
+TEST(ModifiedBurgersEngine, BondedPairIsElasticInCompressionBurgersInTension) {
+  const double ec = 3e7, dt = kTau / 200;
+  ModifiedBondedLaw law = burgers_law<ModifiedBondedLaw>(kBase, kBase);
+  law.normal.ec = static_cast<Real>(ec);
+  law.normal.compression = Params{1e3, 1, 1e3, 1}.burgers();  // unused by the modified model
+  HeldPair pair(law, dt, 1e-8);
+  ASSERT_EQ(pair.bond(), 1);
+  ReferenceBurgers ref{kKm, kCm, kKk, kCk};
+  double compression_err = 0, tension_err = 0, relax_err = 0;
+  double u_prev = 0;
+  int compression_steps = 0, tension_steps = 0, held_steps = 0, bond = -1;
+  for (int s = 0; s < 1200; ++s) {
+    double target;
+    if (s < 100)
+      target = 2e-6 * (s + 1) / 100.0;
+    else if (s < 300)
+      target = 2e-6;
+    else if (s < 800)
+      target = -1e-6;
+    else if (s < 1000)
+      target = 1e-6;
+    else
+      target = -5e-7 - 1e-9 * (s - 1000);
+    const ContactRecord c = pair.step(target);
+    const double fn = pair.normal_force(c), u = c.overlap;
+    if (u > 0) {
+      compression_err = std::max(compression_err, std::abs(fn - ec * u) / (ec * 1e-6));
+      ref.relax();
+      ++compression_steps;
+    } else {
+      if (u_prev > 0) ref.relax();  // the tensile element starts relaxed at U = 0
+      ref.step(u - std::min(u_prev, 0.0), dt);
+      tension_err = std::max(tension_err, std::abs(fn - ref.f) / (kKm * 1e-6));
+      ++tension_steps;
+      if (s >= 300 && s < 800) {
+        // Held tension: the closed-form relaxation of the tensile Burgers set.
+        const double t = (s - 300 + 1) * dt - 0.5 * dt;
+        relax_err =
+            std::max(relax_err, std::abs(fn + 1e-6 * relaxation_modulus(kBase, t)) / (kKm * 1e-6));
+        ++held_steps;
+      }
+    }
+    bond = c.bond;
+    u_prev = u;
+  }
+  EXPECT_EQ(bond, kBonded);
+  EXPECT_EQ(compression_steps, 500);
+  EXPECT_EQ(tension_steps, 700);
+  EXPECT_EQ(held_steps, 500);
+  EXPECT_LT(compression_err, 1e-12);  // measured 0
+  EXPECT_LT(tension_err, 1e-9);       // measured 4e-15
+  EXPECT_LT(relax_err, 1e-4);         // measured 2.1e-5
 }
 
 // SPEC 4: the step is limited by the instantaneous stiffness, the Maxwell spring (Ec in

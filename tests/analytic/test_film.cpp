@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "support/contact_driver.hpp"
+#include "support/held_pair.hpp"
 #include "support/physics_setup.hpp"
 
 namespace dem {
@@ -95,46 +96,67 @@ TEST(Film, AspectRatioFollowsIncompressibilityDefaultModel) {
   check_aspect_ratio<DefaultFilmLaw>();
 }
 
-// The normal force against reference elements: in tension the SPEC 5.4 Burgers element with
-// the tensile set scaled by T_TF(A)/T_TF(A_init) of this step's film, relaxed when the
+// The normal force of the film laws written out: in tension the SPEC 5.4 Burgers element
+// with the tensile set scaled by T_TF(A)/T_TF(A_init) of this step's film, relaxed when the
 // contact enters tension; in compression Ec U (modified) or the unscaled compression set.
-template <class Law>
-void check_tensile_scaling() {
-  const Law law = film_law<Law>();
-  constexpr bool kModified = std::is_same_v<Law, ModifiedFilmLaw>;
-  ContactDriver<Law> d(law, kDt);
-  d.bond();
-  const auto u = overlap_history();
+// The film forms at the first step (T = T0 at its overlap), then T = T0 + (total separation
+// change)/2 and A = A_init (T0/T)^(3/2) (SPEC 5.5). `unscaled` is the tensile element without
+// the factor, to show that it matters.
+template <bool kModified>
+struct ReferenceFilmNormal {
   ReferenceBurgers tension{kKm, kCm, kKk, kCk}, unscaled = tension;
   ReferenceBurgers compression{1e6, 3e4, 4e6, 5e3};
-  double err = 0, stiffness_err = 0, unscaled_gap = 0, smallest_scale = 1;
-  double u_prev = 0;
-  for (std::size_t s = 0; s < u.size(); ++s) {
-    const double fn = d.force(contact_geometry(kX, u[s])).x;
-    const double t = kT0 + 0.5 * (u[0] - u[s]);
+  double u_first = 0, u_prev = 0;
+  bool formed = false;
+  double scale = 1;  // the factor of the last step
+
+  // The normal force for the overlap u of the next step.
+  double step(double u) {
+    if (!formed) u_first = u, formed = true;
+    const double t = kT0 + 0.5 * (u_first - u);
     const double a = kAInit * std::pow(kT0 / t, 1.5);
-    const double scale = stiffening(a) / stiffening(kAInit);
+    scale = stiffening(a) / stiffening(kAInit);
     double expected;
-    if (u[s] > 0) {
+    if (u > 0) {
       tension.relax(), unscaled.relax();
       if (u_prev <= 0) compression.relax();
-      compression.step(u[s] - std::max(u_prev, 0.0), kDt);
-      expected = kModified ? kEc * u[s] : compression.f;
+      compression.step(u - std::max(u_prev, 0.0), kDt);
+      expected = kModified ? kEc * u : compression.f;
     } else {
       if (u_prev > 0) tension.relax(), unscaled.relax();
       tension.km = kKm * scale, tension.cm = kCm * scale;
       tension.kk = kKk * scale, tension.ck = kCk * scale;
-      const double du = u[s] - std::min(u_prev, 0.0);
+      const double du = u - std::min(u_prev, 0.0);
       tension.step(du, kDt);
       unscaled.step(du, kDt);
       expected = tension.f;
-      smallest_scale = std::min(smallest_scale, scale);
-      unscaled_gap = std::max(unscaled_gap, std::abs(unscaled.f - tension.f) / (kKm * 1e-6));
+    }
+    u_prev = u;
+    return expected;
+  }
+};
+
+// The single contact against the reference.
+template <class Law>
+void check_tensile_scaling() {
+  const Law law = film_law<Law>();
+  ContactDriver<Law> d(law, kDt);
+  d.bond();
+  const auto u = overlap_history();
+  ReferenceFilmNormal<std::is_same_v<Law, ModifiedFilmLaw>> ref;
+  double err = 0, stiffness_err = 0, unscaled_gap = 0, smallest_scale = 1;
+  for (std::size_t s = 0; s < u.size(); ++s) {
+    const double fn = d.force(contact_geometry(kX, u[s])).x;
+    const double expected = ref.step(u[s]);
+    if (u[s] <= 0) {
+      smallest_scale = std::min(smallest_scale, ref.scale);
+      unscaled_gap =
+          std::max(unscaled_gap, std::abs(ref.unscaled.f - ref.tension.f) / (kKm * 1e-6));
       // Instantaneous stiffness (SPEC 4): the scaled tensile Maxwell spring (> Ec here).
-      stiffness_err = std::max(stiffness_err, std::abs(d.normal_stiffness() / (kKm * scale) - 1));
+      stiffness_err =
+          std::max(stiffness_err, std::abs(d.normal_stiffness() / (kKm * ref.scale) - 1));
     }
     err = std::max(err, std::abs(fn - expected) / (kKm * 1e-6));
-    u_prev = u[s];
   }
   EXPECT_LT(err, 1e-9);
   EXPECT_LT(stiffness_err, 1e-12);
@@ -149,6 +171,66 @@ TEST(Film, TensileBurgersSetScaledByStiffeningFactorModifiedModel) {
 }
 TEST(Film, TensileBurgersSetScaledByStiffeningFactorDefaultModel) {
   check_tensile_scaling<DefaultFilmLaw>();
+}
+
+// Through the engine: a bonded film pair (bonded at a small overlap) compressed by 5e-7 m
+// in its first step (the film forms there), opened step by step to about T = 1.9 T0,
+// held, closed part of the way and held again. The force of each step against the
+// reference, with the engine's overlap.
+template <class Law>
+void check_engine_tensile_scaling() {
+  constexpr bool kModified = std::is_same_v<Law, ModifiedFilmLaw>;
+  Law law = film_law<Law>();
+  // A soft shear spring, so the critical step follows the normal stiffness (SPEC 4):
+  // max(compression spring, scaled tensile Maxwell spring) of this step's film.
+  const double ks = 1e5, kc = kModified ? kEc : 1e6;
+  law.shear.params = burgers_params(ks, kCm, kKk, kCk);
+  HeldPair pair(law, kDt, 1e-7);
+  ASSERT_EQ(pair.bond(), 1);
+  const double m = ball_mass(pair.radius());
+  std::vector<double> u;
+  const double opened = 5e-7 - 1.2e-8 * 299, closed = opened + 4e-8 * 50;
+  for (int s = 0; s < 300; ++s) u.push_back(5e-7 - 1.2e-8 * s);  // to -3.088e-6
+  for (int s = 0; s < 100; ++s) u.push_back(opened);
+  for (int s = 1; s <= 50; ++s) u.push_back(opened + 4e-8 * s);  // to -1.088e-6
+  for (int s = 0; s < 50; ++s) u.push_back(closed);
+  ReferenceFilmNormal<kModified> ref;
+  double err = 0, stiffness_err = 0, unscaled_gap = 0, smallest_scale = 1;
+  int tension_steps = 0, bond = -1;
+  for (std::size_t s = 0; s < u.size(); ++s) {
+    const ContactRecord c = pair.step(u[s]);
+    const double fn = pair.normal_force(c);
+    const double expected = ref.step(c.overlap);
+    const double tc = pair.engine().critical_timestep(false).t_crit;
+    stiffness_err =
+        std::max(stiffness_err, std::abs((m / (tc * tc) - ks) / std::max(kc, kKm * ref.scale) - 1));
+    if (c.overlap <= 0) {
+      smallest_scale = std::min(smallest_scale, ref.scale);
+      unscaled_gap =
+          std::max(unscaled_gap, std::abs(ref.unscaled.f - ref.tension.f) / (kKm * 1e-6));
+      ++tension_steps;
+    }
+    err = std::max(err, std::abs(fn - expected) / (kKm * 1e-6));
+    bond = c.bond;
+  }
+  EXPECT_EQ(bond, kBonded);
+  EXPECT_EQ(tension_steps, 458);
+  // Measured 2e-15 each; a factor two in T's change or the exponent 3/2 gives 0.14-0.25.
+  EXPECT_LT(err, 1e-9);
+  EXPECT_LT(stiffness_err, 1e-9);
+  // T reached T0 + (5e-7 + 3.088e-6)/2: A = 3.84, a factor 0.22; unscaled is far off.
+  EXPECT_NEAR(smallest_scale,
+              stiffening(kAInit * std::pow(kT0 / (kT0 + 1.794e-6), 1.5)) / stiffening(kAInit),
+              1e-9);
+  EXPECT_LT(smallest_scale, 0.25);
+  EXPECT_GT(unscaled_gap, 0.5);
+}
+
+TEST(FilmEngine, TensileBurgersSetOfAnOpenedPairScaledByStiffeningFactorModifiedModel) {
+  check_engine_tensile_scaling<ModifiedFilmLaw>();
+}
+TEST(FilmEngine, TensileBurgersSetOfAnOpenedPairScaledByStiffeningFactorDefaultModel) {
+  check_engine_tensile_scaling<DefaultFilmLaw>();
 }
 
 // A thinning film (grains approaching in tension) stiffens, with the exponent (n+1)/n.

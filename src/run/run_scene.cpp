@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <optional>
 
 #include "dem_version.hpp"
@@ -148,6 +149,35 @@ class BreakRecorder {
   std::size_t written_ = 0;
 };
 
+// The headline results as a short terminal table.
+std::string results_table(const JsonValue& results) {
+  std::string out = "results:";
+  auto row = [&](const char* label, const JsonValue* v, const char* unit) {
+    if (!v) return;
+    const std::string text = v->dump(-1);
+    char* end = nullptr;
+    const double x = std::strtod(text.c_str(), &end);
+    out += end != text.c_str() ? fmt::format("\n  {:<28} {:>12.6g} {}", label, x, unit)
+                               : fmt::format("\n  {:<28} {:>12} {}", label, text, unit);
+  };
+  row("axial strain", results.find("axial_strain"), "");
+  row("radial strain", results.find("radial_strain"), "");
+  row("volumetric strain H", results.find("volumetric_strain"), "");
+  row("distortional strain E", results.find("distortional_strain"), "");
+  if (const JsonValue* s = results.find("dilation_gradient"))
+    row("dilation gradient s", s->find("slope"), "");
+  if (const JsonValue* m = results.find("moduli")) {
+    row("Young's modulus E", m->find("young_Pa"), "Pa");
+    row("Poisson's ratio", m->find("poisson"), "");
+    row("bulk modulus K", m->find("bulk_Pa"), "Pa");
+    row("mean-field K (Eq. 5.15)", m->find("mean_field_bulk_Pa"), "Pa");
+  }
+  row("coordination number", results.find("coordination_number"), "");
+  row("bonds intact", results.find("bonds_intact"), "");
+  row("bonds broken", results.find("bonds_broken"), "");
+  return out;
+}
+
 // What every summary.json starts with: versions, backend, threads, scene, size.
 JsonValue summary_header(const Scene& scene, Backend backend, int balls) {
   JsonValue summary = JsonValue::object();
@@ -193,6 +223,27 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
 
   RunOutcome outcome;
   MainStageReport main;
+  // Progress on the terminal: at most one line every 2 s of wall time.
+  const auto stage_start = std::chrono::steady_clock::now();
+  auto last_progress = stage_start;
+  const double t_start = engine.time();
+  const std::int64_t step_start = engine.step_count();
+  auto progress = [&](const Engine& e, double strain) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_progress < std::chrono::seconds(2)) return;
+    last_progress = now;
+    const double wall = std::chrono::duration<double>(now - stage_start).count();
+    const double sim = e.time() - t_start;
+    const double rate = wall > 0 ? (e.step_count() - step_start) / wall : 0.0;
+    std::string left;
+    if (scene.run.time > 0 && sim > 0)
+      left = fmt::format(", about {:.0f} s left", wall * (scene.run.time - sim) / sim);
+    else if (scene.run.steps > 0 && rate > 0)
+      left = fmt::format(", about {:.0f} s left",
+                         (scene.run.steps - (e.step_count() - step_start)) / rate);
+    say(fmt::format("  main stage: t = {:.4g} s, step {}, axial strain {:.4g}, {:.0f} steps/s{}",
+                    sim, e.step_count() - step_start, strain, rate, left));
+  };
   const std::int64_t steps_before = engine.step_count();
   const auto t1 = std::chrono::steady_clock::now();
   std::int64_t main_steps = 0;
@@ -205,6 +256,7 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
       }
       write_row(history, e, m, strain, reading ? &*reading : nullptr);
       if (breaks) breaks->append(e);
+      progress(e, strain);
     });
     main_steps = main.steps;
     outcome.message = main.stop_reason;
@@ -266,6 +318,7 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   say(fmt::format("{}: {} steps of {:.4g} s in {:.2f} s ({:.3g} particle-steps/s); {}",
                   outcome.exit_code == 0 ? "finished" : "STOPPED", main_steps, engine.timestep(),
                   main_wall, pps, outcome.message));
+  say(results_table(results));
   outcome.summary = summary;
   return outcome;
 }

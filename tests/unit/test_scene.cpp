@@ -172,12 +172,15 @@ void expect_scene_error(const std::string& toml, const std::string& key,
 TEST(Scene, EmbeddedDefaultLoads) {
   const Scene s = load_default_scene();
   EXPECT_EQ(s.source, "<embedded default>");
-  EXPECT_EQ(s.run.name, "default-compression");
-  EXPECT_DOUBLE_EQ(s.material.kn, 2.0e7);
+  EXPECT_EQ(s.run.name, "default-v11");
+  EXPECT_EQ(s.contact.model, "burgers-modified");
+  EXPECT_TRUE(s.contact.film.enabled);
+  EXPECT_TRUE(s.prepare.enabled);
+  EXPECT_DOUBLE_EQ(s.material.kn, 1.4e6);
   EXPECT_DOUBLE_EQ(s.material.radius_spread, 0.0);  // not in the file: the default
   ASSERT_EQ(s.walls.size(), 3u);
   EXPECT_EQ(s.walls[1].name, "top");
-  EXPECT_DOUBLE_EQ(s.walls[1].velocity[2], -0.1);
+  EXPECT_EQ(s.walls[1].servo_stress, 4.0e5);
   EXPECT_EQ(s.walls[2].type, "cylinder");
   EXPECT_DOUBLE_EQ(s.walls[2].height, 29.2e-3);
 }
@@ -212,7 +215,7 @@ TEST(Scene, ShippedConfigsLoad) {
 TEST(Scene, ShowLoadRoundTripOfDefault) {
   const Scene a = load_default_scene();
   const std::string text = show_scene(a);
-  EXPECT_NE(text.find("kn = 20000000.0"), std::string::npos) << text;  // a float, not an int
+  EXPECT_NE(text.find("kn = 1400000.0"), std::string::npos) << text;  // a float, not an int
   EXPECT_NE(text.find("# N/m, ball normal (compressive) stiffness"), std::string::npos) << text;
   const Scene b = load_scene_text(text, "shown.toml");
   expect_same_scene(a, b);
@@ -350,15 +353,15 @@ ck = 3.5e6
 
 TEST(Scene, OverridesChangeValues) {
   const Scene s =
-      load_default_scene({"material.friction=0.3", "run.steps=100", "wall[1].velocity=[0,0,-0.2]",
-                          "run.name=\"abc\"", "contact.normal_damping = 0.1",
+      load_default_scene({"material.friction=0.3", "run.steps=100", "wall[0].velocity=[0,0,-0.2]",
+                          "run.name=\"abc\"", "contact.film.aspect_ratio = 12",
                           "run.backend=serial",  // a bare word is a string
                           "wall[3].name=extra", "wall[3].radius=1e-3"});
   EXPECT_DOUBLE_EQ(s.material.friction, 0.3);
   EXPECT_EQ(s.run.steps, 100);
-  EXPECT_DOUBLE_EQ(s.walls[1].velocity[2], -0.2);
+  EXPECT_DOUBLE_EQ(s.walls[0].velocity[2], -0.2);
   EXPECT_EQ(s.run.name, "abc");
-  EXPECT_DOUBLE_EQ(s.contact.normal_damping, 0.1);  // [contact] is not in the default file
+  EXPECT_DOUBLE_EQ(s.contact.film.aspect_ratio, 12.0);
   EXPECT_EQ(s.run.backend, "serial");
   ASSERT_EQ(s.walls.size(), 4u);  // wall[size] appends
   EXPECT_EQ(s.walls[3].name, "extra");

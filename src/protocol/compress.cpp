@@ -60,10 +60,31 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
   const double start_time = engine.time();
   const std::int64_t max_steps = run.steps > 0 ? run.steps : INT64_MAX;
 
+  // Failure (runaway creep): the axial strain rate between records, against an absolute
+  // limit and against a multiple of the slowest rate seen so far (the secondary creep rate).
+  double last_time = engine.time(), last_strain = gauge.strain(engine), slowest = 0;
+  std::string failure;
   auto measure_and_record = [&] {
     const Measurements m = engine.measure();
     check_finite(engine, m);
-    record(engine, m, gauge.strain(engine));
+    const double strain = gauge.strain(engine);
+    record(engine, m, strain);
+    const double dt = engine.time() - last_time;
+    if (gauge.available() && dt > 0) {
+      const double rate = std::abs(strain - last_strain) / dt;
+      if (run.max_strain_rate > 0 && rate > run.max_strain_rate)
+        failure =
+            fmt::format("failure: axial strain rate {:.4g} 1/s > run.max_strain_rate = {:.4g}",
+                        rate, run.max_strain_rate);
+      if (run.failure_rate_ratio > 0 && slowest > 0 && rate > run.failure_rate_ratio * slowest)
+        failure = fmt::format(
+            "failure: axial strain rate {:.4g} 1/s > run.failure_rate_ratio = {} x the slowest "
+            "rate {:.4g} 1/s",
+            rate, run.failure_rate_ratio, slowest);
+      if (rate > 0 && (slowest == 0 || rate < slowest)) slowest = rate;
+    }
+    last_time = engine.time();
+    last_strain = strain;
   };
   for (const WallSettings& w : scene.walls)
     if (w.remove_at_step == 0) engine.remove_wall(w.name);
@@ -81,6 +102,7 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
     if (run.max_axial_strain > 0 && gauge.available() &&
         std::abs(gauge.strain(engine)) >= run.max_axial_strain)
       reason = fmt::format("|axial strain| >= run.max_axial_strain = {}", run.max_axial_strain);
+    if (!failure.empty()) reason = failure;
     if (!reason.empty()) {
       report.stop_reason = reason;
       break;

@@ -60,6 +60,8 @@ RunSettings read_run(const std::string& file, const toml::table& root) {
   r.integer("history_every", s.history_every, 1);
   r.integer("servo_every", s.servo_every, 1);
   r.number("gauge_thickness", s.gauge_thickness, kUnitAboveZero);
+  r.number("max_strain_rate", s.max_strain_rate, kNonNegative);
+  r.number("failure_rate_ratio", s.failure_rate_ratio, kNonNegative);
   r.choice("backend", s.backend, {"default", "serial", "openmp", "cuda"});
   r.seed("seed", s.seed);
   r.finish("[run]");

@@ -23,6 +23,8 @@ struct RunSettings {
   std::int64_t history_every = 100;   // steps between history records
   std::int64_t servo_every = 1;       // steps between servo updates (SPEC 6)
   double gauge_thickness = 0.8;       // radial gauge band height / sample height (SPEC 8)
+  double max_strain_rate = 0.0;       // 1/s, failure stop on |axial strain rate| (0: off)
+  double failure_rate_ratio = 0.0;    // failure stop at this x the slowest rate so far (0: off)
   std::string backend = "default";    // "default" | "serial" | "openmp" | "cuda"
   std::uint64_t seed = 1;             // random seed (packing)
 };

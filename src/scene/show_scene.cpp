@@ -171,6 +171,10 @@ std::string show_scene(const Scene& s) {
   p.key("servo_every", s.run.servo_every, "steps, between servo updates");
   p.key("gauge_thickness", real(s.run.gauge_thickness),
         "-, radial gauge band height / sample height");
+  p.key("max_strain_rate", real(s.run.max_strain_rate),
+        "1/s, failure stop on the axial strain rate (0: off)");
+  p.key("failure_rate_ratio", real(s.run.failure_rate_ratio),
+        "-, failure stop at this x the slowest rate (0: off)");
   p.key("backend", text(s.run.backend), "-, \"default\" | \"serial\" | \"openmp\" | \"cuda\"");
   p.key("seed", s.run.seed, "-, random seed (packing)");
 

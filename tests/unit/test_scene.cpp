@@ -48,6 +48,8 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.run.history_every, b.run.history_every);
   EXPECT_EQ(a.run.servo_every, b.run.servo_every);
   EXPECT_DOUBLE_EQ(a.run.gauge_thickness, b.run.gauge_thickness);
+  EXPECT_DOUBLE_EQ(a.run.max_strain_rate, b.run.max_strain_rate);
+  EXPECT_DOUBLE_EQ(a.run.failure_rate_ratio, b.run.failure_rate_ratio);
   EXPECT_EQ(a.run.backend, b.run.backend);
   EXPECT_EQ(a.run.seed, b.run.seed);
 
@@ -228,7 +230,7 @@ TEST(Scene, ShowLoadRoundTripOfDefault) {
 
 TEST(Scene, ShowLoadRoundTripWithEveryFieldChanged) {
   Scene a;
-  a.run = {"all \"fields\"", "cycle", 123, 0.25, 0.01, 7, 3, 0.5, "openmp", 42};
+  a.run = {"all \"fields\"", "cycle", 123, 0.25, 0.01, 7, 3, 0.5, 2.0, 50.0, "openmp", 42};
   a.material = {1.1e-3, 0.2, 2700.5, 1e4, 3e7, std::nullopt, 4e6, 0.35};
   a.contact = {"linear", "contact", 0.05, 0.07};
   a.motion = {{0.0, -0.5, -9.81}, 0.3};

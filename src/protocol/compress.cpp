@@ -17,11 +17,21 @@ double AxialStrainGauge::strain(const Engine& engine) const {
   return length0_ > 0 ? (length(engine) - length0_) / length0_ : 0.0;
 }
 
+double confining_stress(const RunSettings& run) {
+  return run.deviator_stress * (run.stress_ratio - 1.0 / 3.0);
+}
+
 std::vector<ServoTarget> servo_targets(const Scene& scene) {
   std::vector<ServoTarget> targets;
-  for (const WallSettings& w : scene.walls)
-    if (w.servo_stress)
+  const bool triaxial = scene.run.deviator_stress > 0;
+  const double p = confining_stress(scene.run);
+  for (const WallSettings& w : scene.walls) {
+    if (triaxial && (w.name == "top" || w.name == "lateral"))
+      targets.push_back({w.name, w.name == "top" ? scene.run.deviator_stress + p : p,
+                         w.servo_relaxation, w.servo_max_speed});
+    else if (w.servo_stress)
       targets.push_back({w.name, *w.servo_stress, w.servo_relaxation, w.servo_max_speed});
+  }
   return targets;
 }
 

@@ -36,7 +36,10 @@ struct MainStageReport {
   double servo_error = 0;  // relative stress error of the servo-controlled walls at the end
 };
 
-// The scene's servo-controlled walls (wall.servo_stress set).
+// P = q (eta - 1/3) of a triaxial creep scene (Eq. 7.1-7.2).
+double confining_stress(const RunSettings& run);
+// The scene's servo-controlled walls: wall.servo_stress, or the top platen (q + P) and the
+// lateral cylinder (P) of a triaxial creep scene.
 std::vector<ServoTarget> servo_targets(const Scene& scene);
 
 using Recorder = std::function<void(Engine&, const Measurements&, double axial_strain)>;

@@ -312,6 +312,19 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
     walls[engine.walls()[w].name] = wj;
   }
   results["walls"] = walls;
+  const int top = engine.wall_index("top"), lateral = engine.wall_index("lateral");
+  if (scene.run.deviator_stress > 0 && top >= 0 && lateral >= 0) {
+    // Measured triaxial stresses (Eq. 7.1-7.2) from the platen and cylinder stresses.
+    const double s33 = m.walls[top].stress, p = m.walls[lateral].stress;
+    JsonValue t = JsonValue::object();
+    t["confining_stress_Pa"] = p;
+    t["axial_stress_Pa"] = s33;
+    t["deviator_stress_Pa"] = s33 - p;
+    t["mean_stress_Pa"] = (s33 + 2 * p) / 3;
+    t["stress_ratio"] = s33 - p != 0 ? (s33 + 2 * p) / (3 * (s33 - p)) : 0.0;
+    t["target_confining_stress_Pa"] = confining_stress(scene.run);
+    results["triaxial"] = t;
+  }
   if (gauges) series.report(results, scene);
   summary["results"] = results;
   write_json_file_atomically(summary_path, summary);

@@ -62,6 +62,8 @@ RunSettings read_run(const std::string& file, const toml::table& root) {
   r.number("gauge_thickness", s.gauge_thickness, kUnitAboveZero);
   r.number("max_strain_rate", s.max_strain_rate, kNonNegative);
   r.number("failure_rate_ratio", s.failure_rate_ratio, kNonNegative);
+  r.number("deviator_stress", s.deviator_stress, kNonNegative);
+  r.number("stress_ratio", s.stress_ratio, kNonNegative);
   r.choice("backend", s.backend, {"default", "serial", "openmp", "cuda"});
   r.seed("seed", s.seed);
   r.finish("[run]");
@@ -381,6 +383,36 @@ std::vector<WallSettings> read_walls(const std::string& file, const toml::table&
   return walls;
 }
 
+// Triaxial creep needs both q and eta, eta >= 1/3 (P >= 0), a "top" platen and a "lateral"
+// cylinder that the walls do not servo-control themselves.
+void check_triaxial(const std::string& file, const Scene& scene) {
+  const RunSettings& r = scene.run;
+  if ((r.deviator_stress > 0) != (r.stress_ratio > 0))
+    throw SceneError(file, r.deviator_stress > 0 ? "run.stress_ratio" : "run.deviator_stress",
+                     "a number > 0 (run.deviator_stress and run.stress_ratio go together)", "0");
+  if (!(r.deviator_stress > 0)) return;
+  if (r.stress_ratio < 1.0 / 3.0)
+    throw SceneError(file, "run.stress_ratio",
+                     "a number >= 1/3 (the confining stress q (eta - 1/3) must be >= 0)",
+                     fmt::format("{}", r.stress_ratio));
+  for (const char* name : {"top", "lateral"}) {
+    const auto it = std::find_if(scene.walls.begin(), scene.walls.end(),
+                                 [&](const WallSettings& w) { return w.name == name; });
+    if (it == scene.walls.end())
+      throw SceneError(file, "run.deviator_stress",
+                       fmt::format("a [[wall]] named \"{}\" for triaxial creep", name), "none");
+    if (it->servo_stress)
+      throw SceneError(file, fmt::format("wall[{}].servo_stress", it - scene.walls.begin()),
+                       "no value: triaxial creep (run.deviator_stress) sets the servo targets",
+                       fmt::format("{}", *it->servo_stress));
+  }
+  if (scene.prepare.enabled && scene.prepare.finish == "remove-lateral")
+    throw SceneError(
+        file, "prepare.finish",
+        "\"isotropic-servo\" or \"none\" for triaxial creep (the lateral wall confines)",
+        "\"remove-lateral\"");
+}
+
 // Settings that only mean something together (SPEC 5.2-5.5): refused rather than ignored.
 void check_contact_combination(const std::string& file, const Scene& scene) {
   const bool bonds = scene.bonds.enabled;
@@ -426,6 +458,7 @@ Scene read_scene(const std::string& file, const toml::table& root) {
   scene.pack = read_pack(file, root, scene.domain);
   scene.prepare = read_prepare(file, root);
   scene.walls = read_walls(file, root);
+  check_triaxial(file, scene);
   check_contact_combination(file, scene);
   if (scene.prepare.enabled && scene.prepare.finish == "remove-lateral") {
     const auto& w = scene.walls;

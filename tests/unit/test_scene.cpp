@@ -50,6 +50,8 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_DOUBLE_EQ(a.run.gauge_thickness, b.run.gauge_thickness);
   EXPECT_DOUBLE_EQ(a.run.max_strain_rate, b.run.max_strain_rate);
   EXPECT_DOUBLE_EQ(a.run.failure_rate_ratio, b.run.failure_rate_ratio);
+  EXPECT_DOUBLE_EQ(a.run.deviator_stress, b.run.deviator_stress);
+  EXPECT_DOUBLE_EQ(a.run.stress_ratio, b.run.stress_ratio);
   EXPECT_EQ(a.run.backend, b.run.backend);
   EXPECT_EQ(a.run.seed, b.run.seed);
 
@@ -230,7 +232,8 @@ TEST(Scene, ShowLoadRoundTripOfDefault) {
 
 TEST(Scene, ShowLoadRoundTripWithEveryFieldChanged) {
   Scene a;
-  a.run = {"all \"fields\"", "cycle", 123, 0.25, 0.01, 7, 3, 0.5, 2.0, 50.0, "openmp", 42};
+  a.run = {"all \"fields\"", "cycle", 123, 0.25, 0.01, 7, 3, 0.5, 2.0, 50.0, 0.0, 0.0,
+           "openmp",         42};
   a.material = {1.1e-3, 0.2, 2700.5, 1e4, 3e7, std::nullopt, 4e6, 0.35};
   a.contact = {"linear", "contact", 0.05, 0.07};
   a.motion = {{0.0, -0.5, -9.81}, 0.3};
@@ -351,6 +354,30 @@ ck = 3.5e6
                                     "bonds.grain_shear_strength=2e8", "material.kt=1e5"});
   EXPECT_TRUE(std::isinf(ok.bonds.normal_strength));
   EXPECT_EQ(ok.material.kt, 1e5);
+}
+
+// Triaxial creep (Eq. 7.1-7.2): q and eta together, eta >= 1/3, walls "top" and "lateral"
+// without their own servo, and a preparation that keeps the lateral wall.
+TEST(Scene, TriaxialCreepKeys) {
+  const std::string text = std::string(kMinimal) + R"(
+[[wall]]
+name = "top"
+point = [0.0, 0.0, 0.02]
+normal = [0.0, 0.0, -1.0]
+radius = 0.01
+)";
+  const Scene s =
+      load_scene_text(text, "t.toml", {"run.deviator_stress=4e5", "run.stress_ratio=0.6"});
+  EXPECT_DOUBLE_EQ(s.run.deviator_stress, 4e5);
+  expect_scene_error(text, "run.stress_ratio", {"run.deviator_stress=4e5"});
+  expect_scene_error(text, "run.stress_ratio", {"run.deviator_stress=4e5", "run.stress_ratio=0.2"});
+  expect_scene_error(
+      text, "wall[2].servo_stress",
+      {"run.deviator_stress=4e5", "run.stress_ratio=0.6", "wall[2].servo_stress=1e5"});
+  expect_scene_error(text, "prepare.finish",
+                     {"run.deviator_stress=4e5", "run.stress_ratio=0.6", "prepare.enabled=true"});
+  expect_scene_error(kMinimal, "run.deviator_stress",
+                     {"run.deviator_stress=4e5", "run.stress_ratio=0.6"});
 }
 
 TEST(Scene, OverridesChangeValues) {

@@ -69,6 +69,21 @@ TEST(Specimen, PreparedSpecimenRestartsARunWithItsBonds) {
   EXPECT_EQ(json_number(s, "bonds_removed"), std::round(0.2 * made));
 }
 
+// Triaxial creep: the servos hold the confining stress P = q (eta - 1/3) and the deviator q,
+// so the measured stress ratio is the requested one.
+TEST(Specimen, TriaxialSmokeHoldsTheRequestedStressRatio) {
+  DEM_REQUIRE_OPENMP();
+  const fs::path out = test_dir() / "t1";
+  const DemResult r = run_dem({"run", (configs_dir() / "smoke" / "t1_smoke.toml").string(), "--out",
+                               out.string(), "--threads", "2"});
+  ASSERT_EQ(r.status, 0) << r.describe();
+  const std::string t = member(read_text_file(out / "summary.json"), "triaxial");
+  EXPECT_NEAR(json_number(t, "stress_ratio"), 0.6, 0.02 * 0.6);
+  EXPECT_NEAR(json_number(t, "deviator_stress_Pa"), 4e5, 0.02 * 4e5);
+  EXPECT_NEAR(json_number(t, "confining_stress_Pa") / json_number(t, "target_confining_stress_Pa"),
+              1.0, 0.02);
+}
+
 // A runaway strain rate ends the test cleanly (exit 0, the reason recorded), not as an error.
 TEST(Specimen, StrainRateFailureEndsTheRunCleanly) {
   const fs::path out = test_dir() / "fail";

@@ -116,8 +116,14 @@ double growth_to_touch(int b, int need, const std::vector<Vec3>& x, const std::v
 EnlargeReport enlarge_loose_balls(Engine& engine, const PrepareSettings& p) {
   EnlargeReport r;
   bool first = true;
+  // Rounds each ball has been short of contacts in a row: a ball whose minimal growth keeps
+  // being undone by the re-equilibration (its new contacts open again) grows by the full
+  // enlarge_factor from the tenth such round on, as in the study's procedure.
+  std::vector<int> short_rounds;
+  constexpr int kMinimalRounds = 10;
   while (true) {
     const std::vector<int> counts = engine.contact_counts();
+    short_rounds.resize(counts.size(), 0);
     const std::vector<Vec3> x = engine.positions();
     std::vector<double> radii = engine.radii();
     const std::vector<double> before = radii;
@@ -127,7 +133,15 @@ EnlargeReport enlarge_loose_balls(Engine& engine, const PrepareSettings& p) {
     const BallLaw law = engine.ball_law();
     const double kn = std::holds_alternative<LinearLaw>(law) ? std::get<LinearLaw>(law).kn : 0.0;
     for (std::size_t b = 0; b < counts.size(); ++b) {
-      if (counts[b] >= p.min_contacts) continue;
+      if (counts[b] >= p.min_contacts) {
+        short_rounds[b] = 0;
+        continue;
+      }
+      if (++short_rounds[b] > kMinimalRounds) {
+        radii[b] = before[b] * p.enlarge_factor;
+        ++loose;
+        continue;
+      }
       const double face = 4 * before[b] * before[b];
       const double sliver =
           std::max(kn > 0 ? 0.5 * p.target_stress * face / kn : 0.0, 1e-9 * before[b]);

@@ -28,10 +28,10 @@ struct RunSettings {
   // Triaxial creep (SPEC 8, Eq. 7.1-7.2): deviator q and stress ratio eta = Sm/q give the
   // confining stress P = q (eta - 1/3); the top platen is servo-controlled to q + P and the
   // cylinder "lateral" to P. 0: off.
-  double deviator_stress = 0.0;  // Pa, q
-  double stress_ratio = 0.0;     // -, eta
-  std::string backend = "default";    // "default" | "serial" | "openmp" | "cuda"
-  std::uint64_t seed = 1;             // random seed (packing)
+  double deviator_stress = 0.0;     // Pa, q
+  double stress_ratio = 0.0;        // -, eta
+  std::string backend = "default";  // "default" | "serial" | "openmp" | "cuda"
+  std::uint64_t seed = 1;           // random seed (packing)
 };
 
 struct MaterialSettings {

@@ -83,13 +83,7 @@ MaterialSettings read_material(const std::string& file, const toml::table& root)
   r.number("density", s.density, kPositive);
   r.number("density_scale", s.density_scale, kPositive);
   r.number("kn", s.kn, kPositive);
-  if (r.has("kt")) {
-    double kt = s.kn;
-    r.number("kt", kt, kPositive);
-    s.kt = kt;
-  } else {
-    r.number("kt", s.kn, kPositive);  // registers the key; unset means Kt = kn
-  }
+  r.optional_number("kt", s.kt, kPositive);  // unset: Kt = kn
   r.number("ks", s.ks, kNonNegative);
   r.number("friction", s.friction, kNonNegative);
   r.finish("[material]");
@@ -197,14 +191,7 @@ BondSettings read_bonds(const std::string& file, const toml::table& root) {
   r.seed("seed", s.seed);
   r.boolean("bond_new_contacts", s.bond_new_contacts);
   r.number("remove_fraction", s.remove_fraction, kUnitClosed);
-  if (r.has("removed_friction")) {
-    double mu = 0;
-    r.number("removed_friction", mu, kNonNegative);
-    s.removed_friction = mu;
-  } else {
-    double unused = 0;
-    r.number("removed_friction", unused, kNonNegative);
-  }
+  r.optional_number("removed_friction", s.removed_friction, kNonNegative);
   r.finish("[bonds]");
   if (!s.enabled) return s;
   auto one_of = [&](bool direct, bool grain, const char* d, const char* g) {
@@ -340,19 +327,12 @@ WallSettings read_wall(const std::string& file, const toml::node& node, std::siz
   if (platen) r.vector("velocity", w.velocity);
   if (!platen) r.number("radial_velocity", w.radial_velocity, kFinite);
   r.integer("remove_at_step", w.remove_at_step, -1);
-  if (r.has("servo_stress")) {
-    double target = 0;
-    r.number("servo_stress", target, kNonNegative);
-    w.servo_stress = target;
-    const bool moving = platen ? (w.velocity != Vec3d{0.0, 0.0, 0.0}) : w.radial_velocity != 0;
-    if (moving)
-      r.fail(platen ? "velocity" : "radial_velocity",
-             "no prescribed motion on a servo-controlled wall (servo_stress is set)",
-             platen ? vector_text(w.velocity) : fmt::format("{}", w.radial_velocity));
-  } else {
-    double unused = 0;
-    r.number("servo_stress", unused, kNonNegative);
-  }
+  r.optional_number("servo_stress", w.servo_stress, kNonNegative);
+  const bool moving = platen ? (w.velocity != Vec3d{0.0, 0.0, 0.0}) : w.radial_velocity != 0;
+  if (w.servo_stress && moving)
+    r.fail(platen ? "velocity" : "radial_velocity",
+           "no prescribed motion on a servo-controlled wall (servo_stress is set)",
+           platen ? vector_text(w.velocity) : fmt::format("{}", w.radial_velocity));
   r.number("servo_relaxation", w.servo_relaxation, kUnitAboveZero);
   r.number("servo_max_speed", w.servo_max_speed, kPositive);
   r.finish(platen ? "a platen wall" : "a cylinder wall");

@@ -80,6 +80,16 @@ void TableReader::number(const char* key, double& out, Range range) {
   if (!range.contains(out)) fail(key, range.text(), fmt::format("{}", out) + unset_note(n));
 }
 
+void TableReader::optional_number(const char* key, std::optional<double>& out, Range range) {
+  if (!has(key)) {
+    find(key);  // a known key of the table, for finish()
+    return;
+  }
+  double value = 0;
+  number(key, value, range);
+  out = value;
+}
+
 void TableReader::integer(const char* key, std::int64_t& out, std::int64_t min) {
   const std::string expected = fmt::format("an integer >= {}", min);
   const toml::node* n = find(key);

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <initializer_list>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -60,6 +61,8 @@ class TableReader {
       : file_(file), path_(std::move(path)), table_(table) {}
 
   void number(const char* key, double& out, Range range);
+  // A key without a default: left unset when absent, range-checked when present.
+  void optional_number(const char* key, std::optional<double>& out, Range range);
 
   // A real is never accepted for a count: 2.5 steps is a mistake, not a rounding question.
   void integer(const char* key, std::int64_t& out, std::int64_t min);

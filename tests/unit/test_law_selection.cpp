@@ -5,6 +5,7 @@
 
 #include "protocol/scene_setup.hpp"
 #include "scene/load_scene.hpp"
+#include "support/burgers_tables.hpp"
 
 namespace dem {
 namespace {
@@ -18,18 +19,7 @@ shear_strength = 1.0
 )";
 
 // kLinear plus the tension and shear sets every Burgers model needs.
-const std::string kBurgers = std::string(kLinear) + R"(
-[contact.burgers.tension]
-km = 6e5
-cm = 4.5e6
-kk = 4.5e5
-ck = 3.5e6
-[contact.burgers.shear]
-km = 6e5
-cm = 4.5e6
-kk = 4.5e5
-ck = 3.5e6
-)";
+const std::string kBurgers = std::string(kLinear) + testing::kBurgersTensionAndShear;
 
 BallLaw law_of(const std::string& text, const std::vector<std::string>& overrides) {
   return scene_ball_law(load_scene_text(text, "law.toml", overrides));

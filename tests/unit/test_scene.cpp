@@ -14,6 +14,7 @@
 #include "scene/load_scene.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/show_scene.hpp"
+#include "support/burgers_tables.hpp"
 
 namespace dem {
 namespace {
@@ -315,17 +316,7 @@ TEST(Scene, BitumenLawErrorsNameTheKey) {
 model = "burgers-modified"
 [contact.burgers]
 compression_stiffness = 6e5
-[contact.burgers.tension]
-km = 6e5
-cm = 4.5e6
-kk = 4.5e5
-ck = 3.5e6
-[contact.burgers.shear]
-km = 6e5
-cm = 4.5e6
-kk = 4.5e5
-ck = 3.5e6
-)";
+)" + testing::kBurgersTensionAndShear;
   EXPECT_NO_THROW(load_scene_text(burgers, "b.toml"));
   expect_scene_error(burgers, "contact.burgers.shear.ck", {"contact.burgers.shear.ck=0"});
   expect_scene_error(burgers, "contact.burgers.tension.spring",

@@ -33,6 +33,7 @@ JsonValue report_json(const SpecimenBuild& b, const Scene& scene) {
     JsonValue sj = JsonValue::object();
     sj["isotropic_stress_Pa"] = prep.isotropic_stress;
     sj["target_stress_Pa"] = scene.prepare.target_stress;
+    sj["target_stress_reached"] = prep.isotropic_stress <= scene.prepare.target_stress;
     sj["coordination_number"] = prep.coordination;
     sj["solid_fraction_spheres"] = prep.solid_fraction;
     sj["coordination_number_spheres"] = prep.sphere_coordination;
@@ -99,6 +100,13 @@ SpecimenBuild build_specimen(const Scene& scene, Backend backend, const Say& say
                     p.isotropic_stress, p.reduction.rounds, p.reduction.radius_factor,
                     100 * p.enlarge.initial_fraction, scene.prepare.min_contacts, p.enlarge.rounds,
                     p.coordination, p.solid_fraction, p.wall_time_s));
+    if (p.isotropic_stress > scene.prepare.target_stress)
+      say(fmt::format(
+          "WARNING: the specimen's isotropic stress {:.4g} Pa is above "
+          "prepare.target_stress = {:.4g} Pa after prepare.max_reductions = {} "
+          "reduction/enlargement alternations; the test starts from it (summary: "
+          "preparation.target_stress_reached = false)",
+          p.isotropic_stress, scene.prepare.target_stress, scene.prepare.max_reductions));
   }
   b.contacts = install_contact_model(engine, scene);
   if (scene.bonds.enabled)

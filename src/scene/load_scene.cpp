@@ -18,6 +18,7 @@
 
 #include "scene/default_scene.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/scene_extends.hpp"
 #include "scene/scene_overrides.hpp"
 #include "scene/table_reader.hpp"
 
@@ -450,21 +451,9 @@ Scene read_scene(const std::string& file, const toml::table& root) {
   return scene;
 }
 
-toml::table parse_document(std::string_view text, const std::string& source) {
-  try {
-    return toml::parse(text, std::string_view(source));
-  } catch (const toml::parse_error& e) {
-    throw SceneError(source, "", fmt::format("valid TOML syntax ({})", e.description()), "",
-                     static_cast<int>(e.source().begin.line),
-                     static_cast<int>(e.source().begin.column));
-  }
-}
-
-}  // namespace
-
-Scene load_scene_text(std::string_view toml, const std::string& source_name,
-                      const std::vector<std::string>& overrides) {
-  toml::table root = parse_document(toml, source_name);
+// Overrides, then validation, of a parsed (and, for files, extends-resolved) document.
+Scene load_document(toml::table root, const std::string& source_name,
+                    const std::vector<std::string>& overrides) {
   for (const std::string& o : overrides) {
     try {
       apply_override(root, source_name, o);
@@ -485,6 +474,15 @@ Scene load_scene_text(std::string_view toml, const std::string& source_name,
   }
 }
 
+}  // namespace
+
+Scene load_scene_text(std::string_view toml, const std::string& source_name,
+                      const std::vector<std::string>& overrides) {
+  toml::table root = scene_detail::parse_document(toml, source_name);
+  scene_detail::reject_extends(root, source_name);
+  return load_document(std::move(root), source_name, overrides);
+}
+
 Scene load_scene_file(const std::string& path, const std::vector<std::string>& overrides) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
@@ -494,7 +492,9 @@ Scene load_scene_file(const std::string& path, const std::vector<std::string>& o
   if (!in.is_open()) throw SceneError(path, "", "a readable scene file", "no read permission");
   std::ostringstream text;
   text << in.rdbuf();
-  return load_scene_text(text.str(), path, overrides);
+  toml::table root = scene_detail::parse_document(text.str(), path);
+  scene_detail::resolve_extends(root, path);
+  return load_document(std::move(root), path, overrides);
 }
 
 Scene load_default_scene(const std::vector<std::string>& overrides) {

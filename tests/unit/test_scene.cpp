@@ -202,6 +202,80 @@ TEST(Scene, FileSetsSourceAndMissingFileIsAnError) {
   EXPECT_THROW(load_scene_file(path.string()), SceneError);
 }
 
+// A scene folder in the temp directory, removed at the end of the test.
+struct SceneFolder {
+  std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("dem_test_extends_" +
+       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  SceneFolder() { std::filesystem::create_directories(dir / "sub"); }
+  ~SceneFolder() { std::filesystem::remove_all(dir); }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  }
+};
+
+TEST(SceneExtends, MergesTablesAndWallsByName) {
+  SceneFolder f;
+  f.write("base.toml", std::string(kMinimal) + "[material]\nfriction = 0.3\nradius = 1e-3\n");
+  const std::string derived = f.write("sub/derived.toml", R"(
+extends = "../base.toml"
+[material]
+friction = 0.7
+[[wall]]
+name = "lateral"
+radius = 0.02
+[[wall]]
+name = "top"
+point = [0.0, 0.0, 0.05]
+normal = [0.0, 0.0, -1.0]
+radius = 0.01
+)");
+  const Scene s = load_scene_file(derived);
+  EXPECT_EQ(s.run.steps, 10);                  // from the base
+  EXPECT_DOUBLE_EQ(s.material.friction, 0.7);  // replaced
+  EXPECT_DOUBLE_EQ(s.material.radius, 1e-3);   // kept
+  ASSERT_EQ(s.walls.size(), 3u);               // bottom, lateral (merged), top (appended)
+  EXPECT_EQ(s.walls[1].name, "lateral");
+  EXPECT_DOUBLE_EQ(s.walls[1].radius, 0.02);
+  EXPECT_EQ(s.walls[1].type, "cylinder");  // kept from the base entry
+  EXPECT_EQ(s.walls[2].name, "top");
+  EXPECT_EQ(s.source, derived);
+  // Overrides apply after the merge.
+  EXPECT_DOUBLE_EQ(load_scene_file(derived, {"material.friction=0.1"}).material.friction, 0.1);
+}
+
+TEST(SceneExtends, ChainsAndErrors) {
+  SceneFolder f;
+  f.write("a.toml", kMinimal);
+  f.write("b.toml", "extends = \"a.toml\"\n[run]\nsteps = 20\n");
+  EXPECT_EQ(load_scene_file(f.write("c.toml", "extends = \"b.toml\"\n")).run.steps, 20);
+  const auto message = [](const std::string& path) {
+    try {
+      load_scene_file(path);
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message(f.write("missing.toml", "extends = \"nope.toml\"\n"))
+                .find("extends: expected the path of a scene file"),
+            std::string::npos);
+  f.write("x.toml", "extends = \"y.toml\"\n");
+  EXPECT_NE(message(f.write("y.toml", "extends = \"x.toml\"\n")).find("a cycle"),
+            std::string::npos);
+  EXPECT_NE(message(f.write("num.toml", "extends = 3\n")).find("extends: expected a string"),
+            std::string::npos);
+  // A base with a syntax error names the base and the line.
+  f.write("broken.toml", "[run\n");
+  EXPECT_NE(
+      message(f.write("on_broken.toml", "extends = \"broken.toml\"\n")).find("broken.toml:1:"),
+      std::string::npos);
+  // The embedded default and text scenes have no folder to resolve against.
+  EXPECT_THROW(load_scene_text("extends = \"a.toml\"\n", "<text>"), SceneError);
+}
+
 #if defined(DEM_CONFIGS_DIR) || defined(DEM_SOURCE_DIR)
 // Every shipped scene must load: a config that drifts from the loader fails here, not at run.
 TEST(Scene, ShippedConfigsLoad) {
@@ -236,7 +310,7 @@ TEST(Scene, ShowLoadRoundTripWithEveryFieldChanged) {
   a.run = {"all \"fields\"", "cycle", 123, 0.25, 0.01, 7, 3, 0.5, 2.0, 50.0, 0.0, 0.0,
            "openmp",         42};
   a.material = {1.1e-3, 0.2, 2700.5, 1e4, 3e7, std::nullopt, 4e6, 0.35};
-  a.contact = {"linear", "contact", 0.05, 0.07};
+  a.contact = {"linear", "contact", 0.05, 0.07, {}, {}};
   a.motion = {{0.0, -0.5, -9.81}, 0.3};
   a.timestep = {0.5, 1e-7, 50};
   a.neighbour = {0.2};

@@ -213,7 +213,7 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   const std::optional<SampleGauges> gauges =
       SampleGauges::attach(engine, scene.run.gauge_thickness);
   if (gauges) declare_sample_columns(history);
-  SampleSeries series(engine.wall_index("top"));
+  SampleSeries series(engine.wall_index("top"), engine.wall_index("bottom"));
   std::optional<BreakRecorder> breaks;
   if (scene.bonds.enabled) breaks.emplace(opt.out_dir + "/breaks.h5");
   history.set_attribute("engine_version", engine_version());

@@ -12,7 +12,9 @@ namespace dem {
 void SampleSeries::add(double axial_strain, const SampleReading& r, const Measurements& m) {
   e33_.push_back(axial_strain);
   e11_.push_back(r.radial_strain);
-  sigma33_.push_back(top_wall_ >= 0 ? m.walls[top_wall_].stress : 0.0);
+  top_stress_ = top_wall_ >= 0 ? m.walls[top_wall_].stress : 0.0;
+  bottom_stress_ = bottom_wall_ >= 0 ? m.walls[bottom_wall_].stress : 0.0;
+  sigma33_.push_back(top_stress_);
   last_ = r;
 }
 
@@ -46,6 +48,15 @@ void SampleSeries::report(JsonValue& results, const Scene& scene) const {
     j["coordination_number"] = m->coordination;
     j["balls_inside"] = m->balls_inside;
     results[name] = j;
+  }
+  if (prescribed_platen_speed(scene) && !e33_.empty() && top_wall_ >= 0 && bottom_wall_ >= 0) {
+    // Inertia makes the moving platen carry more than the fixed one (SPEC 9, E2).
+    JsonValue j = JsonValue::object();
+    j["top_Pa"] = top_stress_;
+    j["bottom_Pa"] = bottom_stress_;
+    const double mean = 0.5 * (top_stress_ + bottom_stress_);
+    j["relative_difference"] = mean != 0 ? (top_stress_ - bottom_stress_) / mean : 0.0;
+    results["platen_stresses"] = j;
   }
   if (e33_.size() < 4) return;
   const double e_end = std::abs(distortional_strain(e11_.back(), e33_.back()));

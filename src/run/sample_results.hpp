@@ -2,7 +2,8 @@
 // the dilation gradient s = dH/d|E| over the steady part of the record (|E| from half its
 // final value to the end, Eq. 6.2), sphere porosity and coordination, and for a test at
 // constant platen speed the moduli E, nu, K, G by regression with the mean-field bulk
-// modulus (Eq. 5.15) beside the measured one.
+// modulus (Eq. 5.15) beside the measured one, and the top and bottom platen stresses with
+// their relative difference (the loading-rate check of experiment E2).
 #pragma once
 
 #include <vector>
@@ -16,14 +17,15 @@ namespace dem {
 
 class SampleSeries {
  public:
-  explicit SampleSeries(int top_wall) : top_wall_(top_wall) {}
+  SampleSeries(int top_wall, int bottom_wall) : top_wall_(top_wall), bottom_wall_(bottom_wall) {}
   void add(double axial_strain, const SampleReading& r, const Measurements& m);
   // Adds the results to `results` (summary.json).
   void report(JsonValue& results, const Scene& scene) const;
 
  private:
-  int top_wall_;
-  std::vector<double> e33_, e11_, sigma33_;  // extension positive; Pa compression positive
+  int top_wall_, bottom_wall_;
+  std::vector<double> e33_, e11_, sigma33_;    // extension positive; Pa compression positive
+  double top_stress_ = 0, bottom_stress_ = 0;  // Pa, last row
   SampleReading last_;
 };
 

@@ -3,7 +3,11 @@
 // `dem prepare` restarts `dem run` with its bonds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "e2e/e2e_common.hpp"
+#include "output/history_writer.hpp"
 
 namespace dem::e2e {
 namespace {
@@ -82,6 +86,57 @@ TEST(Specimen, TriaxialSmokeHoldsTheRequestedStressRatio) {
   EXPECT_NEAR(json_number(t, "deviator_stress_Pa"), 4e5, 0.02 * 4e5);
   EXPECT_NEAR(json_number(t, "confining_stress_Pa") / json_number(t, "target_confining_stress_Pa"),
               1.0, 0.02);
+}
+
+// E2 (SPEC 9): the moving top platen carries more than the fixed bottom one by the inertia
+// of the sample; under 1 % apart at 0.1 m/s, more at 1 m/s and more again at 5 m/s. One
+// prepared specimen for every speed.
+TEST(Specimen, PlatenStressDifferenceGrowsWithPlatenSpeed) {
+  DEM_REQUIRE_OPENMP();
+  const fs::path dir = test_dir();
+  const std::string scene = (configs_dir() / "smoke" / "e2_smoke.toml").string();
+  const DemResult p =
+      run_dem({"prepare", scene, "--out", (dir / "spec").string(), "--threads", "2"});
+  ASSERT_EQ(p.status, 0) << p.describe();
+  std::vector<double> difference;
+  for (const std::string speed : {"0.1", "1", "5"}) {
+    const fs::path out = dir / ("v" + speed);
+    const DemResult r =
+        run_dem({"run", scene, "--specimen", (dir / "spec" / "specimen.h5").string(), "--out",
+                 out.string(), "--threads", "2", "--set", "wall[1].velocity=[0,0,-" + speed + "]"});
+    ASSERT_EQ(r.status, 0) << r.describe();
+    const std::string s = member(read_text_file(out / "summary.json"), "platen_stresses");
+    EXPECT_GT(json_number(s, "bottom_Pa"), 0.0) << speed;
+    difference.push_back(json_number(s, "relative_difference"));
+  }
+  EXPECT_LT(std::abs(difference[0]), 0.01);
+  EXPECT_GT(difference[1], difference[0] + 0.005);
+  EXPECT_GT(difference[2], difference[1] + 0.05);
+}
+
+// V6 (SPEC 9-10): with modified Burgers contacts the sample first contracts (H < 0, the
+// elastic response to the load) and later dilates as the tension side creeps: H against |E|
+// falls below zero and then crosses it.
+TEST(Specimen, ModifiedBurgersSmokeContractsThenDilates) {
+  DEM_REQUIRE_OPENMP();
+  const fs::path out = test_dir() / "v6";
+  const DemResult r = run_dem({"run", (configs_dir() / "smoke" / "v6_smoke.toml").string(), "--out",
+                               out.string(), "--threads", "2"});
+  ASSERT_EQ(r.status, 0) << r.describe();
+  const std::string h5 = (out / "history.h5").string();
+  const std::vector<double> H = HistoryWriter::read_column(h5, "volumetric_strain");
+  const std::vector<double> E = HistoryWriter::read_column(h5, "distortional_strain");
+  ASSERT_GT(H.size(), 10u);
+  const auto lowest = std::min_element(H.begin(), H.end());
+  EXPECT_LT(*lowest, -5e-4);                                                 // contraction
+  EXPECT_LT(lowest - H.begin(), static_cast<std::ptrdiff_t>(H.size() / 4));  // early
+  const auto crossing = std::find_if(lowest, H.end(), [](double h) { return h > 0; });
+  ASSERT_NE(crossing, H.end()) << "no dilation: H stays below zero, last " << H.back();
+  const std::size_t at = static_cast<std::size_t>(crossing - H.begin());
+  EXPECT_GT(std::abs(E[at]), std::abs(E[lowest - H.begin()]));
+  EXPECT_GT(H.back(), 0.0);
+  const std::string s = member(read_text_file(out / "summary.json"), "dilation_gradient");
+  EXPECT_GT(json_number(s, "slope"), 0.0);
 }
 
 // A runaway strain rate ends the test cleanly (exit 0, the reason recorded), not as an error.

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <optional>
 
@@ -193,13 +194,24 @@ JsonValue summary_header(const Scene& scene, Backend backend, int balls) {
 
 }  // namespace
 
+namespace {
+
+// Stage and progress lines on stdout, flushed so that a log file or pipe follows the run.
+Say progress_printer(const RunOptions& opt) {
+  return [verbose = opt.verbose](const std::string& line) {
+    if (!verbose) return;
+    fmt::print("{}\n", line);
+    std::fflush(stdout);
+  };
+}
+
+}  // namespace
+
 RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   const Backend backend = parse_backend(scene.run.backend);
   const std::string history_path = opt.out_dir + "/history.h5";
   const std::string summary_path = opt.out_dir + "/summary.json";
-  auto say = [&](const std::string& line) {
-    if (opt.verbose) fmt::print("{}\n", line);
-  };
+  const Say say = progress_printer(opt);
 
   const auto t0 = std::chrono::steady_clock::now();
   SpecimenBuild built = opt.specimen.empty() ? build_specimen(scene, backend, say)
@@ -338,9 +350,7 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
 
 JsonValue prepare_scene(const Scene& scene, const RunOptions& opt) {
   const Backend backend = parse_backend(scene.run.backend);
-  auto say = [&](const std::string& line) {
-    if (opt.verbose) fmt::print("{}\n", line);
-  };
+  const Say say = progress_printer(opt);
   const auto t0 = std::chrono::steady_clock::now();
   SpecimenBuild built = build_specimen(scene, backend, say);
   prepare_run_directory(opt.out_dir);

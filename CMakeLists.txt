@@ -62,6 +62,8 @@ foreach(backend IN LISTS DEM_BACKENDS)
 endforeach()
 
 # The default scene is embedded in the binary so `dem run` needs no argument.
+# Editing configs/default.toml re-runs the configure step, so the binary never embeds a stale copy.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/configs/default.toml)
 file(READ ${CMAKE_SOURCE_DIR}/configs/default.toml DEM_DEFAULT_SCENE_TOML)
 configure_file(src/scene/default_scene.cpp.in ${CMAKE_BINARY_DIR}/generated/default_scene.cpp @ONLY)
 find_package(Git QUIET)

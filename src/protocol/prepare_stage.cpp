@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "measure/engine_sample.hpp"
+#include "protocol/cage_fit.hpp"
 #include "protocol/servo.hpp"
 
 namespace dem {
@@ -82,33 +83,25 @@ ReductionReport reduce_to_target_stress(Engine& engine, const PrepareSettings& p
 
 namespace {
 
-// The radius increase that closes the `need`-th smallest surface gap between ball b and
-// the balls and walls it does not touch, plus a sliver so that the contact forms with a
-// force below the target stress: the smallest enlargement that gives b its missing contacts.
-double growth_to_touch(int b, int need, const std::vector<Vec3>& x, const std::vector<double>& r,
-                       const std::vector<WallState>& walls, double sliver) {
-  std::vector<double> gaps;
+// The obstacles of ball b's cage: the balls and active walls whose surface is within 3 r_b
+// of b's surface.
+std::vector<CageObstacle> cage_of(std::size_t b, const std::vector<Vec3>& x,
+                                  const std::vector<double>& r,
+                                  const std::vector<WallState>& walls) {
+  std::vector<CageObstacle> cage;
+  const double reach = 3 * r[b];
   for (std::size_t j = 0; j < x.size(); ++j) {
-    if (static_cast<int>(j) == b) continue;
-    const double dx = x[j][0] - x[b][0], dy = x[j][1] - x[b][1], dz = x[j][2] - x[b][2];
-    const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - r[j] - r[b];
-    if (gap > 0 && gap < 2 * r[b]) gaps.push_back(gap);
+    if (j == b) continue;
+    const CageObstacle o{CageObstacle::kBall, x[j], {0, 0, 1}, r[j]};
+    if (cage_clearance(o, x[b]) - r[b] < reach) cage.push_back(o);
   }
   for (const WallState& w : walls) {
     if (!w.active) continue;
-    double gap;
-    if (w.type == kPlaten) {
-      gap = 0;
-      for (int a = 0; a < 3; ++a) gap += (x[b][a] - w.point[a]) * w.normal[a];
-      gap -= r[b];
-    } else {
-      gap = w.radius - std::hypot(x[b][0] - w.point[0], x[b][1] - w.point[1]) - r[b];
-    }
-    if (gap > 0 && gap < 2 * r[b]) gaps.push_back(gap);
+    const CageObstacle o{w.type == kPlaten ? CageObstacle::kPlaten : CageObstacle::kCylinder,
+                         w.point, w.normal, w.radius};
+    if (cage_clearance(o, x[b]) - r[b] < reach) cage.push_back(o);
   }
-  if (static_cast<int>(gaps.size()) < need) return 2 * r[b];
-  std::nth_element(gaps.begin(), gaps.begin() + (need - 1), gaps.end());
-  return gaps[need - 1] + sliver;
+  return cage;
 }
 
 }  // namespace
@@ -116,16 +109,18 @@ double growth_to_touch(int b, int need, const std::vector<Vec3>& x, const std::v
 EnlargeReport enlarge_loose_balls(Engine& engine, const PrepareSettings& p) {
   EnlargeReport r;
   bool first = true;
-  // Rounds each ball has been short of contacts in a row: a ball whose minimal growth keeps
-  // being undone by the re-equilibration (its new contacts open again) grows by the full
-  // enlarge_factor from the tenth such round on, as in the study's procedure.
+  // Rounds each ball has been short of contacts in a row: a ball whose new contacts keep
+  // opening in the re-equilibration (a corner, a cage that moves with it) has its sliver
+  // doubled every round from the fifth on, a gentle escalation instead of the study's blind
+  // 1 % enlargement, which with stiff contacts throws the stress far above the target.
   std::vector<int> short_rounds;
-  constexpr int kMinimalRounds = 10;
+  constexpr int kPlainRounds = 4;
   while (true) {
     const std::vector<int> counts = engine.contact_counts();
     short_rounds.resize(counts.size(), 0);
-    const std::vector<Vec3> x = engine.positions();
+    std::vector<Vec3> centres = engine.positions();
     std::vector<double> radii = engine.radii();
+    const std::vector<Vec3> x = centres;
     const std::vector<double> before = radii;
     int loose = 0;
     // Overlap of a new contact: half the one whose force alone, over a (2R)^2 face,
@@ -137,19 +132,18 @@ EnlargeReport enlarge_loose_balls(Engine& engine, const PrepareSettings& p) {
         short_rounds[b] = 0;
         continue;
       }
-      if (++short_rounds[b] > kMinimalRounds) {
-        radii[b] = before[b] * p.enlarge_factor;
-        ++loose;
-        continue;
-      }
+      ++loose;
       const double face = 4 * before[b] * before[b];
       const double sliver =
-          std::max(kn > 0 ? 0.5 * p.target_stress * face / kn : 0.0, 1e-9 * before[b]);
-      // Grow just enough to touch the missing neighbours, at most by enlarge_factor.
-      const double grow = growth_to_touch(static_cast<int>(b), p.min_contacts - counts[b], x,
-                                          before, engine.walls(), sliver);
-      radii[b] = std::min(before[b] + grow, before[b] * p.enlarge_factor);
-      ++loose;
+          std::max(kn > 0 ? 0.5 * p.target_stress * face / kn : 0.0, 1e-9 * before[b]) *
+          std::ldexp(1.0, std::max(0, ++short_rounds[b] - kPlainRounds));
+      // A ball short of contacts is a rattler: grow it to the largest ball its cage holds
+      // (seen with the balls already refitted this round), at that place, plus the sliver;
+      // at least its own radius plus the sliver, at most enlarge_factor times it per round.
+      const CageFit fit =
+          fit_in_cage(cage_of(b, centres, radii, engine.walls()), x[b], before[b], 2 * before[b]);
+      centres[b] = fit.centre;
+      radii[b] = std::min(std::max(fit.radius, before[b]) + sliver, before[b] * p.enlarge_factor);
     }
     if (first) r.initial_fraction = counts.empty() ? 0.0 : double(loose) / counts.size();
     first = false;
@@ -157,9 +151,10 @@ EnlargeReport enlarge_loose_balls(Engine& engine, const PrepareSettings& p) {
     if (r.rounds >= p.max_enlarge_rounds)
       throw std::runtime_error(fmt::format(
           "preparation: {} balls still have fewer than prepare.min_contacts = {} contacts "
-          "after {} enlargement rounds; raise prepare.max_enlarge_rounds or "
-          "prepare.enlarge_factor",
+          "after {} enlargement rounds; raise prepare.max_enlarge_rounds or lower "
+          "prepare.equilibrium_ratio (a pack that is not quite at rest reopens new contacts)",
           loose, p.min_contacts, r.rounds));
+    engine.set_positions(centres);
     engine.set_radii(radii);
     r.enlarged += loose;
     r.steps += settle_to_equilibrium(engine, p).steps;

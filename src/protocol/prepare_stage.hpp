@@ -42,8 +42,10 @@ struct EnlargeReport {
   int enlarged = 0;             // enlargements made (a ball may be enlarged in several rounds)
   std::int64_t steps = 0;
 };
-// Step 6: enlarges balls with fewer than p.min_contacts contacts by p.enlarge_factor and
-// re-equilibrates, until none is left. Throws naming prepare.max_enlarge_rounds otherwise.
+// Step 6: grows each ball with fewer than p.min_contacts contacts (a rattler) to the largest
+// ball its cage holds, moved to that place (protocol/cage_fit.hpp), at most by
+// p.enlarge_factor per round, and re-equilibrates, until none is left. Throws naming
+// prepare.max_enlarge_rounds otherwise.
 EnlargeReport enlarge_loose_balls(Engine& engine, const PrepareSettings& p);
 
 struct PrepareReport {

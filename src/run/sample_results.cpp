@@ -12,9 +12,8 @@ namespace dem {
 void SampleSeries::add(double axial_strain, const SampleReading& r, const Measurements& m) {
   e33_.push_back(axial_strain);
   e11_.push_back(r.radial_strain);
-  top_stress_ = top_wall_ >= 0 ? m.walls[top_wall_].stress : 0.0;
-  bottom_stress_ = bottom_wall_ >= 0 ? m.walls[bottom_wall_].stress : 0.0;
-  sigma33_.push_back(top_stress_);
+  sigma33_.push_back(top_wall_ >= 0 ? m.walls[top_wall_].stress : 0.0);
+  sigma_bottom_.push_back(bottom_wall_ >= 0 ? m.walls[bottom_wall_].stress : 0.0);
   last_ = r;
 }
 
@@ -37,6 +36,26 @@ bool prescribed_platen_speed(const Scene& scene) {
 
 }  // namespace
 
+// Inertia makes the moving platen carry more than the fixed one (SPEC 9, E2).
+JsonValue SampleSeries::platen_stresses_json() const {
+  const auto relative = [](double top, double bottom) {
+    const double mean = 0.5 * (top + bottom);
+    return mean != 0 ? (top - bottom) / mean : 0.0;
+  };
+  JsonValue j = JsonValue::object();
+  j["top_Pa"] = sigma33_.back();
+  j["bottom_Pa"] = sigma_bottom_.back();
+  j["relative_difference"] = relative(sigma33_.back(), sigma_bottom_.back());
+  const double half = 0.5 * std::abs(e33_.back());
+  double sum = 0;
+  int rows = 0;
+  for (std::size_t k = 0; k < e33_.size(); ++k)
+    if (std::abs(e33_[k]) >= half) sum += relative(sigma33_[k], sigma_bottom_[k]), ++rows;
+  j["mean_relative_difference"] = rows > 0 ? sum / rows : 0.0;
+  j["mean_rows"] = rows;
+  return j;
+}
+
 void SampleSeries::report(JsonValue& results, const Scene& scene) const {
   results["radial_strain"] = last_.radial_strain;
   results["volumetric_strain"] = last_.volumetric_strain;
@@ -49,15 +68,8 @@ void SampleSeries::report(JsonValue& results, const Scene& scene) const {
     j["balls_inside"] = m->balls_inside;
     results[name] = j;
   }
-  if (prescribed_platen_speed(scene) && !e33_.empty() && top_wall_ >= 0 && bottom_wall_ >= 0) {
-    // Inertia makes the moving platen carry more than the fixed one (SPEC 9, E2).
-    JsonValue j = JsonValue::object();
-    j["top_Pa"] = top_stress_;
-    j["bottom_Pa"] = bottom_stress_;
-    const double mean = 0.5 * (top_stress_ + bottom_stress_);
-    j["relative_difference"] = mean != 0 ? (top_stress_ - bottom_stress_) / mean : 0.0;
-    results["platen_stresses"] = j;
-  }
+  if (prescribed_platen_speed(scene) && !e33_.empty() && top_wall_ >= 0 && bottom_wall_ >= 0)
+    results["platen_stresses"] = platen_stresses_json();
   if (e33_.size() < 4) return;
   const double e_end = std::abs(distortional_strain(e11_.back(), e33_.back()));
   try {

@@ -3,7 +3,8 @@
 // final value to the end, Eq. 6.2), sphere porosity and coordination, and for a test at
 // constant platen speed the moduli E, nu, K, G by regression with the mean-field bulk
 // modulus (Eq. 5.15) beside the measured one, and the top and bottom platen stresses with
-// their relative difference (the loading-rate check of experiment E2).
+// their relative difference, at the end and averaged over the second half of the loading
+// (the loading-rate check of experiment E2; the average is free of the stress waves).
 #pragma once
 
 #include <vector>
@@ -23,9 +24,10 @@ class SampleSeries {
   void report(JsonValue& results, const Scene& scene) const;
 
  private:
+  JsonValue platen_stresses_json() const;
   int top_wall_, bottom_wall_;
-  std::vector<double> e33_, e11_, sigma33_;    // extension positive; Pa compression positive
-  double top_stress_ = 0, bottom_stress_ = 0;  // Pa, last row
+  std::vector<double> e33_, e11_, sigma33_;  // extension positive; Pa compression positive
+  std::vector<double> sigma_bottom_;         // Pa, bottom platen
   SampleReading last_;
 };
 

@@ -89,8 +89,9 @@ TEST(Specimen, TriaxialSmokeHoldsTheRequestedStressRatio) {
 }
 
 // E2 (SPEC 9): the moving top platen carries more than the fixed bottom one by the inertia
-// of the sample; under 1 % apart at 0.1 m/s, more at 1 m/s and more again at 5 m/s. One
-// prepared specimen for every speed.
+// of the sample. Over the second half of the loading to 5 % strain the two differ by under
+// 1 % at 0.1 m/s, and the difference grows with the speed (about in proportion: five times
+// at ten times the speed is asked for). One prepared specimen for every speed.
 TEST(Specimen, PlatenStressDifferenceGrowsWithPlatenSpeed) {
   DEM_REQUIRE_OPENMP();
   const fs::path dir = test_dir();
@@ -98,7 +99,7 @@ TEST(Specimen, PlatenStressDifferenceGrowsWithPlatenSpeed) {
   const DemResult p =
       run_dem({"prepare", scene, "--out", (dir / "spec").string(), "--threads", "2"});
   ASSERT_EQ(p.status, 0) << p.describe();
-  std::vector<double> difference;
+  std::vector<double> mean_difference;
   for (const std::string speed : {"0.1", "1", "5"}) {
     const fs::path out = dir / ("v" + speed);
     const DemResult r =
@@ -107,11 +108,15 @@ TEST(Specimen, PlatenStressDifferenceGrowsWithPlatenSpeed) {
     ASSERT_EQ(r.status, 0) << r.describe();
     const std::string s = member(read_text_file(out / "summary.json"), "platen_stresses");
     EXPECT_GT(json_number(s, "bottom_Pa"), 0.0) << speed;
-    difference.push_back(json_number(s, "relative_difference"));
+    EXPECT_GT(json_number(s, "mean_rows"), 10) << speed;
+    if (speed == "0.1") {
+      EXPECT_LT(std::abs(json_number(s, "relative_difference")), 0.01);
+    }
+    mean_difference.push_back(json_number(s, "mean_relative_difference"));
   }
-  EXPECT_LT(std::abs(difference[0]), 0.01);
-  EXPECT_GT(difference[1], difference[0] + 0.005);
-  EXPECT_GT(difference[2], difference[1] + 0.05);
+  EXPECT_LT(std::abs(mean_difference[0]), 0.01);
+  EXPECT_GT(mean_difference[1], 5 * std::abs(mean_difference[0]));
+  EXPECT_GT(mean_difference[2], 5 * mean_difference[1]);
 }
 
 // V6 (SPEC 9-10): with modified Burgers contacts the sample first contracts (H < 0, the

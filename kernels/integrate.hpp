@@ -5,6 +5,7 @@
 // Fused so a step costs one pass over the balls: the affine remap of a deforming periodic
 // box is applied here too (`box` is the box after this step's deformation). Returns the
 // largest squared displacement since the last neighbour build (the rebuild trigger).
+// Members of clumps only get their force and moment here; move_clumps moves them.
 #pragma once
 
 #include "kernels/box.hpp"
@@ -43,7 +44,7 @@ template <class Exec, class WallLaw>
 double integrate(const Exec& exec, const ParticleViews& p, const PairData& set,
                  const WallSet& walls, const WallLaws<WallLaw>& laws,
                  const WallContactState<WallLaw>& wall_state, const Box& box,
-                 const MotionParams& mp) {
+                 const MotionParams& mp, bool has_clumps) {
   auto rev_offset = set.reverse.offset;
   auto rev_pairs = set.reverse.pairs;
   auto force = set.results.force;
@@ -91,6 +92,11 @@ double integrate(const Exec& exec, const ParticleViews& p, const PairData& set,
       f = f - fw;
       m = m - g.li * cross(c.n, fw);
     }
+    if (p.body(b) >= 0) {  // clump member: gravity acts on the clump's mass
+      store3(p.f, b, f);
+      store3(p.m, b, m);
+      return;
+    }
     f = f + mb * V3{mp.gravity[0], mp.gravity[1], mp.gravity[2]};
     store3(p.f, b, f);
     store3(p.m, b, m);
@@ -110,7 +116,7 @@ double integrate(const Exec& exec, const ParticleViews& p, const PairData& set,
     if (d2 > disp2) disp2 = d2;
   };
 #ifdef DEM_HAVE_LINEAR_AVX512
-  if (nwalls == 0) return integrate_avx512(exec, p, set, box, mp, step);
+  if (nwalls == 0 && !has_clumps) return integrate_avx512(exec, p, set, box, mp, step);
 #endif
   Kokkos::parallel_reduce("integrate", Kokkos::RangePolicy<Exec>(exec, 0, p.n), step,
                           Kokkos::Max<double>(max_disp2));

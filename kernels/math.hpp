@@ -28,6 +28,10 @@ KOKKOS_FORCEINLINE_FUNCTION T dcos(T x) {
   return kmath::cos(x);
 }
 template <class T>
+KOKKOS_FORCEINLINE_FUNCTION T dsin(T x) {
+  return kmath::sin(x);
+}
+template <class T>
 KOKKOS_FORCEINLINE_FUNCTION T dabs(T x) {
   return x < T(0) ? -x : x;
 }

@@ -2,6 +2,7 @@
 // unbalanced force, contact counts and wall loads.
 #pragma once
 
+#include "kernels/clump_motion.hpp"
 #include "kernels/integrate.hpp"
 #include "kernels/reduce.hpp"
 
@@ -13,13 +14,28 @@ struct BallSums {
   double net_force = 0;   // N, sum of |F| (unbalanced force)
 };
 
+// Free balls only: a clump member's motion and unbalanced force are its clump's (clump_sums).
 template <class Exec>
 BallSums ball_sums(const Exec& exec, const ParticleViews& p) {
   auto s = chunked_sum<3>(
       exec, p.n, KOKKOS_LAMBDA(const int b, double* acc) {
+        if (p.body(b) >= 0) return;
         acc[0] += 0.5 * p.mass(b) * norm2(load3(p.v, b));
         acc[1] += 0.5 * p.inertia(b) * norm2(load3(p.w, b));
         acc[2] += norm(load3(p.f, b));
+      });
+  return {s[0], s[1], s[2]};
+}
+
+// Kinetic energy (1/2 M V^2, 1/2 omega . L) and unbalanced force of the clumps.
+template <class Exec>
+BallSums clump_sums(const Exec& exec, const ClumpViews& c) {
+  if (c.n == 0) return {};
+  auto s = chunked_sum<3>(
+      exec, c.n, KOKKOS_LAMBDA(const int k, double* acc) {
+        acc[0] += 0.5 * c.mass(k) * norm2(load3(c.v, k));
+        acc[1] += 0.5 * dot(load3(c.w, k), load3(c.L, k));
+        acc[2] += norm(load3(c.f, k));
       });
   return {s[0], s[1], s[2]};
 }

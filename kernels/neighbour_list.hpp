@@ -33,20 +33,22 @@ KOKKOS_INLINE_FUNCTION AxisStencil axis_stencil(const CellGrid& g, int axis, int
     } else if (c < 0 || c >= g.n[axis]) {
       continue;
     }
-    bool seen = false;
-    for (int q = 0; q < s.n; ++q) seen = seen || s.c[q] == c;
+    // At most two cells are in before the third: compare with those explicitly.
+    const bool seen = (s.n > 0 && s.c[0] == c) || (s.n > 1 && s.c[1] == c);
     if (!seen) s.c[s.n++] = c;
   }
   return s;
 }
 
-// Calls visit(j) for every j > i within the list cut-off of i.
+// Calls visit(j) for every j > i within the list cut-off of i, except members of i's clump
+// (they never touch: SPEC 2).
 template <class Visit>
 KOKKOS_INLINE_FUNCTION void for_each_neighbour(const ParticleViews& p, const Box& box,
                                                const CellGrid& g, const Bins& bins, Real skin,
                                                int i, const Visit& visit) {
   const V3 xi = load3(p.x, i);
   const Real ri = p.radius(i);
+  const int body = p.body(i);
   const int c0 = bins.cell_of(i);
   const int cx = c0 % g.n[0], cy = (c0 / g.n[0]) % g.n[1], cz = c0 / (g.n[0] * g.n[1]);
   const AxisStencil sx = axis_stencil(g, 0, cx), sy = axis_stencil(g, 1, cy),
@@ -57,7 +59,7 @@ KOKKOS_INLINE_FUNCTION void for_each_neighbour(const ParticleViews& p, const Box
         const int cell = g.index(sx.c[c], sy.c[b], sz.c[a]);
         for (int k = bins.offset(cell); k < bins.offset(cell + 1); ++k) {
           const int j = bins.balls(k);
-          if (j <= i) continue;
+          if (j <= i || (body >= 0 && p.body(j) == body)) continue;
           const Real cut = ri + p.radius(j) + skin;
           if (norm2(box.delta(xi, load3(p.x, j))) < cut * cut) visit(j);
         }

@@ -20,6 +20,7 @@ struct ParticleViews {
   RealView radius;   // m
   RealView mass;     // kg (density scaling applied)
   RealView inertia;  // kg m^2, 2/5 m R^2 for a sphere
+  IntView body;      // clump of the ball (kernels/clump_motion.hpp), -1 for a free ball
 
   void allocate(int count) {
     n = count;
@@ -33,6 +34,8 @@ struct ParticleViews {
     radius = RealView("radius", count);
     mass = RealView("mass", count);
     inertia = RealView("inertia", count);
+    body = IntView("body", count);
+    Kokkos::deep_copy(body, -1);
   }
 };
 

@@ -6,34 +6,16 @@
 
 #include <algorithm>
 
+#include "engine/host_views.hpp"
 #include "kernels/binning.hpp"
 #include "kernels/measure.hpp"
 #include "pack/spatial_order.hpp"
 
 namespace dem {
 
-namespace {
-
-template <class View>
-auto host_copy(const View& v) {
-  return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
-}
-
-std::vector<Vec3> to_vec3(const Vec3View& v, int n) {
-  auto h = host_copy(v);
-  std::vector<Vec3> out(n);
-  for (int i = 0; i < n; ++i) out[i] = {h(i, 0), h(i, 1), h(i, 2)};
-  return out;
-}
-
-void from_vec3(const Vec3View& v, const std::vector<Vec3>& src) {
-  auto h = Kokkos::create_mirror_view(v);
-  for (std::size_t i = 0; i < src.size(); ++i)
-    for (int a = 0; a < 3; ++a) h(i, a) = static_cast<Real>(src[i][a]);
-  Kokkos::deep_copy(v, h);
-}
-
-}  // namespace
+using engine_detail::from_vec3;
+using engine_detail::host_copy;
+using engine_detail::to_vec3;
 
 Engine::BallRuntime Engine::make_runtime(const BallLaw& law, Backend backend) {
   return std::visit(
@@ -96,6 +78,7 @@ void Engine::update_masses() {
     max_radius_ = parallel_max(
         exec, p.n, KOKKOS_LAMBDA(int i) { return p.radius(i); });
   });
+  if (clumps_.n > 0) apply_member_masses();
 }
 
 WallSet Engine::device_walls() const {
@@ -217,6 +200,10 @@ void Engine::cycle_impl(const Exec& exec, std::int64_t steps) {
   mp.alpha = settings_.local_damping;
   for (int a = 0; a < 3; ++a) mp.gravity[a] = settings_.gravity[a];
   const WallLaws<LinearLaw> laws = wall_laws();
+  ClumpMotion clump_mp;
+  clump_mp.dt = mp.dt;
+  clump_mp.alpha = mp.alpha;
+  for (int a = 0; a < 3; ++a) clump_mp.gravity[a] = mp.gravity[a];
   const Real half_skin = 0.5 * settings_.skin;
   for (std::int64_t s = 0; s < steps; ++s) {
     if (rebuild_pending_) rebuild(exec);
@@ -229,7 +216,8 @@ void Engine::cycle_impl(const Exec& exec, std::int64_t steps) {
         contacts_);
     const WallSet ws = device_walls();
     const Box next = deformed_box(mp);
-    const double d2 = integrate(exec, particles_, pd, ws, laws, wall_state_, next, mp);
+    double d2 = integrate(exec, particles_, pd, ws, laws, wall_state_, next, mp, clumps_.n > 0);
+    if (clumps_.n > 0) d2 = std::max(d2, move_clumps(exec, clumps_, particles_, next, clump_mp));
     box_ = next;
     for (WallState& w : walls_) {
       if (!w.active) continue;
@@ -406,6 +394,7 @@ CriticalStep Engine::critical_timestep(bool conservative) {
 
 void Engine::scale_radii(double factor) {
   if (!(factor > 0)) throw std::invalid_argument("radius scale factor must be > 0");
+  if (clumps_.n > 0) throw std::logic_error("scale_radii: the radii of clump members are fixed");
   auto r = particles_.radius;
   with_backend(settings_.backend, [&](auto exec) {
     Kokkos::parallel_for(
@@ -420,6 +409,7 @@ void Engine::scale_radii(double factor) {
 }
 
 void Engine::set_radii(const std::vector<double>& r) {
+  if (clumps_.n > 0) throw std::logic_error("set_radii: the radii of clump members are fixed");
   if (r.size() != static_cast<std::size_t>(particles_.n))
     throw std::invalid_argument("set_radii: one radius per ball expected");
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.radius);
@@ -506,7 +496,9 @@ std::vector<WallLoad> Engine::wall_loads() {
 Measurements Engine::measure() {
   Measurements m;
   with_backend(settings_.backend, [&](auto exec) {
-    const BallSums bs = ball_sums(exec, particles_);
+    BallSums bs = ball_sums(exec, particles_);
+    const BallSums cs = clump_sums(exec, clumps_);
+    bs.kinetic += cs.kinetic, bs.rotational += cs.rotational, bs.net_force += cs.net_force;
     const PairSums ps = std::visit([](auto& c) { return c.sums(); }, contacts_);
     m.bonds = static_cast<int>(ps.bonded);
     m.removed_bonds = static_cast<int>(ps.removed);
@@ -522,7 +514,8 @@ Measurements Engine::measure() {
       force_count += load.contacts;
     }
     const int n = particles_.n;
-    m.mean_unbalanced = n ? bs.net_force / n : 0.0;
+    const int bodies = n - member_count() + clumps_.n;  // free balls and clumps
+    m.mean_unbalanced = bodies ? bs.net_force / bodies : 0.0;
     m.mean_contact_force = force_count > 0 ? force_sum / force_count : 0.0;
     m.unbalanced_ratio = m.mean_contact_force > 0 ? m.mean_unbalanced / m.mean_contact_force : 0.0;
     m.coordination = n ? 2.0 * ps.touching / n : 0.0;

@@ -10,6 +10,7 @@
 #include "engine/backend.hpp"
 #include "engine/ball_contacts.hpp"
 #include "engine/ball_law.hpp"
+#include "kernels/clump_motion.hpp"
 
 namespace dem {
 
@@ -74,6 +75,18 @@ struct Measurements {
   int removed_bonds = 0;          // contacts whose bond was removed (in the neighbour list)
   std::int64_t broken_bonds = 0;  // bonds broken since the engine started
   std::vector<WallLoad> walls;    // same order as walls()
+};
+
+// Host copy of one clump's state (Engine::clumps()).
+struct ClumpState {
+  Vec3 x{0, 0, 0};                      // m, centre of mass
+  Vec3 v{0, 0, 0};                      // m/s
+  Vec3 angular_momentum{0, 0, 0};       // kg m^2/s, world frame
+  Vec3 angular_velocity{0, 0, 0};       // rad/s, world frame
+  std::array<double, 4> q{1, 0, 0, 0};  // body -> world orientation (w, x, y, z)
+  Vec3 principal_inertia{0, 0, 0};      // kg m^2, body axes
+  double mass = 0;                      // kg
+  std::vector<int> members;             // ball indices
 };
 
 class Engine {
@@ -159,6 +172,19 @@ class Engine {
 
   const ParticleViews& particles() const { return particles_; }
 
+  // Clumps (SPEC 2, src/engine/engine_clumps.cpp). Each group of ball indices becomes one
+  // rigid body at the members' current places: mass and inertia of the union of the
+  // members (overlaps counted once, src/clump/clump_template.hpp) at the engine's density,
+  // principal axes as body axes, velocity the members' mean, no spin. Members of one clump
+  // never get a contact between them. A ball can be in one clump only. Radii of members
+  // cannot change afterwards (scale_radii / set_radii refuse).
+  void make_clumps(const std::vector<std::vector<int>>& groups);
+  int clump_count() const { return clumps_.n; }
+  int member_count() const { return clumps_.n ? static_cast<int>(clumps_.member.extent(0)) : 0; }
+  std::vector<ClumpState> clumps() const;
+  // Sets the world angular velocity of clump k (its angular momentum follows).
+  void set_clump_spin(int k, const Vec3& omega);
+
  private:
   template <class Exec>
   void cycle_impl(const Exec& exec, std::int64_t steps);
@@ -182,8 +208,12 @@ class Engine {
   using BallRuntime = RuntimeOf<BallLaw>::type;
   static BallRuntime make_runtime(const BallLaw& law, Backend backend);
 
+  void apply_member_masses();
+
   EngineSettings settings_;
   ParticleViews particles_;
+  ClumpViews clumps_;
+  std::vector<double> member_mass_share_;  // per ball: its share of its clump's mass (0: free)
   BallRuntime contacts_;
   std::vector<BreakEvent> breaks_;
   // Broken or removed pairs (sorted keys, kernels/contact/bond.hpp), host and device copies.

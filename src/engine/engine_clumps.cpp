@@ -1,0 +1,211 @@
+// Engine::make_clumps and the clump accessors (engine.hpp, kernels/clump_motion.hpp).
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "clump/clump_template.hpp"
+#include "engine/engine.hpp"
+#include "engine/host_views.hpp"
+
+namespace dem {
+
+using engine_detail::host_copy;
+
+namespace {
+
+// Unit quaternion of a proper rotation matrix (Shepperd's method: the largest of the four
+// squared components is taken first, so no division by a small number).
+std::array<double, 4> quaternion_of(const Eigen::Matrix3d& R) {
+  const double tr = R.trace();
+  std::array<double, 4> q;
+  if (tr > R(0, 0) && tr > R(1, 1) && tr > R(2, 2)) {
+    const double s = 2 * std::sqrt(1 + tr);
+    q = {s / 4, (R(2, 1) - R(1, 2)) / s, (R(0, 2) - R(2, 0)) / s, (R(1, 0) - R(0, 1)) / s};
+  } else if (R(0, 0) >= R(1, 1) && R(0, 0) >= R(2, 2)) {
+    const double s = 2 * std::sqrt(1 + R(0, 0) - R(1, 1) - R(2, 2));
+    q = {(R(2, 1) - R(1, 2)) / s, s / 4, (R(0, 1) + R(1, 0)) / s, (R(0, 2) + R(2, 0)) / s};
+  } else if (R(1, 1) >= R(2, 2)) {
+    const double s = 2 * std::sqrt(1 + R(1, 1) - R(0, 0) - R(2, 2));
+    q = {(R(0, 2) - R(2, 0)) / s, (R(0, 1) + R(1, 0)) / s, s / 4, (R(1, 2) + R(2, 1)) / s};
+  } else {
+    const double s = 2 * std::sqrt(1 + R(2, 2) - R(0, 0) - R(1, 1));
+    q = {(R(1, 0) - R(0, 1)) / s, (R(0, 2) + R(2, 0)) / s, (R(1, 2) + R(2, 1)) / s, s / 4};
+  }
+  const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  for (double& c : q) c /= n;
+  return q;
+}
+
+Eigen::Matrix3d rotation_of(const std::array<double, 4>& q) {
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
+}
+
+}  // namespace
+
+void Engine::make_clumps(const std::vector<std::vector<int>>& groups) {
+  if (clumps_.n > 0) throw std::logic_error("make_clumps: the engine already has clumps");
+  const int n = particles_.n;
+  const std::vector<Vec3> x = positions(), v = velocities();
+  const std::vector<double> r = radii();
+  std::vector<int> body(n, -1);
+  int members = 0;
+  for (std::size_t k = 0; k < groups.size(); ++k) {
+    if (groups[k].empty())
+      throw std::invalid_argument("make_clumps: clump " + std::to_string(k) + " has no members");
+    for (int b : groups[k]) {
+      if (b < 0 || b >= n)
+        throw std::invalid_argument("make_clumps: ball index " + std::to_string(b) +
+                                    " out of range");
+      if (body[b] >= 0)
+        throw std::invalid_argument("make_clumps: ball " + std::to_string(b) + " is in two clumps");
+      body[b] = static_cast<int>(k);
+    }
+    members += static_cast<int>(groups[k].size());
+  }
+  const int nc = static_cast<int>(groups.size());
+  ClumpViews c;
+  c.n = nc;
+  c.x = Vec3View("clump_x", nc);
+  c.v = Vec3View("clump_v", nc);
+  c.L = Vec3View("clump_L", nc);
+  c.w = Vec3View("clump_w", nc);
+  c.q = QuatView("clump_q", nc);
+  c.inv_inertia = Vec3View("clump_inv_inertia", nc);
+  c.mass = RealView("clump_mass", nc);
+  c.f = Vec3View("clump_f", nc);
+  c.m = Vec3View("clump_m", nc);
+  c.offset = IntView("clump_offset", nc + 1);
+  c.member = IntView("clump_member", members);
+  c.body_offset = Vec3View("clump_body_offset", members);
+  auto hx = Kokkos::create_mirror_view(c.x);
+  auto hv = Kokkos::create_mirror_view(c.v);
+  auto hq = Kokkos::create_mirror_view(c.q);
+  auto hinv = Kokkos::create_mirror_view(c.inv_inertia);
+  auto hmass = Kokkos::create_mirror_view(c.mass);
+  auto hoff = Kokkos::create_mirror_view(c.offset);
+  auto hmem = Kokkos::create_mirror_view(c.member);
+  auto hbody = Kokkos::create_mirror_view(c.body_offset);
+  member_mass_share_.assign(n, 0.0);
+  int s = 0;
+  for (int k = 0; k < nc; ++k) {
+    hoff(k) = s;
+    ClumpTemplate t;
+    double volume_sum = 0;
+    for (int b : groups[k]) {
+      t.members.push_back({r[b], x[b]});
+      volume_sum += r[b] * r[b] * r[b];
+    }
+    const MassProperties mp = mass_properties(t, settings_.density);
+    Eigen::Matrix3d axes;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) axes(i, j) = mp.axes[i][j];
+    const std::array<double, 4> q = quaternion_of(axes);
+    Vec3 mean_v{0, 0, 0};
+    for (int b : groups[k]) {
+      const Eigen::Vector3d d(x[b][0] - mp.centroid[0], x[b][1] - mp.centroid[1],
+                              x[b][2] - mp.centroid[2]);
+      const Eigen::Vector3d body_d = axes.transpose() * d;
+      hmem(s) = b;
+      for (int a = 0; a < 3; ++a) {
+        hbody(s, a) = body_d(a);
+        mean_v[a] += v[b][a] / groups[k].size();
+      }
+      member_mass_share_[b] = r[b] * r[b] * r[b] / volume_sum;
+      ++s;
+    }
+    for (int a = 0; a < 3; ++a) {
+      hx(k, a) = mp.centroid[a];
+      hv(k, a) = mean_v[a];
+      hinv(k, a) = 1.0 / mp.principal[a];
+      hq(k, a + 1) = q[a + 1];
+    }
+    hq(k, 0) = q[0];
+    hmass(k) = mp.mass;
+  }
+  hoff(nc) = s;
+  Kokkos::deep_copy(c.x, hx);
+  Kokkos::deep_copy(c.v, hv);
+  Kokkos::deep_copy(c.q, hq);
+  Kokkos::deep_copy(c.inv_inertia, hinv);
+  Kokkos::deep_copy(c.mass, hmass);
+  Kokkos::deep_copy(c.offset, hoff);
+  Kokkos::deep_copy(c.member, hmem);
+  Kokkos::deep_copy(c.body_offset, hbody);
+  auto pb = Kokkos::create_mirror_view(particles_.body);
+  for (int b = 0; b < n; ++b) pb(b) = body[b];
+  Kokkos::deep_copy(particles_.body, pb);
+  clumps_ = c;
+  apply_member_masses();
+  // Members move rigidly from the first step: their velocities are the clump's.
+  std::vector<Vec3> vm = v;
+  for (int k = 0; k < nc; ++k)
+    for (int j = hoff(k); j < hoff(k + 1); ++j)
+      for (int a = 0; a < 3; ++a) vm[hmem(j)][a] = hv(k, a);
+  set_velocities(vm);
+  rebuild_pending_ = true;  // drop the pairs between members of one clump
+}
+
+// A member keeps a share of its clump's mass (by volume) and that ball's sphere inertia, for
+// the critical timestep and the contact laws' effective masses; its motion is the clump's.
+void Engine::apply_member_masses() {
+  auto hm = host_copy(particles_.mass);
+  auto hi = host_copy(particles_.inertia);
+  auto hr = host_copy(particles_.radius);
+  auto cm = host_copy(clumps_.mass);
+  auto off = host_copy(clumps_.offset);
+  auto mem = host_copy(clumps_.member);
+  for (int k = 0; k < clumps_.n; ++k)
+    for (int j = off(k); j < off(k + 1); ++j) {
+      const int b = mem(j);
+      hm(b) = static_cast<Real>(member_mass_share_[b] * cm(k));
+      hi(b) = static_cast<Real>(0.4 * hm(b) * hr(b) * hr(b));
+    }
+  Kokkos::deep_copy(particles_.mass, hm);
+  Kokkos::deep_copy(particles_.inertia, hi);
+}
+
+std::vector<ClumpState> Engine::clumps() const {
+  std::vector<ClumpState> out(clumps_.n);
+  if (clumps_.n == 0) return out;
+  auto x = host_copy(clumps_.x), v = host_copy(clumps_.v), L = host_copy(clumps_.L),
+       w = host_copy(clumps_.w), inv = host_copy(clumps_.inv_inertia);
+  auto q = host_copy(clumps_.q);
+  auto mass = host_copy(clumps_.mass);
+  auto off = host_copy(clumps_.offset);
+  auto mem = host_copy(clumps_.member);
+  for (int k = 0; k < clumps_.n; ++k) {
+    ClumpState& c = out[k];
+    for (int a = 0; a < 3; ++a) {
+      c.x[a] = x(k, a);
+      c.v[a] = v(k, a);
+      c.angular_momentum[a] = L(k, a);
+      c.angular_velocity[a] = w(k, a);
+      c.principal_inertia[a] = 1.0 / inv(k, a);
+    }
+    for (int a = 0; a < 4; ++a) c.q[a] = q(k, a);
+    c.mass = mass(k);
+    for (int j = off(k); j < off(k + 1); ++j) c.members.push_back(mem(j));
+  }
+  return out;
+}
+
+void Engine::set_clump_spin(int k, const Vec3& omega) {
+  if (k < 0 || k >= clumps_.n)
+    throw std::invalid_argument("set_clump_spin: no clump " + std::to_string(k));
+  auto hq = host_copy(clumps_.q);
+  auto inv = host_copy(clumps_.inv_inertia);
+  auto hL = host_copy(clumps_.L);
+  auto hw = host_copy(clumps_.w);
+  const Eigen::Matrix3d R = rotation_of({hq(k, 0), hq(k, 1), hq(k, 2), hq(k, 3)});
+  const Eigen::Vector3d I(1.0 / inv(k, 0), 1.0 / inv(k, 1), 1.0 / inv(k, 2));
+  const Eigen::Vector3d wv(omega[0], omega[1], omega[2]);
+  const Eigen::Vector3d L = R * (I.asDiagonal() * (R.transpose() * wv));
+  for (int a = 0; a < 3; ++a) hL(k, a) = L(a), hw(k, a) = omega[a];
+  Kokkos::deep_copy(clumps_.L, hL);
+  Kokkos::deep_copy(clumps_.w, hw);
+}
+
+}  // namespace dem

@@ -87,6 +87,8 @@ target_compile_definitions(dem_core PUBLIC DEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(dem drivers/dem.cpp)
 target_link_libraries(dem PRIVATE dem_core CLI11::CLI11)
+target_include_directories(dem PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_definitions(dem PRIVATE DEM_TOOLS_DIR="${CMAKE_SOURCE_DIR}/tools")
 
 if(DEM_BUILD_TESTS)
   enable_testing()

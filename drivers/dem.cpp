@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <optional>
 
+#include "drivers/plot_tool.hpp"
 #include "engine/backend.hpp"
 #include "engine/kokkos_runtime.hpp"
 #include "kernels/types.hpp"
@@ -76,6 +77,13 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd_check->add_option("--set", overrides, "override a scene key: key.path=value");
+  std::string plot_dir, plot_out;
+  auto* cmd_plot = app.add_subcommand(
+      "plot", "PNG figures of a run directory (tools/dem_plot.py; default RUN_DIR/plots)");
+  cmd_plot->add_option("run_dir", plot_dir, "output directory of `dem run`")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd_plot->add_option("--out", plot_out, "folder for the PNGs (default: RUN_DIR/plots)");
   auto* cmd_show = app.add_subcommand("show", "print the resolved scene with defaults and units");
   cmd_show->add_option("scene", scene_path, "scene file (TOML; default: the embedded scene)")
       ->check(CLI::ExistingFile);
@@ -89,6 +97,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (*cmd_plot) return dem::driver::run_plot_tool(plot_dir, plot_out);
     if (*cmd_check) {
       const dem::Scene scene = load(scene_path, overrides);
       fmt::print("{}: ok ({} walls)\n", scene.source, scene.walls.size());

@@ -29,6 +29,15 @@ def column(h5, name):
     return h5[name][()] if name in h5 else None
 
 
+def axes(title, xlabel, ylabel):
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.set_title(title)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.grid(True, alpha=0.3)
+    return fig, ax
+
+
 def save(fig, out, name, made):
     path = os.path.join(out, name)
     fig.tight_layout()
@@ -72,27 +81,21 @@ def main(argv):
         return 2
     t_rel = t - t[0]
     if e33 is not None:
-        fig, ax = plt.subplots(figsize=(6, 4))
+        fig, ax = axes(f"{name}: axial strain", "time in the main stage (s)", "|axial strain| (%)")
         ax.plot(t_rel, 100 * np.abs(e33))
-        ax.set_xlabel("time in the main stage (s)")
-        ax.set_ylabel("|axial strain| (%)")
-        ax.set_title(f"{name}: axial strain")
-        ax.grid(True, alpha=0.3)
         save(fig, out, "axial_strain_vs_time.png", made)
     else:
         skipped.append("axial_strain_vs_time (no axial strain)")
     if e33 is not None and e11 is not None:
-        fig, ax = plt.subplots(figsize=(6, 4))
+        fig, ax = axes(f"{name}: radial against axial strain", "axial strain e33 (%)",
+                       "radial strain e11 (%)")
         ax.plot(100 * e33, 100 * e11)
-        ax.set_xlabel("axial strain e33 (%)")
-        ax.set_ylabel("radial strain e11 (%)")
-        ax.set_title(f"{name}: radial against axial strain")
-        ax.grid(True, alpha=0.3)
         save(fig, out, "radial_vs_axial_strain.png", made)
     else:
         skipped.append("radial_vs_axial_strain (no radial gauges)")
     if H is not None and E is not None:
-        fig, ax = plt.subplots(figsize=(6, 4))
+        fig, ax = axes(f"{name}: dilation (H > 0) and contraction",
+                       "|distortional strain E| (%)", "volumetric strain H (%)")
         ax.plot(100 * np.abs(E), 100 * H, label="DEM")
         fit = results.get("dilation_gradient")
         if fit:
@@ -101,16 +104,12 @@ def main(argv):
             ax.plot(100 * x, 100 * (fit["intercept"] + fit["slope"] * x), "--",
                     label=f"fit s = dH/d|E| = {fit['slope']:.3g}")
         ax.axhline(0, color="k", lw=0.5)
-        ax.set_xlabel("|distortional strain E| (%)")
-        ax.set_ylabel("volumetric strain H (%)")
-        ax.set_title(f"{name}: dilation (H > 0) and contraction")
         ax.legend()
-        ax.grid(True, alpha=0.3)
         save(fig, out, "volumetric_vs_distortional.png", made)
     else:
         skipped.append("volumetric_vs_distortional (no strain gauges)")
     if s_top is not None and e33 is not None:
-        fig, ax = plt.subplots(figsize=(6, 4))
+        fig, ax = axes(f"{name}: stress against strain", "|axial strain| (%)", "axial stress (MPa)")
         ax.plot(100 * np.abs(e33), s_top / 1e6, label="top platen")
         mod = results.get("moduli")
         if mod:
@@ -118,35 +117,23 @@ def main(argv):
             x = np.linspace(0, np.max(np.abs(e33)), 20)
             ax.plot(100 * x, (sf["intercept"] + mod["young_Pa"] * x) / 1e6, "--",
                     label=f"fit E = {mod['young_Pa'] / 1e9:.3g} GPa")
-        ax.set_xlabel("|axial strain| (%)")
-        ax.set_ylabel("axial stress (MPa)")
-        ax.set_title(f"{name}: stress against strain")
         ax.legend()
-        ax.grid(True, alpha=0.3)
         save(fig, out, "stress_vs_strain.png", made)
     else:
         skipped.append("stress_vs_strain (no top platen)")
     strain_axis = 100 * np.abs(e33) if e33 is not None else t_rel
     strain_label = "|axial strain| (%)" if e33 is not None else "time in the main stage (s)"
     if z is not None:
-        fig, ax = plt.subplots(figsize=(6, 4))
+        fig, ax = axes(f"{name}: coordination and porosity", strain_label, "coordination number (-)")
         ax.plot(strain_axis, z, color="C0", label="coordination number")
-        ax.set_xlabel(strain_label)
-        ax.set_ylabel("coordination number (-)", color="C0")
         if n_lo is not None and n_hi is not None:
             ax2 = ax.twinx()
             ax2.plot(strain_axis, 0.5 * (n_lo + n_hi), color="C1", label="porosity")
             ax2.set_ylabel("porosity of the spheres (-)", color="C1")
-        ax.set_title(f"{name}: coordination and porosity")
-        ax.grid(True, alpha=0.3)
         save(fig, out, "coordination_porosity.png", made)
     if broken is not None and np.any(broken > 0):
-        fig, ax = plt.subplots(figsize=(6, 4))
+        fig, ax = axes(f"{name}: bond breakage", strain_label, "broken bonds (-)")
         ax.plot(strain_axis, broken)
-        ax.set_xlabel(strain_label)
-        ax.set_ylabel("broken bonds (-)")
-        ax.set_title(f"{name}: bond breakage")
-        ax.grid(True, alpha=0.3)
         save(fig, out, "broken_bonds_vs_strain.png", made)
     else:
         skipped.append("broken_bonds_vs_strain (no broken bonds)")

@@ -16,27 +16,10 @@ using engine_detail::host_copy;
 
 namespace {
 
-// Unit quaternion of a proper rotation matrix (Shepperd's method: the largest of the four
-// squared components is taken first, so no division by a small number).
+// Unit quaternion (w, x, y, z) of a proper rotation matrix.
 std::array<double, 4> quaternion_of(const Eigen::Matrix3d& R) {
-  const double tr = R.trace();
-  std::array<double, 4> q;
-  if (tr > R(0, 0) && tr > R(1, 1) && tr > R(2, 2)) {
-    const double s = 2 * std::sqrt(1 + tr);
-    q = {s / 4, (R(2, 1) - R(1, 2)) / s, (R(0, 2) - R(2, 0)) / s, (R(1, 0) - R(0, 1)) / s};
-  } else if (R(0, 0) >= R(1, 1) && R(0, 0) >= R(2, 2)) {
-    const double s = 2 * std::sqrt(1 + R(0, 0) - R(1, 1) - R(2, 2));
-    q = {(R(2, 1) - R(1, 2)) / s, s / 4, (R(0, 1) + R(1, 0)) / s, (R(0, 2) + R(2, 0)) / s};
-  } else if (R(1, 1) >= R(2, 2)) {
-    const double s = 2 * std::sqrt(1 + R(1, 1) - R(0, 0) - R(2, 2));
-    q = {(R(0, 2) - R(2, 0)) / s, (R(0, 1) + R(1, 0)) / s, s / 4, (R(1, 2) + R(2, 1)) / s};
-  } else {
-    const double s = 2 * std::sqrt(1 + R(2, 2) - R(0, 0) - R(1, 1));
-    q = {(R(1, 0) - R(0, 1)) / s, (R(0, 2) + R(2, 0)) / s, (R(1, 2) + R(2, 1)) / s, s / 4};
-  }
-  const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  for (double& c : q) c /= n;
-  return q;
+  const Eigen::Quaterniond q = Eigen::Quaterniond(R).normalized();
+  return {q.w(), q.x(), q.y(), q.z()};
 }
 
 Eigen::Matrix3d rotation_of(const std::array<double, 4>& q) {

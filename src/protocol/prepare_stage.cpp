@@ -58,7 +58,8 @@ double mean_relative_overlap(const Engine& engine) {
 
 }  // namespace
 
-ReductionReport reduce_to_target_stress(Engine& engine, const PrepareSettings& p) {
+ReductionReport reduce_to_target_stress(Engine& engine, const PrepareSettings& p,
+                                        const PrepareLog& log) {
   ReductionReport r;
   r.stress_before = r.stress_after = isotropic_wall_stress(engine);
   while (r.stress_after > p.target_stress) {
@@ -74,9 +75,13 @@ ReductionReport reduce_to_target_stress(Engine& engine, const PrepareSettings& p
     const double shrink = 1.0 - 0.5 * std::max(mean_relative_overlap(engine), 1e-7);
     engine.scale_radii(shrink);
     r.radius_factor *= shrink;
-    r.steps += settle_to_equilibrium(engine, p).steps;
+    const EquilibriumReport eq = settle_to_equilibrium(engine, p);
+    r.steps += eq.steps;
     r.stress_after = isotropic_wall_stress(engine);
     ++r.rounds;
+    if (log)
+      log(fmt::format("  reduction {}: radii x {:.7f}, stress {:.4g} Pa, {} steps", r.rounds,
+                      shrink, r.stress_after, eq.steps));
   }
   return r;
 }
@@ -106,7 +111,7 @@ std::vector<CageObstacle> cage_of(std::size_t b, const std::vector<Vec3>& x,
 
 }  // namespace
 
-EnlargeReport enlarge_loose_balls(Engine& engine, const PrepareSettings& p) {
+EnlargeReport enlarge_loose_balls(Engine& engine, const PrepareSettings& p, const PrepareLog& log) {
   EnlargeReport r;
   bool first = true;
   // Rounds each ball has been short of contacts in a row: a ball whose new contacts keep
@@ -147,23 +152,30 @@ EnlargeReport enlarge_loose_balls(Engine& engine, const PrepareSettings& p) {
     }
     if (first) r.initial_fraction = counts.empty() ? 0.0 : double(loose) / counts.size();
     first = false;
+    r.left_short = loose;
     if (loose == 0) break;
+    if (r.rounds >= p.max_enlarge_rounds && loose <= p.max_loose_fraction * counts.size()) break;
     if (r.rounds >= p.max_enlarge_rounds)
       throw std::runtime_error(fmt::format(
           "preparation: {} balls still have fewer than prepare.min_contacts = {} contacts "
-          "after {} enlargement rounds; raise prepare.max_enlarge_rounds or lower "
-          "prepare.equilibrium_ratio (a pack that is not quite at rest reopens new contacts)",
-          loose, p.min_contacts, r.rounds));
+          "after {} enlargement rounds (more than prepare.max_loose_fraction = {:.4g} of "
+          "{}); raise prepare.max_enlarge_rounds or lower prepare.equilibrium_ratio (a pack "
+          "that is not quite at rest reopens new contacts)",
+          loose, p.min_contacts, r.rounds, p.max_loose_fraction, counts.size()));
     engine.set_positions(centres);
     engine.set_radii(radii);
     r.enlarged += loose;
-    r.steps += settle_to_equilibrium(engine, p).steps;
+    const EquilibriumReport eq = settle_to_equilibrium(engine, p);
+    r.steps += eq.steps;
     ++r.rounds;
+    if (log)
+      log(fmt::format("  enlargement {}: {} balls had < {} contacts, stress {:.4g} Pa, {} steps",
+                      r.rounds, loose, p.min_contacts, isotropic_wall_stress(engine), eq.steps));
   }
   return r;
 }
 
-PrepareReport prepare_specimen(Engine& engine, const Scene& scene) {
+PrepareReport prepare_specimen(Engine& engine, const Scene& scene, const PrepareLog& log) {
   const auto start = std::chrono::steady_clock::now();
   const PrepareSettings& p = scene.prepare;
   PrepareReport report;
@@ -172,8 +184,8 @@ PrepareReport prepare_specimen(Engine& engine, const Scene& scene) {
   engine.set_friction(0.0);  // SPEC 7 step 4: frictionless so the pack becomes isotropic
   engine.set_local_damping(scene.pack.local_damping);
   settle_to_equilibrium(engine, p);
-  report.reduction = reduce_to_target_stress(engine, p);
-  report.enlarge = enlarge_loose_balls(engine, p);
+  report.reduction = reduce_to_target_stress(engine, p, log);
+  report.enlarge = enlarge_loose_balls(engine, p, log);
   // The enlargements raise the stress again: alternate one uniform reduction round with
   // the minimal enlargements until both criteria hold together.
   report.isotropic_stress = isotropic_wall_stress(engine);
@@ -184,7 +196,10 @@ PrepareReport prepare_specimen(Engine& engine, const Scene& scene) {
     report.reduction.radius_factor *= shrink;
     report.reduction.steps += settle_to_equilibrium(engine, p).steps;
     ++report.reduction.rounds;
-    const EnlargeReport again = enlarge_loose_balls(engine, p);
+    if (log)
+      log(fmt::format("  alternation {}: radii x {:.7f}, stress {:.4g} Pa", cycle + 1, shrink,
+                      isotropic_wall_stress(engine)));
+    const EnlargeReport again = enlarge_loose_balls(engine, p, log);
     report.enlarge.rounds += again.rounds;
     report.enlarge.enlarged += again.enlarged;
     report.enlarge.steps += again.steps;
@@ -199,6 +214,8 @@ PrepareReport prepare_specimen(Engine& engine, const Scene& scene) {
   }
   const std::vector<int> counts = engine.contact_counts();
   report.min_contacts_found = counts.empty() ? 0 : *std::min_element(counts.begin(), counts.end());
+  report.balls_below_min_contacts = static_cast<int>(
+      std::count_if(counts.begin(), counts.end(), [&](int c) { return c < p.min_contacts; }));
   engine.set_friction(mu);
   engine.set_local_damping(alpha);
   report.wall_time_s =

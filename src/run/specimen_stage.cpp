@@ -39,6 +39,7 @@ JsonValue report_json(const SpecimenBuild& b, const Scene& scene) {
     sj["coordination_number_spheres"] = prep.sphere_coordination;
     sj["alternations"] = prep.alternations;
     sj["min_contacts_per_ball"] = prep.min_contacts_found;
+    sj["balls_below_min_contacts"] = prep.balls_below_min_contacts;
     sj["fraction_below_min_contacts"] = prep.enlarge.initial_fraction;
     sj["radius_reductions"] = prep.reduction.rounds;
     sj["radius_factor"] = prep.reduction.radius_factor;
@@ -91,7 +92,7 @@ SpecimenBuild build_specimen(const Scene& scene, Backend backend, const Say& say
                   b.pack.wall_time_s));
   if (scene.prepare.enabled) {
     say("preparing the specimen (SPEC 7: radius reduction, >= 4 contacts)");
-    b.prep = prepare_specimen(engine, scene);
+    b.prep = prepare_specimen(engine, scene, say);
     const PrepareReport& p = b.prep;
     say(
         fmt::format("specimen: isotropic stress {:.4g} Pa after {} reductions (radius x {:.5f}), "
@@ -107,6 +108,13 @@ SpecimenBuild build_specimen(const Scene& scene, Backend backend, const Say& say
           "reduction/enlargement alternations; the test starts from it (summary: "
           "preparation.target_stress_reached = false)",
           p.isotropic_stress, scene.prepare.target_stress, scene.prepare.max_reductions));
+    if (p.balls_below_min_contacts > 0)
+      say(
+          fmt::format("WARNING: {} balls have fewer than prepare.min_contacts = {} contacts after "
+                      "prepare.max_enlarge_rounds = {} rounds (allowed: prepare.max_loose_fraction "
+                      "= {:.4g}); summary: preparation.balls_below_min_contacts",
+                      p.balls_below_min_contacts, scene.prepare.min_contacts,
+                      scene.prepare.max_enlarge_rounds, scene.prepare.max_loose_fraction));
   }
   b.contacts = install_contact_model(engine, scene);
   if (scene.bonds.enabled)

@@ -299,6 +299,7 @@ PrepareSettings read_prepare(const std::string& file, const toml::table& root) {
   s.min_contacts = static_cast<int>(std::min<std::int64_t>(contacts, 64));
   s.max_enlarge_rounds = static_cast<int>(std::min<std::int64_t>(rounds, 1 << 20));
   r.number("enlarge_factor", s.enlarge_factor, {1.0, 2.0, true, false});
+  r.number("max_loose_fraction", s.max_loose_fraction, {0.0, 1.0, false, false});
   r.choice("finish", s.finish, {"remove-lateral", "isotropic-servo", "none"});
   r.name("lateral_wall", s.lateral_wall);
   r.number("confining_stress", s.confining_stress, kNonNegative);

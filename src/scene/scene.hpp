@@ -141,6 +141,7 @@ struct PrepareSettings {
   int min_contacts = 4;                    // step 6: every ball ends with at least this many
   double enlarge_factor = 1.01;            // step 6: radius factor of a ball with too few contacts
   int max_enlarge_rounds = 400;            // step 6: rounds allowed
+  double max_loose_fraction = 0;           // step 6: balls that may stay short after the rounds
   std::string finish = "remove-lateral";   // step 8: "remove-lateral" | "isotropic-servo" | "none"
   std::string lateral_wall = "lateral";    // the wall deleted by "remove-lateral"
   double confining_stress = 0.0;           // Pa, step 8 "isotropic-servo": every wall's target

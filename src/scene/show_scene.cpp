@@ -240,6 +240,8 @@ std::string show_scene(const Scene& s) {
   p.key("min_contacts", q.min_contacts, "-, contacts every ball must end with");
   p.key("enlarge_factor", real(q.enlarge_factor), "-, radius factor for a ball with too few");
   p.key("max_enlarge_rounds", q.max_enlarge_rounds, "-, enlargement rounds allowed");
+  p.key("max_loose_fraction", real(q.max_loose_fraction),
+        "-, share of balls that may keep too few contacts after them (warning)");
   p.key("finish", text(q.finish), "-, \"remove-lateral\" | \"isotropic-servo\" | \"none\"");
   p.key("lateral_wall", text(q.lateral_wall), "-, wall deleted by \"remove-lateral\"");
   p.key("confining_stress", real(q.confining_stress), "Pa, \"isotropic-servo\" target");

@@ -38,6 +38,27 @@ TEST(Specimen, PreparedThousandBallSpecimenMeetsTheCriteria) {
   EXPECT_GT(json_number(all, "bonds_made"), 1000);
 }
 
+// Step 6 with no enlargement rounds allowed: the rattlers left are an error naming the key,
+// unless prepare.max_loose_fraction admits them, when the run warns and reports the count.
+TEST(Specimen, RattlersLeftAfterTheEnlargementRoundsAreAnErrorOrAReportedWarning) {
+  DEM_REQUIRE_OPENMP();
+  const fs::path dir = test_dir();
+  const std::string scene = (configs_dir() / "smoke" / "e1_smoke.toml").string();
+  const DemResult strict = run_dem({"prepare", scene, "--out", (dir / "strict").string(), "--set",
+                                    "prepare.max_enlarge_rounds=0", "--threads", "2"});
+  EXPECT_NE(strict.status, 0);
+  EXPECT_NE(strict.err.find("prepare.max_enlarge_rounds"), std::string::npos) << strict.describe();
+  EXPECT_NE(strict.err.find("prepare.max_loose_fraction"), std::string::npos) << strict.describe();
+  const DemResult loose = run_dem({"prepare", scene, "--out", (dir / "loose").string(), "--set",
+                                   "prepare.max_enlarge_rounds=0", "--set",
+                                   "prepare.max_loose_fraction=1", "--threads", "2"});
+  ASSERT_EQ(loose.status, 0) << loose.describe();
+  EXPECT_NE(loose.out.find("WARNING"), std::string::npos) << loose.describe();
+  const std::string prep = member(read_text_file(dir / "loose" / "summary.json"), "preparation");
+  EXPECT_GT(json_number(prep, "balls_below_min_contacts"), 0);
+  EXPECT_LT(json_number(prep, "min_contacts_per_ball"), 4);
+}
+
 TEST(Specimen, ElasticSmokeIsLinearWithAPhysicalPoissonRatio) {
   DEM_REQUIRE_OPENMP();
   const fs::path out = test_dir() / "e1";

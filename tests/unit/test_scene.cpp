@@ -133,6 +133,7 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.prepare.min_contacts, b.prepare.min_contacts);
   EXPECT_DOUBLE_EQ(a.prepare.enlarge_factor, b.prepare.enlarge_factor);
   EXPECT_EQ(a.prepare.max_enlarge_rounds, b.prepare.max_enlarge_rounds);
+  EXPECT_DOUBLE_EQ(a.prepare.max_loose_fraction, b.prepare.max_loose_fraction);
   EXPECT_EQ(a.prepare.finish, b.prepare.finish);
   EXPECT_EQ(a.prepare.lateral_wall, b.prepare.lateral_wall);
   EXPECT_DOUBLE_EQ(a.prepare.confining_stress, b.prepare.confining_stress);
@@ -343,7 +344,7 @@ TEST(Scene, ShowLoadRoundTripWithEveryFieldChanged) {
   servo.radial_velocity = 0;
   servo.servo_stress = 1e5;
   a.walls = {platen, cylinder, servo};
-  a.prepare = {true, 50.0, 2e-3, 100, 5000, 10, 5, 1.02, 7, "isotropic-servo", "ring", 1e4};
+  a.prepare = {true, 50.0, 2e-3, 100, 5000, 10, 5, 1.02, 7, 0.05, "isotropic-servo", "ring", 1e4};
   expect_same_scene(a, load_scene_text(show_scene(a), "shown.toml"));
 }
 

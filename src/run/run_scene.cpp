@@ -302,7 +302,7 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   summary["local_damping"] = scene.motion.local_damping;
   summary["density_scale"] = scene.material.density_scale;
   summary["specimen_source"] = built.source;
-  for (const char* key : {"pack", "preparation", "contacts", "specimen_file",
+  for (const char* key : {"pack", "preparation", "contacts", "clumps", "specimen_file",
                           "specimen_engine_version", "specimen_preparation"})
     if (const JsonValue* v = built.preparation.find(key)) summary[key] = *v;
 
@@ -351,6 +351,7 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
 JsonValue prepare_scene(const Scene& scene, const RunOptions& opt) {
   const Backend backend = parse_backend(scene.run.backend);
   const Say say = progress_printer(opt);
+  if (scene.clumps.enabled) throw std::invalid_argument(kNoClumpSpecimens);
   const auto t0 = std::chrono::steady_clock::now();
   SpecimenBuild built = build_specimen(scene, backend, say);
   prepare_run_directory(opt.out_dir);

@@ -56,6 +56,25 @@ JsonValue report_json(const SpecimenBuild& b, const Scene& scene) {
   return out;
 }
 
+JsonValue clumps_json(const ClumpSpecimenReport& c) {
+  JsonValue j = JsonValue::object();
+  j["count"] = c.clumps;
+  j["balls"] = c.balls;
+  j["trimmed_clumps"] = c.trimmed;
+  j["compaction_strain"] = c.compaction_strain;
+  j["top_stress_Pa"] = c.top_stress;
+  j["height_m"] = c.height;
+  j["diameter_m"] = c.diameter;
+  j["height_to_diameter"] = c.diameter > 0 ? c.height / c.diameter : 0.0;
+  j["solid_fraction"] = c.solid_fraction;
+  j["ball_coordination_number"] = c.ball_coordination;
+  j["clump_coordination_number"] = c.clump_coordination;
+  j["unconverged_stages"] = c.unconverged_stages;
+  j["steps"] = c.steps;
+  j["wall_time_s"] = c.wall_time_s;
+  return j;
+}
+
 JsonValue contacts_json(const ContactStageReport& c) {
   JsonValue cj = JsonValue::object();
   cj["model"] = c.model;
@@ -116,12 +135,29 @@ SpecimenBuild build_specimen(const Scene& scene, Backend backend, const Say& say
                       p.balls_below_min_contacts, scene.prepare.min_contacts,
                       scene.prepare.max_enlarge_rounds, scene.prepare.max_loose_fraction));
   }
-  b.contacts = install_contact_model(engine, scene);
+  if (scene.clumps.enabled) {
+    say("replacing the spheres by two-ball clumps (C1: settle, compact, release, trim)");
+    ClumpSpecimenReport c;
+    b.engine = make_clump_specimen(*b.engine, scene, backend, c, say);
+    say(
+        fmt::format("clump specimen: {} clumps ({} trimmed), H:D {:.4f}, solid fraction {:.4f}, "
+                    "coordination {:.3f} (clumps) {:.3f} (balls), {:.1f} s",
+                    c.clumps, c.trimmed, c.diameter > 0 ? c.height / c.diameter : 0.0,
+                    c.solid_fraction, c.clump_coordination, c.ball_coordination, c.wall_time_s));
+    if (c.unconverged_stages > 0)
+      say(
+          fmt::format("WARNING: {} C1 servo stages ended at clumps.max_stage_steps before the "
+                      "servo error fell below 1 % and the pack came to rest",
+                      c.unconverged_stages));
+    b.clumps = c;
+  }
+  Engine& specimen = *b.engine;
+  b.contacts = install_contact_model(specimen, scene);
   if (scene.bonds.enabled)
     say(fmt::format("contacts: model {}, {} bonds made, {} removed", b.contacts.model,
                     b.contacts.bonds_made, b.contacts.bonds_removed));
   if (scene.prepare.enabled) {
-    b.prep.finish = finish_specimen(engine, scene);
+    b.prep.finish = finish_specimen(specimen, scene);
     b.prep.finish_mode = scene.prepare.finish;
     say(fmt::format("specimen finished ({}): {} steps, unbalanced ratio {:.3g}{}",
                     scene.prepare.finish, b.prep.finish.steps, b.prep.finish.unbalanced_ratio,
@@ -129,11 +165,13 @@ SpecimenBuild build_specimen(const Scene& scene, Backend backend, const Say& say
   }
   b.preparation = report_json(b, scene);
   b.preparation["contacts"] = contacts_json(b.contacts);
+  if (b.clumps) b.preparation["clumps"] = clumps_json(*b.clumps);
   return b;
 }
 
 SpecimenBuild load_specimen(const Scene& scene, Backend backend, const std::string& path,
                             const Say& say) {
+  if (scene.clumps.enabled) throw std::invalid_argument(kNoClumpSpecimens);
   const Specimen s = read_specimen(path);
   SpecimenBuild b;
   b.source = path;

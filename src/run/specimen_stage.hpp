@@ -5,10 +5,12 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "engine/engine.hpp"
 #include "output/json_writer.hpp"
+#include "protocol/clump_specimen.hpp"
 #include "protocol/contact_stage.hpp"
 #include "protocol/pack_stage.hpp"
 #include "protocol/prepare_stage.hpp"
@@ -23,6 +25,7 @@ struct SpecimenBuild {
   std::unique_ptr<Engine> engine;
   PackReport pack;
   PrepareReport prep;
+  std::optional<ClumpSpecimenReport> clumps;  // protocol C1 (clumps.enabled)
   ContactStageReport contacts;
   std::string source;     // "scene" or the specimen file's path
   JsonValue preparation;  // the report (pack, preparation, contacts) as written to outputs
@@ -32,6 +35,10 @@ struct SpecimenBuild {
 JsonValue timestep_json(const TimestepChoice& t);
 
 SpecimenBuild build_specimen(const Scene& scene, Backend backend, const Say& say);
+// Clump specimens (C1) are rebuilt by every run: specimen.h5 holds no clumps yet.
+inline constexpr const char* kNoClumpSpecimens =
+    "clumps.enabled = true: clump specimens are not stored in specimen files yet; run the C1 "
+    "scene with `dem run` (it prepares its own specimen), without --specimen";
 // The balls, walls and bonds of `path` with the scene's materials, contact model and
 // bonds (strengths drawn from the scene's [bonds]; bond removal applied per the scene).
 SpecimenBuild load_specimen(const Scene& scene, Backend backend, const std::string& path,

@@ -280,6 +280,25 @@ PackSettings read_pack(const std::string& file, const toml::table& root,
   return s;
 }
 
+ClumpSettings read_clumps(const std::string& file, const toml::table& root) {
+  ClumpSettings s;
+  TableReader r(file, "clumps", section(file, root, "clumps"));
+  r.boolean("enabled", s.enabled);
+  r.number("size_ratio", s.size_ratio, kUnitAboveZero);
+  r.number("volume_factor", s.volume_factor, kPositive);
+  r.seed("seed", s.seed);
+  r.number("compaction_stress", s.compaction_stress, kPositive);
+  r.number("release_stress", s.release_stress, kPositive);
+  std::int64_t stages = s.release_stages;
+  r.integer("release_stages", stages, 1);
+  s.release_stages = static_cast<int>(std::min<std::int64_t>(stages, 1000));
+  r.integer("max_stage_steps", s.max_stage_steps, 1);
+  r.number("height_to_diameter", s.height_to_diameter, kNonNegative);
+  r.name("top_wall", s.top_wall);
+  r.finish("[clumps]");
+  return s;
+}
+
 // Platens and cylinders share the common keys; each type has its own motion and shape keys,
 // and a key of the other type is rejected rather than ignored.
 PrepareSettings read_prepare(const std::string& file, const toml::table& root) {
@@ -420,12 +439,13 @@ void check_contact_combination(const std::string& file, const Scene& scene) {
 Scene read_scene(const std::string& file, const toml::table& root) {
   static constexpr std::string_view kTables[] = {"run",    "material", "contact",   "bonds",
                                                  "motion", "timestep", "neighbour", "domain",
-                                                 "pack",   "prepare",  "wall"};
+                                                 "pack",   "prepare",  "clumps",    "wall"};
   for (auto&& [k, v] : root) {
     if (std::find(std::begin(kTables), std::end(kTables), k.str()) == std::end(kTables))
       throw SceneError(file, std::string(k.str()),
                        "a top-level table ([run], [material], [contact], [bonds], [motion], "
-                       "[timestep], [neighbour], [domain], [pack], [prepare]) or [[wall]]",
+                       "[timestep], [neighbour], [domain], [pack], [prepare], [clumps]) or "
+                       "[[wall]]",
                        "an unknown key");
   }
   Scene scene;
@@ -439,9 +459,32 @@ Scene read_scene(const std::string& file, const toml::table& root) {
   scene.domain = read_domain(file, root);
   scene.pack = read_pack(file, root, scene.domain);
   scene.prepare = read_prepare(file, root);
+  scene.clumps = read_clumps(file, root);
   scene.walls = read_walls(file, root);
   check_triaxial(file, scene);
   check_contact_combination(file, scene);
+  if (scene.clumps.enabled) {
+    const ClumpSettings& c = scene.clumps;
+    if (!scene.prepare.enabled)
+      throw SceneError(file, "clumps.enabled",
+                       "false unless prepare.enabled = true (C1 replaces prepared spheres)",
+                       "true");
+    const auto& w = scene.walls;
+    if (std::none_of(w.begin(), w.end(), [&](const WallSettings& x) {
+          return x.name == c.top_wall && x.type == "platen";
+        }))
+      throw SceneError(file, "clumps.top_wall", "the name of a platen [[wall]]",
+                       in_quotes(c.top_wall));
+    if (std::none_of(w.begin(), w.end(),
+                     [](const WallSettings& x) { return x.type == "cylinder"; }))
+      throw SceneError(file, "clumps.enabled",
+                       "false unless a cylinder [[wall]] holds the specimen laterally", "true");
+    if (!(c.release_stress < c.compaction_stress))
+      throw SceneError(
+          file, "clumps.release_stress",
+          fmt::format("a stress below clumps.compaction_stress = {} Pa", c.compaction_stress),
+          fmt::format("{}", c.release_stress));
+  }
   if (scene.prepare.enabled && scene.prepare.finish == "remove-lateral") {
     const auto& w = scene.walls;
     if (std::none_of(w.begin(), w.end(),

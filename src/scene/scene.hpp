@@ -167,6 +167,21 @@ struct WallSettings {
   double servo_max_speed = 0.5;        // m/s, cap on |v|
 };
 
+// Protocol C1 (SPEC 9): the prepared spheres become two-ball clumps, which are compacted
+// axially with the lateral wall fixed, released and trimmed to H:D = 2:1 before bonding.
+struct ClumpSettings {
+  bool enabled = false;
+  double size_ratio = 2.0 / 3.0;          // small / large member diameter
+  double volume_factor = 1.0;             // clump volume / volume of the sphere it replaces
+  std::uint64_t seed = 1;                 // random orientations
+  double compaction_stress = 2.0e7;       // Pa, top platen servo, lateral wall fixed
+  double release_stress = 1.0e3;          // Pa, where the platen is released to
+  int release_stages = 10;                // geometric steps from compaction to release stress
+  std::int64_t max_stage_steps = 100000;  // steps allowed per servo stage
+  double height_to_diameter = 2.0;        // trim target H:D (0: no trimming)
+  std::string top_wall = "top";           // the servo-controlled platen
+};
+
 struct Scene {
   std::string source;  // file path or "<embedded default>"
   RunSettings run;
@@ -179,6 +194,7 @@ struct Scene {
   DomainSettings domain;
   PackSettings pack;
   PrepareSettings prepare;
+  ClumpSettings clumps;
   std::vector<WallSettings> walls;
 };
 

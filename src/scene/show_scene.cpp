@@ -246,6 +246,21 @@ std::string show_scene(const Scene& s) {
   p.key("lateral_wall", text(q.lateral_wall), "-, wall deleted by \"remove-lateral\"");
   p.key("confining_stress", real(q.confining_stress), "Pa, \"isotropic-servo\" target");
 
+  p.header("[clumps]");
+  const ClumpSettings& c = s.clumps;
+  p.key("enabled", fmt::format("{}", c.enabled),
+        "-, protocol C1: replace the prepared spheres by two-ball clumps");
+  p.key("size_ratio", real(c.size_ratio), "-, small / large member diameter");
+  p.key("volume_factor", real(c.volume_factor), "-, clump volume / volume of the sphere replaced");
+  p.key("seed", c.seed, "-, random orientations");
+  p.key("compaction_stress", real(c.compaction_stress),
+        "Pa, top platen servo with the lateral wall fixed");
+  p.key("release_stress", real(c.release_stress), "Pa, the platen is released to this");
+  p.key("release_stages", c.release_stages, "-, geometric servo stages of the release");
+  p.key("max_stage_steps", c.max_stage_steps, "steps, allowed per servo stage");
+  p.key("height_to_diameter", real(c.height_to_diameter), "-, trim target H:D (0: no trim)");
+  p.key("top_wall", text(c.top_wall), "-, the servo-controlled platen");
+
   for (const WallSettings& w : s.walls) show_wall(p, w);
   return p.take();
 }

@@ -4,7 +4,9 @@
 // engine, and seeded random strengths.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "support/contact_driver.hpp"
@@ -333,6 +335,47 @@ TEST(Bonds, RandomStrengthsAreSeededAndMatchTheRequestedDistribution) {
     EXPECT_EQ(fixed.first[k], 10);
     EXPECT_EQ(fixed.second[k], 5);
   }
+}
+
+// A cubic lattice of touching balls: 10 x 10 x 4 balls, 3 x 10 x 10 x 4 - (10 x 4 x 2 + 10 x 10)
+// = 1020 bonds. Removing 20 % removes round(0.2 x 1020) = 204 of them; the same seed picks the
+// same bonds, another seed others.
+std::vector<std::uint64_t> removed_after(double fraction, std::uint64_t seed, int& bonds,
+                                         int& removed) {
+  const double r = 1e-3, u = 1e-7;
+  BallInput in;
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 10; ++j)
+      for (int i = 0; i < 10; ++i) {
+        in.x.push_back({i * (2 * r - u), j * (2 * r - u), k * (2 * r - u)});
+        in.r.push_back(r);
+      }
+  EngineSettings s = plain_settings(0, 0, 0, 1e-4);
+  s.ball_law = linear_bonded(1e30, 1e30, 0.5);
+  Engine e(s, in, {});
+  e.set_timestep(kDt);
+  bonds = e.bond_contacts();
+  removed = e.remove_bonds(fraction, seed);
+  e.cycle(1);
+  std::vector<std::uint64_t> keys;
+  for (const auto& c : e.contacts())
+    if (c.bond == kRemoved) keys.push_back(pair_key(c.gi, c.gj));
+  std::sort(keys.begin(), keys.end());
+  return keys;
+}
+
+TEST(BondsEngine, RemovingAFractionOfBondsIsExactAndReproducibleForASeed) {
+  int bonds = 0, removed = 0;
+  const auto a = removed_after(0.2, 11, bonds, removed);
+  ASSERT_EQ(bonds, 1020);
+  EXPECT_EQ(removed, 204);
+  EXPECT_EQ(a.size(), 204u);
+  int bonds_b = 0, removed_b = 0;
+  EXPECT_EQ(removed_after(0.2, 11, bonds_b, removed_b), a);
+  const auto c = removed_after(0.2, 12, bonds_b, removed_b);
+  EXPECT_EQ(c.size(), 204u);
+  EXPECT_NE(c, a);
+  EXPECT_EQ(removed_after(0.5, 11, bonds_b, removed_b).size(), 510u);
 }
 
 }  // namespace

@@ -62,6 +62,7 @@ ReductionReport reduce_to_target_stress(Engine& engine, const PrepareSettings& p
                                         const PrepareLog& log) {
   ReductionReport r;
   r.stress_before = r.stress_after = isotropic_wall_stress(engine);
+  double share = 0.5;
   while (r.stress_after > p.target_stress) {
     if (r.rounds >= p.max_reductions)
       throw std::runtime_error(fmt::format(
@@ -70,18 +71,34 @@ ReductionReport reduce_to_target_stress(Engine& engine, const PrepareSettings& p
           "prepare.max_settle_steps",
           r.stress_after, r.rounds, p.target_stress));
     // The stress is carried by the overlaps: remove half the mean overlap (relative to the
-    // diameter) per round, so that the reduction converges geometrically without
-    // overshooting into a loose pack.
-    const double shrink = 1.0 - 0.5 * std::max(mean_relative_overlap(engine), 1e-7);
+    // diameter) per round, so that the reduction converges geometrically. Close to the
+    // target contacts open as the overlaps shrink and a round can make the pack fall loose
+    // (stress far below the target, every ball a rattler, which step 6 then repairs only
+    // slowly): such a round is undone and retried with half the share, down to 1/32.
+    const std::vector<Vec3> x = engine.positions(), v = engine.velocities();
+    const std::vector<Vec3> w = engine.angular_velocities();
+    const std::vector<double> radii = engine.radii();
+    const double shrink = 1.0 - share * std::max(mean_relative_overlap(engine), 1e-7);
     engine.scale_radii(shrink);
-    r.radius_factor *= shrink;
     const EquilibriumReport eq = settle_to_equilibrium(engine, p);
     r.steps += eq.steps;
-    r.stress_after = isotropic_wall_stress(engine);
+    const double stress = isotropic_wall_stress(engine);
     ++r.rounds;
+    const bool undo = stress < 0.25 * p.target_stress && share > 0.5 / 32;
     if (log)
-      log(fmt::format("  reduction {}: radii x {:.7f}, stress {:.4g} Pa, {} steps", r.rounds,
-                      shrink, r.stress_after, eq.steps));
+      log(fmt::format("  reduction {}: radii x {:.7f}, stress {:.4g} Pa, {} steps{}", r.rounds,
+                      shrink, stress, eq.steps,
+                      undo ? " (below a quarter of the target: undone, retried with half)" : ""));
+    if (undo) {
+      engine.set_radii(radii);
+      engine.set_positions(x);
+      engine.set_velocities(v);
+      engine.set_angular_velocities(w);
+      share *= 0.5;
+      continue;
+    }
+    r.radius_factor *= shrink;
+    r.stress_after = stress;
   }
   return r;
 }

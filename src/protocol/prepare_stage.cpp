@@ -13,7 +13,8 @@
 
 namespace dem {
 
-EquilibriumReport settle_to_equilibrium(Engine& engine, const PrepareSettings& p) {
+EquilibriumReport settle_to_equilibrium(Engine& engine, const PrepareSettings& p,
+                                        const std::function<bool()>& give_up) {
   EquilibriumReport r;
   while (r.steps < p.max_settle_steps) {
     const std::int64_t n = std::min(p.check_every, p.max_settle_steps - r.steps);
@@ -24,6 +25,7 @@ EquilibriumReport settle_to_equilibrium(Engine& engine, const PrepareSettings& p
       r.reached = true;
       break;
     }
+    if (give_up && give_up()) break;
   }
   return r;
 }
@@ -80,7 +82,9 @@ ReductionReport reduce_to_target_stress(Engine& engine, const PrepareSettings& p
     const std::vector<double> radii = engine.radii();
     const double shrink = 1.0 - share * std::max(mean_relative_overlap(engine), 1e-7);
     engine.scale_radii(shrink);
-    const EquilibriumReport eq = settle_to_equilibrium(engine, p);
+    // A pack that falls loose shows it early: its wall stress drops below the quarter.
+    const EquilibriumReport eq = settle_to_equilibrium(
+        engine, p, [&] { return isotropic_wall_stress(engine) < 0.25 * p.target_stress; });
     r.steps += eq.steps;
     const double stress = isotropic_wall_stress(engine);
     ++r.rounds;

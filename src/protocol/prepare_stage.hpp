@@ -23,7 +23,9 @@ struct EquilibriumReport {
   double unbalanced_ratio = 0;
   bool reached = false;
 };
-EquilibriumReport settle_to_equilibrium(Engine& engine, const PrepareSettings& p);
+// `give_up`, checked with the equilibrium, ends the settling early (reached stays false).
+EquilibriumReport settle_to_equilibrium(Engine& engine, const PrepareSettings& p,
+                                        const std::function<bool()>& give_up = {});
 
 // Isotropic stress from the walls: total normal load / total area of the active walls.
 double isotropic_wall_stress(Engine& engine);

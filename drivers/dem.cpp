@@ -84,6 +84,12 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingDirectory);
   cmd_plot->add_option("--out", plot_out, "folder for the PNGs (default: RUN_DIR/plots)");
+  std::string report_dir;
+  auto* cmd_report = app.add_subcommand(
+      "report", "RUN_DIR/report.md: run figures, scene, reports, results and plots");
+  cmd_report->add_option("run_dir", report_dir, "output directory of `dem run`")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   auto* cmd_show = app.add_subcommand("show", "print the resolved scene with defaults and units");
   cmd_show->add_option("scene", scene_path, "scene file (TOML; default: the embedded scene)")
       ->check(CLI::ExistingFile);
@@ -98,6 +104,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*cmd_plot) return dem::driver::run_plot_tool(plot_dir, plot_out);
+    if (*cmd_report) return dem::driver::run_report_tool(report_dir);
     if (*cmd_check) {
       const dem::Scene scene = load(scene_path, overrides);
       fmt::print("{}: ok ({} walls)\n", scene.source, scene.walls.size());

@@ -1,7 +1,8 @@
-// `dem plot RUN_DIR`: runs tools/dem_plot.py (Python 3 with Debian's matplotlib and h5py)
-// on a run directory and returns its exit status. The interpreter is $DEM_PYTHON, else
-// /usr/bin/python3 (where Debian's python3-matplotlib lives), else python3 on the PATH;
-// the script is $DEM_TOOLS_DIR/dem_plot.py, else the source tree's tools/ (DEM_TOOLS_DIR).
+// `dem plot RUN_DIR` and `dem report RUN_DIR`: run tools/dem_plot.py or tools/dem_report.py
+// (Python 3 with Debian's matplotlib and h5py) on a run directory and return its exit
+// status. The interpreter is $DEM_PYTHON, else /usr/bin/python3 (where Debian's
+// python3-matplotlib lives), else python3 on the PATH; the scripts are in $DEM_TOOLS_DIR,
+// else the source tree's tools/ (DEM_TOOLS_DIR).
 #pragma once
 
 #include <spawn.h>
@@ -18,7 +19,9 @@ extern char** environ;
 
 namespace dem::driver {
 
-inline int run_plot_tool(const std::string& run_dir, const std::string& out_dir) {
+// `command` names the subcommand in messages; `script` is the file name in tools/.
+inline int run_python_tool(const char* command, const char* script_name,
+                           std::vector<std::string> tool_args) {
   const char* py_env = std::getenv("DEM_PYTHON");
   const std::string python =
       py_env ? py_env
@@ -29,26 +32,36 @@ inline int run_plot_tool(const std::string& run_dir, const std::string& out_dir)
 #else
   const std::string tools = tools_env ? tools_env : "tools";
 #endif
-  const std::string script = tools + "/dem_plot.py";
+  const std::string script = tools + "/" + script_name;
   if (!std::filesystem::is_regular_file(script)) {
-    std::fprintf(stderr, "dem plot: the plotting script '%s' is missing (set DEM_TOOLS_DIR)\n",
+    std::fprintf(stderr, "dem %s: the script '%s' is missing (set DEM_TOOLS_DIR)\n", command,
                  script.c_str());
     return 1;
   }
-  std::vector<std::string> args{python, script, run_dir};
-  if (!out_dir.empty()) args.insert(args.end(), {"--out", out_dir});
+  std::vector<std::string> args{python, script};
+  args.insert(args.end(), tool_args.begin(), tool_args.end());
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid;
   if (posix_spawnp(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
-    std::fprintf(stderr, "dem plot: cannot start '%s' (install python3-matplotlib python3-h5py)\n",
-                 python.c_str());
+    std::fprintf(stderr, "dem %s: cannot start '%s' (install python3-matplotlib python3-h5py)\n",
+                 command, python.c_str());
     return 1;
   }
   int status = 0;
   if (waitpid(pid, &status, 0) < 0) return 1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+}
+
+inline int run_plot_tool(const std::string& run_dir, const std::string& out_dir) {
+  std::vector<std::string> args{run_dir};
+  if (!out_dir.empty()) args.insert(args.end(), {"--out", out_dir});
+  return run_python_tool("plot", "dem_plot.py", args);
+}
+
+inline int run_report_tool(const std::string& run_dir) {
+  return run_python_tool("report", "dem_report.py", {run_dir});
 }
 
 }  // namespace dem::driver

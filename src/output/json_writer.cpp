@@ -162,7 +162,10 @@ void JsonValue::dump_to(std::string& out, int indent, int depth) const {
 }
 
 void write_json_file_atomically(const std::string& path, const JsonValue& value) {
-  const std::string text = value.dump() + '\n';
+  write_text_file_atomically(path, value.dump() + '\n');
+}
+
+void write_text_file_atomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail_tmp("create", path);

@@ -67,6 +67,8 @@ class JsonValue {
 
 // Writes `path`.tmp, syncs it and renames it over `path`: a reader never sees a half file.
 void write_json_file_atomically(const std::string& path, const JsonValue& value);
+// The same for any text (temporary file, fsync, rename).
+void write_text_file_atomically(const std::string& path, const std::string& text);
 
 template <class T>
 std::int64_t JsonValue::to_int64(T i) {

@@ -220,6 +220,8 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   // A fixed timestep above the critical one is bad input: refuse it before any output.
   choose_timestep(engine, scene.timestep, false);
   prepare_run_directory(opt.out_dir);
+  // The resolved scene (extends, overrides and defaults applied): `dem run` can rerun it.
+  write_text_file_atomically(opt.out_dir + "/scene.toml", show_scene(scene));
   HistoryWriter history(history_path);
   declare_columns(history, engine);
   const std::optional<SampleGauges> gauges =
@@ -355,6 +357,7 @@ JsonValue prepare_scene(const Scene& scene, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   SpecimenBuild built = build_specimen(scene, backend, say);
   prepare_run_directory(opt.out_dir);
+  write_text_file_atomically(opt.out_dir + "/scene.toml", show_scene(scene));
   JsonValue summary = summary_header(scene, backend, built.engine->ball_count());
   for (const auto& [key, value] : built.preparation.as_object()) summary[key] = value;
   summary["wall_time_s"] =

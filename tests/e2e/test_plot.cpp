@@ -1,4 +1,5 @@
-// `dem plot RUN_DIR` (tools/dem_plot.py): the PNGs of a smoke run exist and are images.
+// `dem plot RUN_DIR` (tools/dem_plot.py): the PNGs of a smoke run exist and are images;
+// `dem report RUN_DIR` (tools/dem_report.py): report.md holds the run, scene and results.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -35,6 +36,28 @@ TEST(DemPlot, SmokeRunMakesNonEmptyPngs) {
   const DemResult q = run_dem({"plot", out.string(), "--out", (dir / "figs").string()});
   ASSERT_EQ(q.status, 0) << q.describe();
   EXPECT_TRUE(is_png(dir / "figs" / "stress_vs_strain.png"));
+}
+
+TEST(DemReport, ReportHasTheRunFiguresSceneResultsAndEmbeddedPlots) {
+  const fs::path out = test_dir() / "run";
+  const DemResult r = run_dem({"run", (configs_dir() / "smoke" / "v6_smoke.toml").string(), "--out",
+                               out.string(), "--set", "run.time=1.0", "--threads", "2"});
+  ASSERT_EQ(r.status, 0) << r.describe();
+  // The run directory keeps the resolved scene, which loads again.
+  ASSERT_TRUE(fs::exists(out / "scene.toml"));
+  EXPECT_EQ(run_dem({"check", (out / "scene.toml").string()}).status, 0);
+  const DemResult p = run_dem({"report", out.string()});
+  ASSERT_EQ(p.status, 0) << p.describe();
+  const std::string md = read_text_file(out / "report.md");
+  for (const char* text : {"# Run report: v6-smoke", "particle-steps per second", "| threads | 2 |",
+                           "## Scene", "[contact.burgers.tension]", "## Preparation (SPEC 7)",
+                           "`isotropic_stress_Pa`", "## Results", "`dilation_gradient.slope`",
+                           "![volumetric_vs_distortional](plots/volumetric_vs_distortional.png)"})
+    EXPECT_NE(md.find(text), std::string::npos) << "report.md lacks: " << text;
+  EXPECT_TRUE(is_png(out / "plots" / "volumetric_vs_distortional.png"));
+  const DemResult missing = run_dem({"report", test_dir().string()});
+  EXPECT_EQ(missing.status, 2) << missing.describe();
+  EXPECT_NE(missing.err.find("no summary.json"), std::string::npos) << missing.err;
 }
 
 TEST(DemPlot, DirectoryWithoutAHistoryExitsTwo) {

@@ -182,6 +182,8 @@ class Engine {
   int clump_count() const { return clumps_.n; }
   int member_count() const { return clumps_.n ? static_cast<int>(clumps_.member.extent(0)) : 0; }
   std::vector<ClumpState> clumps() const;
+  // Clump of every ball (-1: a free ball).
+  std::vector<int> clump_ids() const;
   // Sets the world angular velocity of clump k (its angular momentum follows).
   void set_clump_spin(int k, const Vec3& omega);
 

@@ -191,4 +191,11 @@ void Engine::set_clump_spin(int k, const Vec3& omega) {
   Kokkos::deep_copy(clumps_.w, hw);
 }
 
+std::vector<int> Engine::clump_ids() const {
+  auto body = host_copy(particles_.body);
+  std::vector<int> out(particles_.n);
+  for (int b = 0; b < particles_.n; ++b) out[b] = body(b);
+  return out;
+}
+
 }  // namespace dem

@@ -57,9 +57,11 @@ void TableFile::write(const std::string& name, const std::string& units,
 }
 
 void TableFile::write_int(const std::string& name, const std::string& units,
-                          std::span<const std::int64_t> values) {
+                          std::span<const std::int64_t> values, int width) {
+  if (width < 1 || values.size() % static_cast<std::size_t>(width) != 0)
+    throw std::invalid_argument("table '" + name + "': size is not a multiple of the width");
   write_dataset(impl_->file.get(), name, units, H5T_STD_I64LE, H5T_NATIVE_INT64, values.data(),
-                values.size(), 1, impl_->tmp);
+                values.size() / width, width, impl_->tmp);
 }
 
 void TableFile::set_attribute(const std::string& name, const std::string& value) {

@@ -23,7 +23,7 @@ class TableFile {
   void write(const std::string& name, const std::string& units, std::span<const double> values,
              int width = 1);
   void write_int(const std::string& name, const std::string& units,
-                 std::span<const std::int64_t> values);
+                 std::span<const std::int64_t> values, int width = 1);
   void set_attribute(const std::string& name, const std::string& value);
   // Flushes, closes and renames the temporary file to `path`.
   void close();

@@ -11,6 +11,7 @@
 #include "engine/engine.hpp"
 #include "output/history_writer.hpp"
 #include "output/run_directory.hpp"
+#include "output/snapshot_writer.hpp"
 #include "output/specimen_file.hpp"
 #include "pack/random_pack.hpp"
 #include "protocol/compress.hpp"
@@ -258,6 +259,13 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
     say(fmt::format("  main stage: t = {:.4g} s, step {}, axial strain {:.4g}, {:.0f} steps/s{}",
                     sim, e.step_count() - step_start, strain, rate, left));
   };
+  // Snapshots at the start, at the first record after every snapshot_every steps, at the end.
+  std::optional<SnapshotWriter> snapshots;
+  std::int64_t next_snapshot = scene.run.snapshot_every;
+  if (scene.run.snapshot_every > 0) {
+    snapshots.emplace(opt.out_dir);
+    snapshots->write(engine);
+  }
   const std::int64_t steps_before = engine.step_count();
   const auto t1 = std::chrono::steady_clock::now();
   std::int64_t main_steps = 0;
@@ -270,6 +278,10 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
       }
       write_row(history, e, m, strain, reading ? &*reading : nullptr);
       if (breaks) breaks->append(e);
+      if (snapshots && e.step_count() - step_start >= next_snapshot) {
+        snapshots->write(e);
+        next_snapshot += scene.run.snapshot_every;
+      }
       progress(e, strain);
     });
     main_steps = main.steps;
@@ -283,6 +295,7 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
     breaks->append(engine);
     breaks->flush();
   }
+  if (snapshots) snapshots->write(engine);
   history.flush();
   const double main_wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();

@@ -59,6 +59,7 @@ RunSettings read_run(const std::string& file, const toml::table& root) {
   r.number("time", s.time, kNonNegative);
   r.number("max_axial_strain", s.max_axial_strain, kUnitBelowOne);
   r.integer("history_every", s.history_every, 1);
+  r.integer("snapshot_every", s.snapshot_every, 0);
   r.integer("servo_every", s.servo_every, 1);
   r.number("gauge_thickness", s.gauge_thickness, kUnitAboveZero);
   r.number("max_strain_rate", s.max_strain_rate, kNonNegative);

@@ -32,6 +32,7 @@ struct RunSettings {
   double stress_ratio = 0.0;        // -, eta
   std::string backend = "default";  // "default" | "serial" | "openmp" | "cuda"
   std::uint64_t seed = 1;           // random seed (packing)
+  std::int64_t snapshot_every = 0;  // steps between ParaView snapshots (0: none)
 };
 
 struct MaterialSettings {

@@ -168,6 +168,8 @@ std::string show_scene(const Scene& s) {
   p.key("max_axial_strain", real(s.run.max_axial_strain),
         "-, stop when |platen strain| reaches this (0: off)");
   p.key("history_every", s.run.history_every, "steps, between history records");
+  p.key("snapshot_every", s.run.snapshot_every,
+        "steps, between snapshots (DIR/snapshots.xdmf; 0: none)");
   p.key("servo_every", s.run.servo_every, "steps, between servo updates");
   p.key("gauge_thickness", real(s.run.gauge_thickness),
         "-, radial gauge band height / sample height");

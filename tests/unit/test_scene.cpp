@@ -47,6 +47,7 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_DOUBLE_EQ(a.run.time, b.run.time);
   EXPECT_DOUBLE_EQ(a.run.max_axial_strain, b.run.max_axial_strain);
   EXPECT_EQ(a.run.history_every, b.run.history_every);
+  EXPECT_EQ(a.run.snapshot_every, b.run.snapshot_every);
   EXPECT_EQ(a.run.servo_every, b.run.servo_every);
   EXPECT_DOUBLE_EQ(a.run.gauge_thickness, b.run.gauge_thickness);
   EXPECT_DOUBLE_EQ(a.run.max_strain_rate, b.run.max_strain_rate);
@@ -134,6 +135,16 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_DOUBLE_EQ(a.prepare.enlarge_factor, b.prepare.enlarge_factor);
   EXPECT_EQ(a.prepare.max_enlarge_rounds, b.prepare.max_enlarge_rounds);
   EXPECT_DOUBLE_EQ(a.prepare.max_loose_fraction, b.prepare.max_loose_fraction);
+  EXPECT_EQ(a.clumps.enabled, b.clumps.enabled);
+  EXPECT_DOUBLE_EQ(a.clumps.size_ratio, b.clumps.size_ratio);
+  EXPECT_DOUBLE_EQ(a.clumps.volume_factor, b.clumps.volume_factor);
+  EXPECT_EQ(a.clumps.seed, b.clumps.seed);
+  EXPECT_DOUBLE_EQ(a.clumps.compaction_stress, b.clumps.compaction_stress);
+  EXPECT_DOUBLE_EQ(a.clumps.release_stress, b.clumps.release_stress);
+  EXPECT_EQ(a.clumps.release_stages, b.clumps.release_stages);
+  EXPECT_EQ(a.clumps.max_stage_steps, b.clumps.max_stage_steps);
+  EXPECT_DOUBLE_EQ(a.clumps.height_to_diameter, b.clumps.height_to_diameter);
+  EXPECT_EQ(a.clumps.top_wall, b.clumps.top_wall);
   EXPECT_EQ(a.prepare.finish, b.prepare.finish);
   EXPECT_EQ(a.prepare.lateral_wall, b.prepare.lateral_wall);
   EXPECT_DOUBLE_EQ(a.prepare.confining_stress, b.prepare.confining_stress);
@@ -345,6 +356,8 @@ TEST(Scene, ShowLoadRoundTripWithEveryFieldChanged) {
   servo.servo_stress = 1e5;
   a.walls = {platen, cylinder, servo};
   a.prepare = {true, 50.0, 2e-3, 100, 5000, 10, 5, 1.02, 7, 0.05, "isotropic-servo", "ring", 1e4};
+  a.run.snapshot_every = 250;
+  a.clumps = {true, 0.5, 1.1, 9, 1e7, 500.0, 4, 1234, 1.8, "plate"};
   expect_same_scene(a, load_scene_text(show_scene(a), "shown.toml"));
 }
 

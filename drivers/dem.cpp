@@ -13,6 +13,7 @@
 #include "engine/kokkos_runtime.hpp"
 #include "kernels/types.hpp"
 #include "run/run_scene.hpp"
+#include "run/sweep.hpp"
 #include "scene/load_scene.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/show_scene.hpp"
@@ -72,6 +73,17 @@ int main(int argc, char** argv) {
   cmd_prepare->add_option("--backend", backend, "serial | openmp | cuda (overrides run.backend)");
   cmd_prepare->add_option("--threads", threads, "threads of the OpenMP backend")
       ->check(CLI::NonNegativeNumber);
+  std::vector<std::string> varies;
+  auto* cmd_sweep = app.add_subcommand(
+      "sweep", "run the Cartesian product of --vary values (one specimen where possible)");
+  cmd_sweep->add_option("scene", scene_path, "scene file (TOML; default: the embedded scene)")
+      ->check(CLI::ExistingFile);
+  cmd_sweep->add_option("--vary", varies, "key.path=v1,v2,... (repeatable: Cartesian product)")
+      ->required();
+  cmd_sweep->add_option("--out", out_dir, "sweep directory (default: runs/<run.name>-sweep)");
+  cmd_sweep->add_option("--set", overrides, "override a scene key for every member");
+  cmd_sweep->add_option("--threads", threads, "threads of the OpenMP backend")
+      ->check(CLI::NonNegativeNumber);
   auto* cmd_check = app.add_subcommand("check", "validate a scene file and exit");
   cmd_check->add_option("scene", scene_path, "scene file (TOML)")
       ->required()
@@ -121,8 +133,23 @@ int main(int argc, char** argv) {
       scene = load(scene_path, overrides);
       dem::parse_backend(scene->run.backend);
     }
+    std::optional<dem::SweepOptions> sweep;
+    if (*cmd_sweep) {
+      sweep.emplace();
+      sweep->scene_path = scene_path;
+      sweep->overrides = overrides;
+      for (const std::string& v : varies) sweep->axes.push_back(dem::parse_vary(v));
+      // Validates the base scene; every member is validated before the first run.
+      const dem::Scene base = load(scene_path, overrides);
+      sweep->out_dir = out_dir.empty() ? "runs/" + base.run.name + "-sweep" : out_dir;
+    }
     dem::KokkosRuntime runtime(threads);
     if (*cmd_info) return info();
+    if (sweep) {
+      const int status = dem::run_sweep(*sweep);
+      if (status == 0) dem::driver::run_python_tool("sweep", "dem_sweep_plot.py", {sweep->out_dir});
+      return status;
+    }
     dem::RunOptions opt;
     if (*cmd_prepare) {
       opt.out_dir = out_dir.empty() ? "runs/" + scene->run.name + "-specimen" : out_dir;

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "protocol/energy_guard.hpp"
+
 namespace dem {
 
 AxialStrainGauge::AxialStrainGauge(const Engine& engine) { length0_ = length(engine); }
@@ -74,11 +76,17 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
   // limit and against a multiple of the slowest rate seen so far (the secondary creep rate).
   double last_time = engine.time(), last_strain = gauge.strain(engine), slowest = 0;
   std::string failure;
+  KineticEnergyGuard energy_guard(run.max_kinetic_growth);
   auto measure_and_record = [&] {
     const Measurements m = engine.measure();
     check_finite(engine, m);
     const double strain = gauge.strain(engine);
     record(engine, m, strain);
+    if (const auto blown = energy_guard.check(m.kinetic_energy, m.stored_energy))
+      throw UnstableRun(fmt::format(
+          "numerical instability at step {} (t = {:.6g} s): {}; lower timestep.safety (the "
+          "timestep is {:.6g} s) or check the contact law's stiffness and viscosities",
+          engine.step_count(), engine.time(), *blown, engine.timestep()));
     const double dt = engine.time() - last_time;
     if (gauge.available() && dt > 0) {
       const double rate = std::abs(strain - last_strain) / dt;

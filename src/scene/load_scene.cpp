@@ -60,6 +60,7 @@ RunSettings read_run(const std::string& file, const toml::table& root) {
   r.number("max_axial_strain", s.max_axial_strain, kUnitBelowOne);
   r.integer("history_every", s.history_every, 1);
   r.integer("snapshot_every", s.snapshot_every, 0);
+  r.number("max_kinetic_growth", s.max_kinetic_growth, kNonNegative);
   r.integer("servo_every", s.servo_every, 1);
   r.number("gauge_thickness", s.gauge_thickness, kUnitAboveZero);
   r.number("max_strain_rate", s.max_strain_rate, kNonNegative);

@@ -33,6 +33,7 @@ struct RunSettings {
   std::string backend = "default";  // "default" | "serial" | "openmp" | "cuda"
   std::uint64_t seed = 1;           // random seed (packing)
   std::int64_t snapshot_every = 0;  // steps between ParaView snapshots (0: none)
+  double max_kinetic_growth = 100;  // stability guard (protocol/energy_guard.hpp; 0: off)
 };
 
 struct MaterialSettings {

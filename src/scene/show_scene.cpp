@@ -170,6 +170,8 @@ std::string show_scene(const Scene& s) {
   p.key("history_every", s.run.history_every, "steps, between history records");
   p.key("snapshot_every", s.run.snapshot_every,
         "steps, between snapshots (DIR/snapshots.xdmf; 0: none)");
+  p.key("max_kinetic_growth", real(s.run.max_kinetic_growth),
+        "-, stop when the kinetic energy exceeds the stored one after growing this many times");
   p.key("servo_every", s.run.servo_every, "steps, between servo updates");
   p.key("gauge_thickness", real(s.run.gauge_thickness),
         "-, radial gauge band height / sample height");

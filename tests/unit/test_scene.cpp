@@ -48,6 +48,7 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_DOUBLE_EQ(a.run.max_axial_strain, b.run.max_axial_strain);
   EXPECT_EQ(a.run.history_every, b.run.history_every);
   EXPECT_EQ(a.run.snapshot_every, b.run.snapshot_every);
+  EXPECT_DOUBLE_EQ(a.run.max_kinetic_growth, b.run.max_kinetic_growth);
   EXPECT_EQ(a.run.servo_every, b.run.servo_every);
   EXPECT_DOUBLE_EQ(a.run.gauge_thickness, b.run.gauge_thickness);
   EXPECT_DOUBLE_EQ(a.run.max_strain_rate, b.run.max_strain_rate);
@@ -357,6 +358,7 @@ TEST(Scene, ShowLoadRoundTripWithEveryFieldChanged) {
   a.walls = {platen, cylinder, servo};
   a.prepare = {true, 50.0, 2e-3, 100, 5000, 10, 5, 1.02, 7, 0.05, "isotropic-servo", "ring", 1e4};
   a.run.snapshot_every = 250;
+  a.run.max_kinetic_growth = 30;
   a.clumps = {true, 0.5, 1.1, 9, 1e7, 500.0, 4, 1234, 1.8, "plate"};
   expect_same_scene(a, load_scene_text(show_scene(a), "shown.toml"));
 }

@@ -185,11 +185,13 @@ std::unique_ptr<Engine> make_clump_specimen(Engine& spheres, const Scene& scene,
   report.top_stress = out.wall_loads()[frame.top].stress;
   double volume = 0;
   const std::vector<double> r = out.radii();
+  const std::vector<Vec3> x = out.positions();  // one host copy, not two per clump
   for (int k = 0; k < report.clumps; ++k) {
     ClumpTemplate t;
     t.members = {{r[2 * k], {0, 0, 0}}, {r[2 * k + 1], {0, 0, 0}}};
-    const std::vector<Vec3> x = {out.positions()[2 * k], out.positions()[2 * k + 1]};
-    const double d = std::hypot(x[1][0] - x[0][0], x[1][1] - x[0][1], x[1][2] - x[0][2]);
+    const Vec3& a = x[2 * k];
+    const Vec3& b = x[2 * k + 1];
+    const double d = std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
     t.members[1].offset = {0, 0, d};
     volume += union_moments(t).volume;
   }

@@ -15,11 +15,24 @@ function(dem_test_suite label)
     DEM_BINARY="$<TARGET_FILE:dem>" DEM_CONFIGS_DIR="${CMAKE_SOURCE_DIR}/configs"
     DEM_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp")
   add_dependencies(dem_${label}_tests dem)
+  # One OpenMP thread per test: ctest -j2 then fills the two cores exactly. Two threads per
+  # test would put four threads on two cores, and every kernel's barrier would wait for a
+  # descheduled thread (a 100x slowdown of the small-system tests seen in CI). Tests that
+  # need two threads say so: e2e tests pass --threads to dem, in-process ones are added below.
+  # gtest_discover_tests passes one variable only (a list is split into property arguments);
+  # the passive wait policy for the dem processes the tests start is set in kokkos_main.cpp.
   gtest_discover_tests(dem_${label}_tests
-    PROPERTIES LABELS ${label} ENVIRONMENT "OMP_PROC_BIND=false;OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive"
+    PROPERTIES LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
 foreach(label unit analytic stability e2e)
   dem_test_suite(${label})
+endforeach()
+
+# In-process backend comparisons rerun with two OpenMP threads, so the thread count varies too.
+foreach(name Clumps.BitIdenticalAcrossBackends)
+  add_test(NAME ${name}.TwoThreads COMMAND dem_analytic_tests --gtest_filter=${name})
+  set_tests_properties(${name}.TwoThreads PROPERTIES LABELS analytic
+    ENVIRONMENT "OMP_PROC_BIND=false;OMP_WAIT_POLICY=passive;OMP_NUM_THREADS=2")
 endforeach()

@@ -14,7 +14,7 @@ std::string c1_smoke() { return (configs_dir() / "smoke" / "c1_smoke.toml").stri
 TEST(ClumpSpecimen, C1SmokeIsTrimmedToTwoToOneAndReportsItsPacking) {
   DEM_REQUIRE_OPENMP();
   const fs::path out = test_dir() / "c1";
-  const DemResult r = run_dem({"run", c1_smoke(), "--out", out.string(), "--threads", "2"});
+  const DemResult r = run_dem({"run", c1_smoke(), "--out", out.string(), "--threads", "1"});
   ASSERT_EQ(r.status, 0) << r.describe();
   const std::string s = read_text_file(out / "summary.json");
   const auto at = s.find("\"clumps\":");

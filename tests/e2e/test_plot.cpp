@@ -20,7 +20,7 @@ TEST(DemPlot, SmokeRunMakesNonEmptyPngs) {
   const fs::path dir = test_dir();
   const fs::path out = dir / "run";
   const DemResult r = run_dem({"run", (configs_dir() / "smoke" / "v6_smoke.toml").string(), "--out",
-                               out.string(), "--set", "run.time=3.0", "--threads", "2"});
+                               out.string(), "--set", "run.time=3.0", "--threads", "1"});
   ASSERT_EQ(r.status, 0) << r.describe();
   const DemResult p = run_dem({"plot", out.string()});
   ASSERT_EQ(p.status, 0) << p.describe();
@@ -41,7 +41,7 @@ TEST(DemPlot, SmokeRunMakesNonEmptyPngs) {
 TEST(DemReport, ReportHasTheRunFiguresSceneResultsAndEmbeddedPlots) {
   const fs::path out = test_dir() / "run";
   const DemResult r = run_dem({"run", (configs_dir() / "smoke" / "v6_smoke.toml").string(), "--out",
-                               out.string(), "--set", "run.time=1.0", "--threads", "2"});
+                               out.string(), "--set", "run.time=1.0", "--threads", "1"});
   ASSERT_EQ(r.status, 0) << r.describe();
   // The run directory keeps the resolved scene, which loads again.
   ASSERT_TRUE(fs::exists(out / "scene.toml"));
@@ -49,7 +49,7 @@ TEST(DemReport, ReportHasTheRunFiguresSceneResultsAndEmbeddedPlots) {
   const DemResult p = run_dem({"report", out.string()});
   ASSERT_EQ(p.status, 0) << p.describe();
   const std::string md = read_text_file(out / "report.md");
-  for (const char* text : {"# Run report: v6-smoke", "particle-steps per second", "| threads | 2 |",
+  for (const char* text : {"# Run report: v6-smoke", "particle-steps per second", "| threads | 1 |",
                            "## Scene", "[contact.burgers.tension]", "## Preparation (SPEC 7)",
                            "`isotropic_stress_Pa`", "## Results", "`dilation_gradient.slope`",
                            "![volumetric_vs_distortional](plots/volumetric_vs_distortional.png)"})

@@ -51,7 +51,7 @@ std::vector<hsize_t> dataset_shape(const fs::path& file, const std::string& path
 TEST(Snapshots, XdmfIsValidAndItsDatasetsExistWithTheStatedShapes) {
   const fs::path out = test_dir() / "run";
   const DemResult r = run_dem({"run", burgers_smoke(), "--out", out.string(), "--set",
-                               "run.snapshot_every=400", "--threads", "2"});
+                               "run.snapshot_every=400", "--threads", "1"});
   ASSERT_EQ(r.status, 0) << r.describe();
   const std::string xml = read_text_file(out / "snapshots.xdmf");
   EXPECT_TRUE(well_formed(xml)) << xml.substr(0, 2000);

@@ -24,7 +24,7 @@ TEST(Specimen, PreparedThousandBallSpecimenMeetsTheCriteria) {
   const fs::path out = test_dir() / "v11";
   const std::string scene =
       (configs_dir() / "experiments" / "v11_calibrated_uniaxial.toml").string();
-  const DemResult r = run_dem({"prepare", scene, "--out", out.string(), "--threads", "2"});
+  const DemResult r = run_dem({"prepare", scene, "--out", out.string(), "--threads", "1"});
   ASSERT_EQ(r.status, 0) << r.describe();
   ASSERT_TRUE(fs::exists(out / "specimen.h5"));
   const std::string prep = member(read_text_file(out / "summary.json"), "preparation");
@@ -45,13 +45,13 @@ TEST(Specimen, RattlersLeftAfterTheEnlargementRoundsAreAnErrorOrAReportedWarning
   const fs::path dir = test_dir();
   const std::string scene = (configs_dir() / "smoke" / "e1_smoke.toml").string();
   const DemResult strict = run_dem({"prepare", scene, "--out", (dir / "strict").string(), "--set",
-                                    "prepare.max_enlarge_rounds=0", "--threads", "2"});
+                                    "prepare.max_enlarge_rounds=0", "--threads", "1"});
   EXPECT_NE(strict.status, 0);
   EXPECT_NE(strict.err.find("prepare.max_enlarge_rounds"), std::string::npos) << strict.describe();
   EXPECT_NE(strict.err.find("prepare.max_loose_fraction"), std::string::npos) << strict.describe();
   const DemResult loose = run_dem({"prepare", scene, "--out", (dir / "loose").string(), "--set",
                                    "prepare.max_enlarge_rounds=0", "--set",
-                                   "prepare.max_loose_fraction=1", "--threads", "2"});
+                                   "prepare.max_loose_fraction=1", "--threads", "1"});
   ASSERT_EQ(loose.status, 0) << loose.describe();
   EXPECT_NE(loose.out.find("WARNING"), std::string::npos) << loose.describe();
   const std::string prep = member(read_text_file(dir / "loose" / "summary.json"), "preparation");
@@ -63,7 +63,7 @@ TEST(Specimen, ElasticSmokeIsLinearWithAPhysicalPoissonRatio) {
   DEM_REQUIRE_OPENMP();
   const fs::path out = test_dir() / "e1";
   const DemResult r = run_dem({"run", (configs_dir() / "smoke" / "e1_smoke.toml").string(), "--out",
-                               out.string(), "--threads", "2"});
+                               out.string(), "--threads", "1"});
   ASSERT_EQ(r.status, 0) << r.describe();
   const std::string moduli = member(read_text_file(out / "summary.json"), "moduli");
   EXPECT_GT(json_number(member(moduli, "stress_fit"), "r2"), 0.99);
@@ -100,7 +100,7 @@ TEST(Specimen, TriaxialSmokeHoldsTheRequestedStressRatio) {
   DEM_REQUIRE_OPENMP();
   const fs::path out = test_dir() / "t1";
   const DemResult r = run_dem({"run", (configs_dir() / "smoke" / "t1_smoke.toml").string(), "--out",
-                               out.string(), "--threads", "2"});
+                               out.string(), "--threads", "1"});
   ASSERT_EQ(r.status, 0) << r.describe();
   const std::string t = member(read_text_file(out / "summary.json"), "triaxial");
   EXPECT_NEAR(json_number(t, "stress_ratio"), 0.6, 0.02 * 0.6);
@@ -118,14 +118,14 @@ TEST(Specimen, PlatenStressDifferenceGrowsWithPlatenSpeed) {
   const fs::path dir = test_dir();
   const std::string scene = (configs_dir() / "smoke" / "e2_smoke.toml").string();
   const DemResult p =
-      run_dem({"prepare", scene, "--out", (dir / "spec").string(), "--threads", "2"});
+      run_dem({"prepare", scene, "--out", (dir / "spec").string(), "--threads", "1"});
   ASSERT_EQ(p.status, 0) << p.describe();
   std::vector<double> mean_difference;
   for (const std::string speed : {"0.1", "1", "5"}) {
     const fs::path out = dir / ("v" + speed);
     const DemResult r =
         run_dem({"run", scene, "--specimen", (dir / "spec" / "specimen.h5").string(), "--out",
-                 out.string(), "--threads", "2", "--set", "wall[1].velocity=[0,0,-" + speed + "]"});
+                 out.string(), "--threads", "1", "--set", "wall[1].velocity=[0,0,-" + speed + "]"});
     ASSERT_EQ(r.status, 0) << r.describe();
     const std::string s = member(read_text_file(out / "summary.json"), "platen_stresses");
     EXPECT_GT(json_number(s, "bottom_Pa"), 0.0) << speed;
@@ -147,7 +147,7 @@ TEST(Specimen, ModifiedBurgersSmokeContractsThenDilates) {
   DEM_REQUIRE_OPENMP();
   const fs::path out = test_dir() / "v6";
   const DemResult r = run_dem({"run", (configs_dir() / "smoke" / "v6_smoke.toml").string(), "--out",
-                               out.string(), "--threads", "2"});
+                               out.string(), "--threads", "1"});
   ASSERT_EQ(r.status, 0) << r.describe();
   const std::string h5 = (out / "history.h5").string();
   const std::vector<double> H = HistoryWriter::read_column(h5, "volumetric_strain");

@@ -23,7 +23,7 @@ TEST(Sweep, CartesianProductFromOneSpecimenWithACsvRowPerMember) {
   const fs::path out = test_dir() / "sweep";
   const DemResult r = run_dem({"sweep", v6_smoke(), "--vary", "material.friction=0.3,0.6", "--vary",
                                "bonds.remove_fraction=0,0.2", "--set", "run.time=0.5", "--out",
-                               out.string(), "--threads", "2"});
+                               out.string(), "--threads", "1"});
   ASSERT_EQ(r.status, 0) << r.describe();
   const auto rows = lines_of(read_text_file(out / "sweep.csv"));
   ASSERT_EQ(rows.size(), 5u);
@@ -43,7 +43,7 @@ TEST(Sweep, SpecimenKeysPrepareEveryMemberAndBadValuesWriteNothing) {
   const fs::path out = test_dir() / "pack";
   const DemResult r =
       run_dem({"sweep", v6_smoke(), "--vary", "run.seed=1,2", "--set", "prepare.min_contacts=0",
-               "--set", "run.time=0.2", "--out", out.string(), "--threads", "2"});
+               "--set", "run.time=0.2", "--out", out.string(), "--threads", "1"});
   ASSERT_EQ(r.status, 0) << r.describe();
   EXPECT_FALSE(fs::exists(out / "specimen"));
   EXPECT_EQ(lines_of(read_text_file(out / "sweep.csv")).size(), 3u);

@@ -1,6 +1,6 @@
 // The `dem` command line: parses arguments and calls the library (src/). Exit status:
 // 0 success, 2 bad input (scene file, flag), 3 run stopped by a numerical instability,
-// 1 any other failure.
+// 130 / 143 run interrupted by SIGINT / SIGTERM (checkpoint written), 1 any other failure.
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "drivers/plot_tool.hpp"
+#include "drivers/run_flags.hpp"
 #include "engine/backend.hpp"
 #include "engine/kokkos_runtime.hpp"
 #include "kernels/types.hpp"
@@ -65,6 +66,15 @@ int main(int argc, char** argv) {
       ->add_option("--specimen", specimen,
                    "start from a prepared specimen (DIR/specimen.h5 of `dem prepare`)")
       ->check(CLI::ExistingFile);
+  std::string checkpoint_every, resume_dir;
+  cmd_run->add_option("--checkpoint-every", checkpoint_every,
+                      "write OUT/checkpoint.h5 every N main-stage steps (N) or wall seconds (Ns)");
+  cmd_run
+      ->add_option(
+          "--resume", resume_dir,
+          "go on with the run in RUN_DIR from its checkpoint.h5 (scene: RUN_DIR/scene.toml; "
+          "--set may change run.steps, run.time, run.max_axial_strain)")
+      ->check(CLI::ExistingDirectory);
   auto* cmd_prepare = app.add_subcommand(
       "prepare", "pack and prepare a specimen (SPEC 7) and write DIR/specimen.h5");
   cmd_prepare->add_option("scene", scene_path, "scene file (TOML)")->check(CLI::ExistingFile);
@@ -128,6 +138,13 @@ int main(int argc, char** argv) {
     }
     // Validate the scene before Kokkos starts or any output directory is touched.
     std::optional<dem::Scene> scene;
+    std::optional<dem::driver::CheckpointEvery> every;
+    if (*cmd_run) every = dem::driver::parse_checkpoint_every(checkpoint_every);
+    if (*cmd_run && !resume_dir.empty()) {
+      dem::driver::check_resume_flags(resume_dir, scene_path, specimen, out_dir, overrides);
+      scene_path = resume_dir + "/scene.toml";
+      out_dir = resume_dir;
+    }
     if (*cmd_run || *cmd_prepare) {
       if (!backend.empty()) overrides.push_back("run.backend=\"" + backend + "\"");
       scene = load(scene_path, overrides);
@@ -158,6 +175,10 @@ int main(int argc, char** argv) {
     }
     opt.out_dir = out_dir.empty() ? "runs/" + scene->run.name : out_dir;
     opt.specimen = specimen;
+    opt.resume = !resume_dir.empty();
+    opt.checkpoint_every_steps = every->steps;
+    opt.checkpoint_every_seconds = every->seconds;
+    dem::driver::catch_stop_signals();
     const dem::RunOutcome outcome = dem::run_scene(*scene, opt);
     if (outcome.exit_code != 0) std::fprintf(stderr, "dem: %s\n", outcome.message.c_str());
     fmt::print("output: {}/summary.json, {}/history.h5\n", opt.out_dir, opt.out_dir);

@@ -56,6 +56,12 @@ struct BondHistory {
   IntView state;   // BondState
   RealView phi_n;  // N
   RealView phi_s;  // N
+  template <class F>
+  void each(F&& f) const {
+    f("bond_state", state);
+    f("bond_phi_n", phi_n);
+    f("bond_phi_s", phi_s);
+  }
 };
 
 // Key of the unordered pair {gi, gj} of global ids.

@@ -10,6 +10,8 @@
 // removed-bond friction for contacts whose bond was removed.
 #pragma once
 
+#include <string>
+
 #include "kernels/contact/bond.hpp"
 #include "kernels/contact/normal_models.hpp"
 #include "kernels/contact/shear_models.hpp"
@@ -28,6 +30,15 @@ struct ComposedLaw {
     typename Normal::History n;
     typename Shear::History s;
     BondHistory b;  // empty without bonds
+    // Every per-contact array by name; names are prefixed by their part of the law.
+    template <class F>
+    void each(F&& f) const {
+      n.each(
+          [&](const char* name, const auto& v) { f((std::string("normal/") + name).c_str(), v); });
+      s.each(
+          [&](const char* name, const auto& v) { f((std::string("shear/") + name).c_str(), v); });
+      if constexpr (Bonds) b.each(f);
+    }
   };
 
   static History allocate(int cap) {

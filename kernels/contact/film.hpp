@@ -29,6 +29,11 @@ struct FilmParams {
 struct FilmHistory {
   RealView half_thickness;  // m
   RealView aspect_ratio;
+  template <class F>
+  void each(F&& f) const {
+    f("film_half_thickness", half_thickness);
+    f("film_aspect_ratio", aspect_ratio);
+  }
 };
 
 // Advances the film by the separation change dU (m, > 0 opening). A film squeezed to

@@ -35,6 +35,11 @@ struct LinearLaw {
 
   struct History {
     Vec3View shear;  // N, elastic shear force on the second entity
+    // Every per-contact array by name (checkpoints, src/engine/contact_arrays.hpp).
+    template <class F>
+    void each(F&& f) const {
+      f("shear", shear);
+    }
   };
 
   static History allocate(int capacity) { return {Vec3View("linear_shear", capacity)}; }

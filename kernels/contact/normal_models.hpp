@@ -16,7 +16,10 @@ struct SplitLinearNormal {
   Real kc = 0;  // N/m, compression
   Real kt = 0;  // N/m, tension (bonded only)
 
-  struct History {};
+  struct History {
+    template <class F>
+    void each(F&&) const {}
+  };
   static History allocate(int) { return {}; }
   KOKKOS_INLINE_FUNCTION static void reset(const History&, int) {}
   KOKKOS_INLINE_FUNCTION static void copy(const History&, int, const History&, int) {}
@@ -52,6 +55,13 @@ struct BurgersNormal {
     RealView uk;      // m, Kelvin displacement of the active element
     RealView u_prev;  // m, overlap of the previous step
     FilmHistory film;
+    template <class F>
+    void each(F&& f) const {
+      f("f", this->f);
+      f("uk", uk);
+      f("u_prev", u_prev);
+      if constexpr (Film) film.each(f);
+    }
   };
   static History allocate(int cap) {
     History h{RealView("burgers_n_f", cap),

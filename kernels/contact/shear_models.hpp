@@ -18,6 +18,10 @@ struct LinearShear {
 
   struct History {
     Vec3View f;  // N, elastic shear force on the second entity
+    template <class F>
+    void each(F&& visit) const {
+      visit("f", f);
+    }
   };
   static History allocate(int cap) { return {Vec3View("shear_f", cap)}; }
   KOKKOS_INLINE_FUNCTION static void reset(const History& h, int k) { store3(h.f, k, V3{0, 0, 0}); }
@@ -50,6 +54,11 @@ struct BurgersShear {
   struct History {
     Vec3View f;   // N, shear force on the second entity
     Vec3View uk;  // m, Kelvin displacement (of the second relative to the first, negated)
+    template <class F>
+    void each(F&& visit) const {
+      visit("f", f);
+      visit("uk", uk);
+    }
   };
   static History allocate(int cap) {
     return {Vec3View("burgers_s_f", cap), Vec3View("burgers_s_uk", cap)};

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/backend.hpp"
+#include "engine/contact_arrays.hpp"
 #include "kernels/contact/linear.hpp"
 #include "kernels/contact_set.hpp"
 #include "kernels/integrate.hpp"
@@ -64,6 +65,11 @@ class BallContacts {
   void set_bond_state(const std::vector<int>& pairs, int state, const ParticleViews& p);
   // Breaks recorded since the last drain, sorted by (time, gi, gj).
   std::vector<BreakEvent> drain_breaks();
+
+  // The whole contact set as host arrays, and back (a checkpoint of the same law's set for
+  // `n` balls); the restored set is the saved one pair for pair, history included.
+  ContactArrays save() const;
+  void restore(const ContactArrays& arrays, int n);
 
  private:
   void size_log();

@@ -276,4 +276,71 @@ std::vector<BreakEvent> BallContacts<Law>::drain_breaks() {
   return out;
 }
 
+template <class Law>
+ContactArrays BallContacts<Law>::save() const {
+  using engine_detail::to_named;
+  ContactArrays a;
+  const int count = set_.pairs.count;
+  auto to_vector = [](const IntView& v, int size) {
+    auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+    std::vector<std::int64_t> out(size);
+    for (int k = 0; k < size; ++k) out[k] = h(k);
+    return out;
+  };
+  if (count > 0 || set_.pairs.offset.extent(0) > 0) {
+    a.offset = to_vector(set_.pairs.offset, static_cast<int>(set_.pairs.offset.extent(0)));
+    a.first = to_vector(set_.pairs.first, count);
+    a.second = to_vector(set_.pairs.second, count);
+    a.overlap = to_named("overlap", set_.results.overlap, count).real;
+    // The last step's results, so that measurements of the restored state agree too.
+    a.history.push_back(to_named("result/force", set_.results.force, count));
+    a.history.push_back(to_named("result/moment", set_.results.moment, count));
+    a.history.push_back(to_named("result/moment_first", set_.results.moment_first, count));
+    set_.history.each([&](const char* name, const auto& view) {
+      a.history.push_back(to_named(name, view, count));
+    });
+  }
+  return a;
+}
+
+template <class Law>
+void BallContacts<Law>::restore(const ContactArrays& a, int n) {
+  const int count = static_cast<int>(a.first.size());
+  if (a.second.size() != a.first.size() || a.overlap.size() != a.first.size() ||
+      (a.offset.size() != static_cast<std::size_t>(n) + 1 && !(a.offset.empty() && count == 0)))
+    throw std::runtime_error("checkpoint: the contact pair list does not fit " + std::to_string(n) +
+                             " balls");
+  auto to_view = [](const std::vector<std::int64_t>& v, const std::string& label) {
+    IntView out(label, v.size());
+    auto h = Kokkos::create_mirror_view(out);
+    for (std::size_t k = 0; k < v.size(); ++k) h(k) = static_cast<int>(v[k]);
+    Kokkos::deep_copy(out, h);
+    return out;
+  };
+  PairList pairs;
+  pairs.count = count;
+  pairs.offset =
+      a.offset.empty() ? IntView("pair_offset", n + 1) : to_view(a.offset, "pair_offset");
+  pairs.first = to_view(a.first, "pair_first");
+  pairs.second = to_view(a.second, "pair_second");
+  set_ = ContactSet<Law>{};
+  set_.reserve(count);
+  set_.pairs = pairs;
+  with_backend(backend_, [&](auto exec) { set_.reverse = build_reverse_index(exec, n, pairs); });
+  NamedArray overlap{"overlap", 1, false, a.overlap, {}};
+  engine_detail::from_named(overlap, set_.results.overlap, count);
+  for (const auto& [name, view] : {std::pair{"result/force", set_.results.force},
+                                   {"result/moment", set_.results.moment},
+                                   {"result/moment_first", set_.results.moment_first}})
+    if (const NamedArray* saved = a.find(name)) engine_detail::from_named(*saved, view, count);
+  set_.history.each([&](const char* name, const auto& view) {
+    const NamedArray* saved = a.find(name);
+    if (!saved)
+      throw std::runtime_error(std::string("checkpoint: contact history '") + name +
+                               "' is missing (a checkpoint of another contact law?)");
+    engine_detail::from_named(*saved, view, count);
+  });
+  size_log();
+}
+
 }  // namespace dem

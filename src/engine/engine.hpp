@@ -89,6 +89,35 @@ struct ClumpState {
   std::vector<int> members;             // ball indices
 };
 
+// The complete mutable state of an engine (Engine::checkpoint), host copies: restored
+// into an engine built from the same scene, the run continues bit for bit. Contact laws,
+// wall laws and settings come from the scene, not from here.
+struct EngineCheckpoint {
+  std::vector<Vec3> x, v, w, x_ref;  // m, m/s, rad/s, m (position at the last build)
+  std::vector<Vec3> f, m;            // N, N m: net force and moment of the last step
+  std::vector<double> radius;        // m
+  std::vector<std::int64_t> gid;
+  std::vector<std::string> wall_names;
+  std::vector<Vec3> wall_point, wall_velocity;            // m, m/s
+  std::vector<double> wall_radius, wall_radial_velocity;  // m, m/s
+  std::vector<int> wall_active;
+  std::vector<std::vector<Vec3>> wall_shear;  // N, per wall: each ball's shear force on it
+  std::vector<std::vector<Vec3>> wall_force;  // N, per wall: each ball's force on it (last step)
+  ContactArrays contacts;
+  std::vector<std::pair<std::uint64_t, int>> bond_memory;  // (pair key, BondState)
+  std::vector<BreakEvent> breaks;
+  std::vector<NamedArray> clumps;             // every ClumpViews array by name (none: no clumps)
+  std::vector<double> member_mass_share;      // per ball (clumps)
+  std::vector<std::int64_t> body;             // per ball: its clump, -1 free
+  Vec3 box_lo{0, 0, 0}, box_length{0, 0, 0};  // m
+  double time = 0, timestep = 0;              // s
+  double growth_since_build = 0;              // m
+  double local_damping = 0, friction = 0;
+  std::int64_t step = 0, builds = 0;
+  int bonds_beyond_cutoff = 0;
+  bool rebuild_pending = false;  // the next step starts with a neighbour rebuild
+};
+
 class Engine {
  public:
   Engine(const EngineSettings& settings, const BallInput& balls, std::vector<WallState> walls);
@@ -186,6 +215,11 @@ class Engine {
   std::vector<int> clump_ids() const;
   // Sets the world angular velocity of clump k (its angular momentum follows).
   void set_clump_spin(int k, const Vec3& omega);
+
+  // Checkpoints (src/engine/engine_checkpoint.cpp). restore() needs an engine built from
+  // the same scene (ball count, wall names, contact law), clumps or not.
+  EngineCheckpoint checkpoint() const;
+  void restore(const EngineCheckpoint& state);
 
  private:
   template <class Exec>

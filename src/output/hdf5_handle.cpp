@@ -103,6 +103,12 @@ Handle open_file_read(const std::string& path) {
   return check_id(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get()), Kind::file, "open file", path);
 }
 
+Handle open_file_write(const std::string& path) {
+  silence_error_printing();
+  const Handle fapl = file_access_plist(path);
+  return check_id(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.get()), Kind::file, "open file", path);
+}
+
 static void delete_attribute_if_present(hid_t obj, const std::string& name,
                                         const std::string& file) {
   if (check_tri(H5Aexists(obj, name.c_str()), "H5Aexists " + name, file))

@@ -120,12 +120,14 @@ struct HistoryWriter::Impl {
   std::int64_t rows_pending = 0;
   bool in_row = false;
   int flush_every = 16;
+  bool append = false;  // columns open the datasets of an existing file
 
   [[noreturn]] void misuse(const std::string& what) const {
     throw std::logic_error("history '" + path + "': " + what);
   }
 
   void add(const std::string& name, const std::string& units, int width, bool is_int);
+  Handle open_appended(const std::string& name, int rank, hsize_t width, bool is_int);
   HistoryColumn& settable(const std::string& name, bool is_int, std::size_t width);
   void drop_row();
   void flush();
@@ -135,7 +137,7 @@ void HistoryWriter::Impl::add(const std::string& name, const std::string& units,
                               bool is_int) {
   validate_name(name);
   if (width < 1) throw std::invalid_argument("history column " + name + ": width must be >= 1");
-  if (in_row || rows_written + rows_pending > 0)
+  if (in_row || rows_pending > 0 || (!append && rows_written > 0))
     misuse("column " + name + " declared after the first row");
   if (index.count(name) != 0) misuse("column " + name + " declared twice");
   // A dataset cannot also be a group; HDF5's own message for this is cryptic.
@@ -166,6 +168,12 @@ void HistoryWriter::Impl::add(const std::string& name, const std::string& units,
   col.width = width;
   col.is_int = is_int;
   col.row.resize(is_int ? 0 : w);
+  if (append) {
+    col.dataset = open_appended(name, rank, w, is_int);
+    index.emplace(name, columns.size());
+    columns.push_back(std::move(col));
+    return;
+  }
   col.dataset =
       check_id(H5Dcreate2(file.get(), name.c_str(), is_int ? H5T_STD_I64LE : H5T_IEEE_F64LE,
                           space.get(), lcpl.get(), dcpl.get(), H5P_DEFAULT),
@@ -173,6 +181,34 @@ void HistoryWriter::Impl::add(const std::string& name, const std::string& units,
   write_string_attribute(col.dataset.get(), "units", units, path);
   index.emplace(name, columns.size());
   columns.push_back(std::move(col));
+}
+
+// An existing column of a resumed history, cut to the rows kept.
+Handle HistoryWriter::Impl::open_appended(const std::string& name, int rank, hsize_t width,
+                                          bool is_int) {
+  if (!check_tri(H5Lexists(file.get(), name.c_str(), H5P_DEFAULT), "H5Lexists " + name, path))
+    throw std::runtime_error("history '" + path + "' has no column " + name +
+                             " to append to (written by another scene?)");
+  Handle ds = check_id(H5Dopen2(file.get(), name.c_str(), H5P_DEFAULT), Kind::dataset,
+                       "open dataset " + name, path);
+  const Handle space = check_id(H5Dget_space(ds.get()), Kind::dataspace, "H5Dget_space", path);
+  hsize_t dims[2] = {0, 1};
+  const int have_rank = H5Sget_simple_extent_ndims(space.get());
+  check(have_rank, "H5Sget_simple_extent_ndims " + name, path);
+  if (have_rank != rank) throw std::runtime_error("history column " + name + ": rank differs");
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  if (rank == 2 && dims[1] != width)
+    throw std::runtime_error("history column " + name + ": width differs");
+  if (static_cast<std::int64_t>(dims[0]) < rows_written)
+    throw std::runtime_error("history '" + path + "' column " + name + " has " +
+                             std::to_string(dims[0]) + " rows, the checkpoint needs " +
+                             std::to_string(rows_written));
+  const Handle type = check_id(H5Dget_type(ds.get()), Kind::datatype, "H5Dget_type", path);
+  if ((H5Tget_class(type.get()) == H5T_INTEGER) != is_int)
+    throw std::runtime_error("history column " + name + ": type differs");
+  const hsize_t extent[2] = {static_cast<hsize_t>(rows_written), width};
+  check(H5Dset_extent(ds.get(), extent), "truncate dataset " + name, path);
+  return ds;
 }
 
 HistoryColumn& HistoryWriter::Impl::settable(const std::string& name, bool is_int,
@@ -230,6 +266,14 @@ void HistoryWriter::Impl::flush() {
 HistoryWriter::HistoryWriter(const std::string& path) : impl_(std::make_unique<Impl>()) {
   impl_->path = path;
   impl_->file = h5::create_file(path);
+}
+
+HistoryWriter::HistoryWriter(const std::string& path, AppendAfter at)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->path = path;
+  impl_->file = h5::open_file_write(path);
+  impl_->append = true;
+  impl_->rows_written = at.rows;
 }
 
 HistoryWriter::HistoryWriter(HistoryWriter&&) noexcept = default;

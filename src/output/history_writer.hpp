@@ -17,6 +17,12 @@ class HistoryWriter {
  public:
   // Creates (truncates) the file at `path`.
   explicit HistoryWriter(const std::string& path);
+  // Opens an existing history to go on after its first `rows` rows (a resumed run; rows
+  // after those are dropped). Columns are declared as for a new file and must exist there.
+  struct AppendAfter {
+    std::int64_t rows = 0;
+  };
+  HistoryWriter(const std::string& path, AppendAfter at);
   HistoryWriter(HistoryWriter&&) noexcept;
   HistoryWriter& operator=(HistoryWriter&&) noexcept;
   // Flushes buffered rows; an unfinished row is dropped. Errors go to stderr: call close()

@@ -137,6 +137,8 @@ void JsonValue::dump_to(std::string& out, int indent, int depth) const {
     append_double(out, *d);
   } else if (const std::string* s = std::get_if<std::string>(&v_)) {
     append_string(out, *s);
+  } else if (const Raw* r = std::get_if<Raw>(&v_)) {
+    out += r->json;
   } else if (const Array* a = std::get_if<Array>(&v_)) {
     out += '[';
     for (std::size_t n = 0; n < a->size(); ++n) {

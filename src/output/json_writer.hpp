@@ -37,6 +37,8 @@ class JsonValue {
 
   static JsonValue array() { return JsonValue(Array{}); }
   static JsonValue object() { return JsonValue(Object{}); }
+  // JSON text written back verbatim (a value dumped earlier, e.g. kept in a checkpoint).
+  static JsonValue raw(std::string json) { return JsonValue(Raw{std::move(json)}); }
 
   bool is_null() const { return std::holds_alternative<std::nullptr_t>(v_); }
   bool is_array() const { return std::holds_alternative<Array>(v_); }
@@ -62,7 +64,12 @@ class JsonValue {
   [[noreturn]] static void throw_out_of_range();
   void dump_to(std::string& out, int indent, int depth) const;
 
-  std::variant<std::nullptr_t, bool, std::int64_t, double, std::string, Array, Object> v_{nullptr};
+  struct Raw {
+    std::string json;
+  };
+  explicit JsonValue(Raw r) : v_(std::move(r)) {}
+  std::variant<std::nullptr_t, bool, std::int64_t, double, std::string, Array, Object, Raw> v_{
+      nullptr};
 };
 
 // Writes `path`.tmp, syncs it and renames it over `path`: a reader never sees a half file.

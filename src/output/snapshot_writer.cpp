@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "output/history_writer.hpp"
 #include "output/json_writer.hpp"
 #include "output/table_file.hpp"
 
@@ -17,6 +18,27 @@ SnapshotWriter::SnapshotWriter(const std::string& run_dir) : dir_(run_dir) {
   fs::create_directories(snaps);
   for (const auto& f : fs::directory_iterator(snaps))
     if (f.path().filename().string().rfind("snap_", 0) == 0) fs::remove(f.path());
+}
+
+SnapshotWriter::SnapshotWriter(const std::string& run_dir, int kept) : dir_(run_dir) {
+  const fs::path snaps = fs::path(run_dir) / "snapshots";
+  fs::create_directories(snaps);
+  for (int k = 0; k < kept; ++k) {
+    Entry e;
+    e.file = fmt::format("snapshots/snap_{:06d}.h5", k);
+    const std::string path = (fs::path(run_dir) / e.file).string();
+    e.time = std::stod(HistoryWriter::read_string_attribute(path, "time"));
+    e.step = std::stoll(HistoryWriter::read_string_attribute(path, "step"));
+    e.balls = static_cast<int>(HistoryWriter::read_column(path, "balls/radius").size());
+    e.contacts = static_cast<int>(HistoryWriter::read_column(path, "contacts/shear_force").size());
+    e.walls = static_cast<int>(HistoryWriter::read_column(path, "walls/radius").size());
+    entries_.push_back(e);
+  }
+  for (const auto& f : fs::directory_iterator(snaps)) {
+    const std::string name = f.path().filename().string();
+    if (name.rfind("snap_", 0) == 0 && name >= fmt::format("snap_{:06d}", kept))
+      fs::remove(f.path());
+  }
 }
 
 void SnapshotWriter::write(const Engine& engine) {

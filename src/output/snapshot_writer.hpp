@@ -26,6 +26,9 @@ class SnapshotWriter {
  public:
   // Creates DIR/snapshots/ (its old snap_*.h5 files are removed).
   explicit SnapshotWriter(const std::string& run_dir);
+  // Goes on after the first `kept` snapshots of a run directory (a resumed run): those are
+  // read back for the XDMF series, later ones are removed.
+  SnapshotWriter(const std::string& run_dir, int kept);
   void write(const Engine& engine);
   int count() const { return static_cast<int>(entries_.size()); }
 

@@ -57,70 +57,88 @@ void check_finite(const Engine& engine, const Measurements& m) {
 
 }  // namespace
 
-MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorder& record) {
+MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorder& record,
+                               const MainStageState* resume, const StageHook& hook) {
   const RunSettings& run = scene.run;
-  for (std::size_t w = 0; w < scene.walls.size(); ++w) {
-    engine.walls()[w].velocity = scene.walls[w].velocity;
-    engine.walls()[w].radial_velocity = scene.walls[w].radial_velocity;
-  }
   engine.set_strain_rate(scene.domain.strain_rate);
   WallServo servo(engine, servo_targets(scene));
-  const AxialStrainGauge gauge(engine);
   MainStageReport report;
-  report.timestep = choose_timestep(engine, scene.timestep, false);
-  const std::int64_t start_step = engine.step_count();
-  const double start_time = engine.time();
+  MainStageState& st = report.state;
+  KineticEnergyGuard energy_guard(run.max_kinetic_growth);
+  if (resume) {
+    // Wall velocities, removed walls and the timestep are the engine's (restored).
+    st = *resume;
+    energy_guard.restore(st.guard_records, st.guard_recent);
+    servo.restore_error(st.servo_error);
+  } else {
+    for (std::size_t w = 0; w < scene.walls.size(); ++w) {
+      engine.walls()[w].velocity = scene.walls[w].velocity;
+      engine.walls()[w].radial_velocity = scene.walls[w].radial_velocity;
+    }
+    st.length0 = AxialStrainGauge(engine).length0();
+    st.timestep = choose_timestep(engine, scene.timestep, false);
+    st.start_step = engine.step_count();
+    st.start_time = engine.time();
+  }
+  const AxialStrainGauge gauge(st.length0);
   const std::int64_t max_steps = run.steps > 0 ? run.steps : INT64_MAX;
 
   // Failure (runaway creep): the axial strain rate between records, against an absolute
   // limit and against a multiple of the slowest rate seen so far (the secondary creep rate).
-  double last_time = engine.time(), last_strain = gauge.strain(engine), slowest = 0;
-  std::string failure;
-  KineticEnergyGuard energy_guard(run.max_kinetic_growth);
   auto measure_and_record = [&] {
     const Measurements m = engine.measure();
     check_finite(engine, m);
     const double strain = gauge.strain(engine);
     record(engine, m, strain);
+    st.recorded_at = st.done;
     if (const auto blown = energy_guard.check(m.kinetic_energy, m.stored_energy))
       throw UnstableRun(fmt::format(
           "numerical instability at step {} (t = {:.6g} s): {}; lower timestep.safety (the "
           "timestep is {:.6g} s) or check the contact law's stiffness and viscosities",
           engine.step_count(), engine.time(), *blown, engine.timestep()));
-    const double dt = engine.time() - last_time;
+    const double dt = engine.time() - st.last_time;
     if (gauge.available() && dt > 0) {
-      const double rate = std::abs(strain - last_strain) / dt;
+      const double rate = std::abs(strain - st.last_strain) / dt;
       if (run.max_strain_rate > 0 && rate > run.max_strain_rate)
-        failure =
+        st.failure =
             fmt::format("failure: axial strain rate {:.4g} 1/s > run.max_strain_rate = {:.4g}",
                         rate, run.max_strain_rate);
-      if (run.failure_rate_ratio > 0 && slowest > 0 && rate > run.failure_rate_ratio * slowest)
-        failure = fmt::format(
+      if (run.failure_rate_ratio > 0 && st.slowest > 0 &&
+          rate > run.failure_rate_ratio * st.slowest)
+        st.failure = fmt::format(
             "failure: axial strain rate {:.4g} 1/s > run.failure_rate_ratio = {} x the slowest "
             "rate {:.4g} 1/s",
-            rate, run.failure_rate_ratio, slowest);
-      if (rate > 0 && (slowest == 0 || rate < slowest)) slowest = rate;
+            rate, run.failure_rate_ratio, st.slowest);
+      if (rate > 0 && (st.slowest == 0 || rate < st.slowest)) st.slowest = rate;
     }
-    last_time = engine.time();
-    last_strain = strain;
+    st.last_time = engine.time();
+    st.last_strain = strain;
+    st.guard_records = energy_guard.records();
+    st.guard_recent = energy_guard.recent();
   };
-  for (const WallSettings& w : scene.walls)
-    if (w.remove_at_step == 0) engine.remove_wall(w.name);
   const std::int64_t servo_every = run.servo_every;
-  servo.update(engine, servo_every);
-  measure_and_record();
+  if (!resume) {
+    st.last_time = engine.time();
+    st.last_strain = gauge.strain(engine);
+    for (const WallSettings& w : scene.walls)
+      if (w.remove_at_step == 0) engine.remove_wall(w.name);
+    servo.update(engine, servo_every);
+    st.servo_error = servo.relative_error();
+    measure_and_record();
+  }
   // Stop checks every few steps keep strain/time limits sharp without a host sync per step.
   constexpr std::int64_t kCheckEvery = 10;
-  std::int64_t done = 0;
+  std::int64_t& done = st.done;
   while (true) {
+    if (hook) hook(engine, st);
     std::string reason;
     if (done >= max_steps) reason = fmt::format("run.steps = {} reached", run.steps);
-    if (run.time > 0 && engine.time() - start_time >= run.time)
+    if (run.time > 0 && engine.time() - st.start_time >= run.time)
       reason = fmt::format("run.time = {:.6g} s reached", run.time);
     if (run.max_axial_strain > 0 && gauge.available() &&
         std::abs(gauge.strain(engine)) >= run.max_axial_strain)
       reason = fmt::format("|axial strain| >= run.max_axial_strain = {}", run.max_axial_strain);
-    if (!failure.empty()) reason = failure;
+    if (!st.failure.empty()) reason = st.failure;
     if (!reason.empty()) {
       report.stop_reason = reason;
       break;
@@ -142,14 +160,18 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
     done += chunk;
     for (std::size_t w = 0; w < scene.walls.size(); ++w)
       if (scene.walls[w].remove_at_step == done) engine.remove_wall(scene.walls[w].name);
-    if (!servo.empty() && done % servo_every == 0) servo.update(engine, servo_every);
+    if (!servo.empty() && done % servo_every == 0) {
+      servo.update(engine, servo_every);
+      st.servo_error = servo.relative_error();
+    }
     if (scene.timestep.update_every > 0 && done % scene.timestep.update_every == 0)
-      report.timestep = choose_timestep(engine, scene.timestep, false);
+      st.timestep = choose_timestep(engine, scene.timestep, false);
     if (done % run.history_every == 0) measure_and_record();
   }
-  if (done % run.history_every != 0) measure_and_record();
-  report.steps = engine.step_count() - start_step;
-  report.simulated_time = engine.time() - start_time;
+  if (st.recorded_at != done) measure_and_record();
+  report.timestep = st.timestep;
+  report.steps = engine.step_count() - st.start_step;
+  report.simulated_time = engine.time() - st.start_time;
   report.axial_strain = gauge.strain(engine);
   report.servo_error = servo.relative_error();
   return report;

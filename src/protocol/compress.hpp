@@ -19,12 +19,31 @@ namespace dem {
 class AxialStrainGauge {
  public:
   explicit AxialStrainGauge(const Engine& engine);
+  explicit AxialStrainGauge(double length0) : length0_(length0) {}  // m, resumed
+  double length0() const { return length0_; }
   double strain(const Engine& engine) const;
   bool available() const { return length0_ > 0; }
 
  private:
   double length(const Engine& engine) const;
   double length0_ = 0;
+};
+
+// Everything of a main stage in progress that is not engine state: with the engine's
+// checkpoint it lets the stage resume exactly where it was (src/output/checkpoint_file.hpp).
+struct MainStageState {
+  std::int64_t done = 0;          // steps of this stage so far
+  std::int64_t recorded_at = -1;  // `done` at the last history record
+  std::int64_t start_step = 0;    // engine step and time at the stage start
+  double start_time = 0;          // s
+  double length0 = 0;             // m, axial gauge length at the start
+  // Failure criterion: strain and time at the last record, slowest rate so far (1/s).
+  double last_time = 0, last_strain = 0, slowest = 0;
+  std::string failure;
+  int guard_records = 0;  // kinetic energy guard
+  std::vector<double> guard_recent;
+  TimestepChoice timestep;
+  double servo_error = 0;
 };
 
 struct MainStageReport {
@@ -34,6 +53,7 @@ struct MainStageReport {
   std::string stop_reason;
   TimestepChoice timestep;
   double servo_error = 0;  // relative stress error of the servo-controlled walls at the end
+  MainStageState state;    // at the end
 };
 
 // P = q (eta - 1/3) of a triaxial creep scene (Eq. 7.1-7.2).
@@ -44,9 +64,15 @@ std::vector<ServoTarget> servo_targets(const Scene& scene);
 
 using Recorder = std::function<void(Engine&, const Measurements&, double axial_strain)>;
 
+// Called at every chunk boundary of the stage (where a checkpoint can be taken) with the
+// stage's state; it may throw to end the stage there.
+using StageHook = std::function<void(const Engine&, const MainStageState&)>;
+
 // `record` is called at step 0 of the stage and every run.history_every steps, and at the
-// last step. Throws UnstableRun when the numerics fail.
-MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorder& record);
+// last step. Throws UnstableRun when the numerics fail. With `resume` the stage goes on
+// from that state (the engine restored from the same checkpoint) instead of starting.
+MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorder& record,
+                               const MainStageState* resume = nullptr, const StageHook& hook = {});
 
 struct UnstableRun : std::runtime_error {
   using std::runtime_error::runtime_error;

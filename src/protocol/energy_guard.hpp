@@ -9,6 +9,7 @@
 #include <deque>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace dem {
 
@@ -18,6 +19,14 @@ class KineticEnergyGuard {
       : max_growth_(max_growth), window_(window) {}
   // Called at every history record; a message naming the numbers when the guard trips.
   std::optional<std::string> check(double kinetic, double stored);
+
+  // Its memory, for checkpoints: records judged so far and the recent kinetic energies.
+  int records() const { return records_; }
+  std::vector<double> recent() const { return {recent_.begin(), recent_.end()}; }
+  void restore(int records, const std::vector<double>& recent) {
+    records_ = records;
+    recent_.assign(recent.begin(), recent.end());
+  }
 
  private:
   double max_growth_;

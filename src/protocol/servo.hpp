@@ -33,6 +33,7 @@ class WallServo {
   bool empty() const { return targets_.empty(); }
   const std::vector<ServoTarget>& targets() const { return targets_; }
   void set_stress(const std::string& wall, double stress);
+  void restore_error(double error) { error_ = error; }
 
  private:
   std::vector<ServoTarget> targets_;

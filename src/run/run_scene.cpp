@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
@@ -19,6 +20,7 @@
 #include "protocol/pack_stage.hpp"
 #include "protocol/prepare_stage.hpp"
 #include "protocol/scene_setup.hpp"
+#include "run/checkpoint_file.hpp"
 #include "run/sample_gauges.hpp"
 #include "run/sample_results.hpp"
 #include "run/specimen_stage.hpp"
@@ -121,15 +123,13 @@ void write_row(HistoryWriter& h, const Engine& e, const Measurements& m, double 
 // breaks.h5: one row per broken bond (SPEC 5.3), appended as the run goes.
 class BreakRecorder {
  public:
-  explicit BreakRecorder(const std::string& path) : out_(path) {
-    out_.add_column("time", "s");
-    out_.add_int_column("ball_i", "1");
-    out_.add_int_column("ball_j", "1");
-    out_.add_column("position", "m", 3);
-    out_.add_int_column("mode", "1");
-    out_.set_attribute("mode", "1: tensile failure (phi_n), 2: shear failure (phi_s)");
-    out_.set_attribute("ball_ids", "global ball ids (the pack order), smaller first");
+  explicit BreakRecorder(const std::string& path) : out_(path) { declare(); }
+  // A resumed run: goes on after the first `rows` rows (the engine's first `rows` breaks).
+  BreakRecorder(const std::string& path, std::int64_t rows)
+      : out_(path, HistoryWriter::AppendAfter{rows}), written_(static_cast<std::size_t>(rows)) {
+    declare();
   }
+  std::int64_t written() const { return static_cast<std::int64_t>(written_); }
   void append(const Engine& e) {
     const auto& all = e.breaks();
     for (; written_ < all.size(); ++written_) {
@@ -147,6 +147,15 @@ class BreakRecorder {
   void flush() { out_.flush(); }
 
  private:
+  void declare() {
+    out_.add_column("time", "s");
+    out_.add_int_column("ball_i", "1");
+    out_.add_int_column("ball_j", "1");
+    out_.add_column("position", "m", 3);
+    out_.add_int_column("mode", "1");
+    out_.set_attribute("mode", "1: tensile failure (phi_n), 2: shear failure (phi_s)");
+    out_.set_attribute("ball_ids", "global ball ids (the pack order), smaller first");
+  }
   HistoryWriter out_;
   std::size_t written_ = 0;
 };
@@ -208,29 +217,81 @@ Say progress_printer(const RunOptions& opt) {
 
 }  // namespace
 
+std::atomic<int>& stop_request() {
+  static std::atomic<int> signal{0};
+  return signal;
+}
+
+namespace {
+
+struct RunInterrupted {
+  int signal;
+};
+
+std::string signal_name(int signal) {
+  return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : std::to_string(signal);
+}
+
+}  // namespace
+
 RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   const Backend backend = parse_backend(scene.run.backend);
   const std::string history_path = opt.out_dir + "/history.h5";
   const std::string summary_path = opt.out_dir + "/summary.json";
+  const std::string checkpoint_path = opt.out_dir + "/checkpoint.h5";
   const Say say = progress_printer(opt);
 
   const auto t0 = std::chrono::steady_clock::now();
-  SpecimenBuild built = opt.specimen.empty() ? build_specimen(scene, backend, say)
-                                             : load_specimen(scene, backend, opt.specimen, say);
+  std::optional<RunCheckpoint> resumed;
+  if (opt.resume) {
+    resumed = read_checkpoint(checkpoint_path);
+    say(fmt::format("resuming {} at step {} of the main stage (t = {:.6g} s)", opt.out_dir,
+                    resumed->stage.done, resumed->engine.time));
+  }
+  SpecimenBuild built = resumed                ? resume_specimen(scene, backend, *resumed)
+                        : opt.specimen.empty() ? build_specimen(scene, backend, say)
+                                               : load_specimen(scene, backend, opt.specimen, say);
   Engine& engine = *built.engine;
   // A fixed timestep above the critical one is bad input: refuse it before any output.
-  choose_timestep(engine, scene.timestep, false);
+  if (!resumed) choose_timestep(engine, scene.timestep, false);
   prepare_run_directory(opt.out_dir);
   // The resolved scene (extends, overrides and defaults applied): `dem run` can rerun it.
   write_text_file_atomically(opt.out_dir + "/scene.toml", show_scene(scene));
-  HistoryWriter history(history_path);
+  HistoryWriter history =
+      resumed ? HistoryWriter(history_path, {resumed->history_rows}) : HistoryWriter(history_path);
   declare_columns(history, engine);
+  // The gauges attach to the stage's first state (a resumed engine holds it until restored).
   const std::optional<SampleGauges> gauges =
       SampleGauges::attach(engine, scene.run.gauge_thickness);
   if (gauges) declare_sample_columns(history);
+  RunCheckpoint start;  // the parts of every checkpoint fixed at the stage start
+  start.start_x = engine.positions();
+  for (const WallState& w : engine.walls()) {
+    start.start_wall_point.push_back(w.point);
+    start.start_wall_radius.push_back(w.radius);
+    start.start_wall_active.push_back(w.active ? 1 : 0);
+  }
+  for (const char* key : {"pack", "preparation", "contacts", "clumps", "specimen_file",
+                          "specimen_engine_version", "specimen_preparation"})
+    if (const JsonValue* v = built.preparation.find(key))
+      start.summary.emplace_back(key, v->dump(-1));
+  start.specimen_source = built.source;
+  start.scene = show_scene(scene);
+  start.engine_version = engine_version();
   SampleSeries series(engine.wall_index("top"), engine.wall_index("bottom"));
+  if (resumed) {
+    engine.restore(resumed->engine);
+    if (gauges)
+      series.restore(history_path, resumed->history_rows,
+                     gauges->read(engine, AxialStrainGauge(resumed->stage.length0).strain(engine)));
+  }
   std::optional<BreakRecorder> breaks;
-  if (scene.bonds.enabled) breaks.emplace(opt.out_dir + "/breaks.h5");
+  if (scene.bonds.enabled) {
+    if (resumed)
+      breaks.emplace(opt.out_dir + "/breaks.h5", resumed->break_rows);
+    else
+      breaks.emplace(opt.out_dir + "/breaks.h5");
+  }
   history.set_attribute("engine_version", engine_version());
   history.set_attribute("scene", show_scene(scene));
 
@@ -241,8 +302,10 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   // Progress on the terminal: at most one line every 2 s of wall time.
   const auto stage_start = std::chrono::steady_clock::now();
   auto last_progress = stage_start;
-  const double t_start = engine.time();
-  const std::int64_t step_start = engine.step_count();
+  const double t_start = resumed ? resumed->stage.start_time : engine.time();
+  const std::int64_t step_start = resumed ? resumed->stage.start_step : engine.step_count();
+  const double wall_before = resumed ? resumed->main_wall_s : 0.0;
+  const double total_before = resumed ? resumed->total_wall_s : 0.0;
   auto progress = [&](const Engine& e, double strain) {
     const auto now = std::chrono::steady_clock::now();
     if (now - last_progress < std::chrono::seconds(2)) return;
@@ -261,48 +324,108 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   };
   // Snapshots at the start, at the first record after every snapshot_every steps, at the end.
   std::optional<SnapshotWriter> snapshots;
-  std::int64_t next_snapshot = scene.run.snapshot_every;
+  std::int64_t next_snapshot = resumed ? resumed->next_snapshot : scene.run.snapshot_every;
   if (scene.run.snapshot_every > 0) {
-    snapshots.emplace(opt.out_dir);
-    snapshots->write(engine);
+    if (resumed) {
+      snapshots.emplace(opt.out_dir, static_cast<int>(resumed->snapshots));
+    } else {
+      snapshots.emplace(opt.out_dir);
+      snapshots->write(engine);
+    }
   }
-  const std::int64_t steps_before = engine.step_count();
   const auto t1 = std::chrono::steady_clock::now();
+  auto seconds_since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
+  // Checkpoints: after flushing the histories, so the rows they count are on disk.
+  auto write_checkpoint_now = [&](const Engine& e, const MainStageState& st) {
+    history.flush();
+    if (breaks) breaks->flush();
+    RunCheckpoint c = start;
+    c.engine = e.checkpoint();
+    c.stage = st;
+    c.history_rows = history.rows();
+    c.break_rows = breaks ? breaks->written() : 0;
+    c.snapshots = snapshots ? snapshots->count() : 0;
+    c.next_snapshot = next_snapshot;
+    c.main_wall_s = wall_before + seconds_since(t1);
+    c.total_wall_s = total_before + seconds_since(t0);
+    write_checkpoint(checkpoint_path, c);
+  };
+  // (A resumed run ends with a checkpoint too, so it can be extended again.)
+  const bool checkpointing =
+      opt.checkpoint_every_steps > 0 || opt.checkpoint_every_seconds > 0 || resumed;
+  std::int64_t next_checkpoint_step =
+      opt.checkpoint_every_steps > 0
+          ? ((resumed ? resumed->stage.done : 0) / opt.checkpoint_every_steps + 1) *
+                opt.checkpoint_every_steps
+          : INT64_MAX;
+  auto last_checkpoint = std::chrono::steady_clock::now();
+  const StageHook hook = [&](const Engine& e, const MainStageState& st) {
+    if (const int signal = stop_request().load()) {
+      write_checkpoint_now(e, st);
+      throw RunInterrupted{signal};
+    }
+    const bool by_steps = st.done >= next_checkpoint_step;
+    const bool by_time = opt.checkpoint_every_seconds > 0 &&
+                         seconds_since(last_checkpoint) >= opt.checkpoint_every_seconds;
+    if (!by_steps && !by_time) return;
+    write_checkpoint_now(e, st);
+    while (next_checkpoint_step <= st.done) next_checkpoint_step += opt.checkpoint_every_steps;
+    last_checkpoint = std::chrono::steady_clock::now();
+  };
   std::int64_t main_steps = 0;
   try {
-    main = run_main_stage(engine, scene, [&](Engine& e, const Measurements& m, double strain) {
-      std::optional<SampleReading> reading;
-      if (gauges) {
-        reading = gauges->read(e, strain);
-        series.add(strain, *reading, m);
-      }
-      write_row(history, e, m, strain, reading ? &*reading : nullptr);
-      if (breaks) breaks->append(e);
-      if (snapshots && e.step_count() - step_start >= next_snapshot) {
-        snapshots->write(e);
-        next_snapshot += scene.run.snapshot_every;
-      }
-      progress(e, strain);
-    });
+    main = run_main_stage(
+        engine, scene,
+        [&](Engine& e, const Measurements& m, double strain) {
+          std::optional<SampleReading> reading;
+          if (gauges) {
+            reading = gauges->read(e, strain);
+            series.add(strain, *reading, m);
+          }
+          write_row(history, e, m, strain, reading ? &*reading : nullptr);
+          if (breaks) breaks->append(e);
+          if (snapshots && e.step_count() - step_start >= next_snapshot) {
+            snapshots->write(e);
+            next_snapshot += scene.run.snapshot_every;
+          }
+          progress(e, strain);
+        },
+        resumed ? &resumed->stage : nullptr, hook);
     main_steps = main.steps;
     outcome.message = main.stop_reason;
   } catch (const UnstableRun& err) {
     outcome.exit_code = 3;
     outcome.message = err.what();
-    main_steps = engine.step_count() - steps_before;
+    main_steps = engine.step_count() - step_start;
+  } catch (const RunInterrupted& stop) {
+    outcome.exit_code = 128 + stop.signal;
+    outcome.message = fmt::format(
+        "interrupted by {} at step {} of the main stage; checkpoint {} written, go on with "
+        "`dem run --resume {}`",
+        signal_name(stop.signal), engine.step_count() - step_start, checkpoint_path, opt.out_dir);
+    main_steps = engine.step_count() - step_start;
   }
+  const bool interrupted = outcome.exit_code > 128;
   if (breaks) {
     breaks->append(engine);
     breaks->flush();
   }
-  if (snapshots) snapshots->write(engine);
+  // (A resumed run that had nothing left to do has its final snapshot already.)
+  if (snapshots && !interrupted && main_steps > (resumed ? resumed->stage.done : 0))
+    snapshots->write(engine);
   history.flush();
-  const double main_wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-  const double total_wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // A finished run with checkpoints ends with one, so it can be extended (--resume with a
+  // later run.steps / run.time).
+  if (checkpointing && outcome.exit_code == 0) write_checkpoint_now(engine, main.state);
+  const double main_wall = wall_before + seconds_since(t1);
+  const double total_wall = total_before + seconds_since(t0);
 
-  summary["status"] = outcome.exit_code == 0 ? "finished" : "unstable";
+  summary["status"] = outcome.exit_code == 0 ? "finished"
+                      : interrupted          ? "interrupted"
+                                             : "unstable";
+  summary["resumed"] = resumed.has_value();
   summary["stop_reason"] = outcome.message;
   summary["n_steps"] = main_steps;
   summary["timestep_s"] = engine.timestep();
@@ -317,9 +440,10 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   summary["local_damping"] = scene.motion.local_damping;
   summary["density_scale"] = scene.material.density_scale;
   summary["specimen_source"] = built.source;
-  for (const char* key : {"pack", "preparation", "contacts", "clumps", "specimen_file",
-                          "specimen_engine_version", "specimen_preparation"})
-    if (const JsonValue* v = built.preparation.find(key)) summary[key] = *v;
+  if (resumed)
+    for (const auto& [key, json] : start.summary) summary[key] = JsonValue::raw(json);
+  else
+    for (const auto& [key, json] : start.summary) summary[key] = *built.preparation.find(key);
 
   const Measurements m = engine.measure();
   JsonValue results = JsonValue::object();
@@ -356,8 +480,10 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   summary["results"] = results;
   write_json_file_atomically(summary_path, summary);
   say(fmt::format("{}: {} steps of {:.4g} s in {:.2f} s ({:.3g} particle-steps/s); {}",
-                  outcome.exit_code == 0 ? "finished" : "STOPPED", main_steps, engine.timestep(),
-                  main_wall, pps, outcome.message));
+                  outcome.exit_code == 0 ? "finished"
+                  : interrupted          ? "INTERRUPTED"
+                                         : "STOPPED",
+                  main_steps, engine.timestep(), main_wall, pps, outcome.message));
   say(results_table(results));
   outcome.summary = summary;
   return outcome;

@@ -2,6 +2,8 @@
 // it goes) and DIR/summary.json (run figures and a `results` object).
 #pragma once
 
+#include <atomic>
+#include <cstdint>
 #include <string>
 
 #include "engine/backend.hpp"
@@ -14,10 +16,21 @@ struct RunOptions {
   std::string out_dir;
   std::string specimen;  // a prepared specimen file (dem prepare) to start from instead of packing
   bool verbose = true;   // progress lines on stdout
+  // Checkpoints (out_dir/checkpoint.h5): every so many main-stage steps and/or wall seconds
+  // (0: never), and one at the end when either is set. SIGINT/SIGTERM (stop_request())
+  // always end the run with a checkpoint.
+  std::int64_t checkpoint_every_steps = 0;
+  double checkpoint_every_seconds = 0;
+  bool resume = false;  // go on from out_dir/checkpoint.h5 (the scene: out_dir/scene.toml)
 };
 
+// The signal that asked the run to stop (0: none); set from a signal handler, read at every
+// chunk of steps of the main stage.
+std::atomic<int>& stop_request();
+
 struct RunOutcome {
-  int exit_code = 0;    // 0 finished, 3 stopped by a numerical instability
+  int exit_code = 0;    // 0 finished, 3 stopped by a numerical instability, 128 + signal
+                        // when interrupted (checkpoint written)
   std::string message;  // why it stopped
   JsonValue summary;
 };

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "measure/strain_measures.hpp"
+#include "output/history_writer.hpp"
 #include "protocol/scene_setup.hpp"
 
 namespace dem {
@@ -15,6 +16,23 @@ void SampleSeries::add(double axial_strain, const SampleReading& r, const Measur
   sigma33_.push_back(top_wall_ >= 0 ? m.walls[top_wall_].stress : 0.0);
   sigma_bottom_.push_back(bottom_wall_ >= 0 ? m.walls[bottom_wall_].stress : 0.0);
   last_ = r;
+}
+
+void SampleSeries::restore(const std::string& history_path, std::int64_t rows,
+                           const SampleReading& last) {
+  auto column = [&](const std::string& name) {
+    std::vector<double> v = HistoryWriter::read_column(history_path, name);
+    if (static_cast<std::int64_t>(v.size()) < rows)
+      throw std::runtime_error("history '" + history_path + "': column " + name + " is short");
+    v.resize(rows);
+    return v;
+  };
+  e33_ = column("axial_strain");
+  e11_ = column("radial_strain");
+  sigma33_ = top_wall_ >= 0 ? column("walls/top/stress") : std::vector<double>(rows, 0.0);
+  sigma_bottom_ =
+      bottom_wall_ >= 0 ? column("walls/bottom/stress") : std::vector<double>(rows, 0.0);
+  last_ = last;
 }
 
 namespace {

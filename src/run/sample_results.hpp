@@ -7,6 +7,8 @@
 // (the loading-rate check of experiment E2; the average is free of the stress waves).
 #pragma once
 
+#include <cstdint>
+#include <string>
 #include <vector>
 
 #include "engine/engine.hpp"
@@ -20,6 +22,9 @@ class SampleSeries {
  public:
   SampleSeries(int top_wall, int bottom_wall) : top_wall_(top_wall), bottom_wall_(bottom_wall) {}
   void add(double axial_strain, const SampleReading& r, const Measurements& m);
+  // A resumed run: the series so far from its history (columns axial_strain, radial_strain,
+  // walls/top/stress, walls/bottom/stress) and the reading of the restored state.
+  void restore(const std::string& history_path, std::int64_t rows, const SampleReading& last);
   // Adds the results to `results` (summary.json).
   void report(JsonValue& results, const Scene& scene) const;
 

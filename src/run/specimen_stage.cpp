@@ -9,6 +9,7 @@
 #include "pack/random_pack.hpp"
 #include "protocol/scene_setup.hpp"
 #include "protocol/timestep_choice.hpp"
+#include "run/checkpoint_file.hpp"
 
 namespace dem {
 
@@ -208,6 +209,28 @@ SpecimenBuild load_specimen(const Scene& scene, Backend backend, const std::stri
   b.preparation["specimen_engine_version"] = s.engine_version;
   b.preparation["specimen_preparation"] = s.preparation;
   b.preparation["contacts"] = contacts_json(b.contacts);
+  return b;
+}
+
+SpecimenBuild resume_specimen(const Scene& scene, Backend backend, const RunCheckpoint& c) {
+  std::vector<WallState> walls = scene_walls(scene);
+  if (walls.size() != c.start_wall_point.size())
+    throw std::invalid_argument("the checkpoint holds " +
+                                std::to_string(c.start_wall_point.size()) + " walls, the scene " +
+                                std::to_string(walls.size()));
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    walls[w].point = c.start_wall_point[w];
+    walls[w].radius = c.start_wall_radius[w];
+    walls[w].active = c.start_wall_active[w] != 0;
+  }
+  SpecimenBuild b;
+  b.source = c.specimen_source;
+  b.engine = std::make_unique<Engine>(engine_settings(scene, backend),
+                                      BallInput{c.start_x, c.engine.radius}, walls);
+  const BallLaw law = scene_ball_law(scene);
+  if (!std::holds_alternative<LinearLaw>(law)) b.engine->set_ball_law(law);
+  b.preparation = JsonValue::object();
+  for (const auto& [key, json] : c.summary) b.preparation[key] = JsonValue::raw(json);
   return b;
 }
 

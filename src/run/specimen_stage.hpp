@@ -44,4 +44,10 @@ inline constexpr const char* kNoClumpSpecimens =
 SpecimenBuild load_specimen(const Scene& scene, Backend backend, const std::string& path,
                             const Say& say);
 
+struct RunCheckpoint;
+// A resumed run (`dem run --resume`): the engine of the scene's law with the checkpoint's
+// balls and walls as they were at the start of the main stage (for the gauges); the caller
+// then restores the checkpoint into it.
+SpecimenBuild resume_specimen(const Scene& scene, Backend backend, const RunCheckpoint& c);
+
 }  // namespace dem

@@ -32,9 +32,10 @@ using dem::test::write_text_file;
 // (OMP_WAIT_POLICY=passive): on a busy 2-core machine spinning threads of concurrently running
 // tests can slow a 0.2 s smoke run down to a minute. Results do not depend on the wait policy;
 // `env` may override it.
-inline DemResult run_dem(const std::vector<std::string>& args, std::vector<EnvVar> env = {}) {
+inline DemResult run_dem(const std::vector<std::string>& args, std::vector<EnvVar> env = {},
+                         const dem::test::WhileRunning& while_running = {}) {
   env.insert(env.begin(), EnvVar{"OMP_WAIT_POLICY", "passive"});
-  return dem::test::run_dem(args, env);
+  return dem::test::run_dem(args, env, while_running);
 }
 
 inline fs::path configs_dir() { return fs::path(DEM_CONFIGS_DIR); }

@@ -5,12 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
-#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "e2e/e2e_common.hpp"
+#include "e2e/h5_compare.hpp"
 #include "output/history_writer.hpp"
 
 namespace dem::e2e {
@@ -32,30 +32,7 @@ const std::vector<Variant> kVariants = {
     {"openmp2b", {"--backend", "openmp", "--threads", "2"}, "openmp", 2},
 };
 
-// The raw bytes of a dataset (doubles or int64), read without conversion.
-std::vector<unsigned char> raw_dataset(const std::string& h5, const std::string& name) {
-  std::vector<unsigned char> bytes;
-  try {
-    const std::vector<double> v = HistoryWriter::read_column(h5, name);
-    bytes.resize(v.size() * sizeof(double));
-    if (!v.empty()) std::memcpy(bytes.data(), v.data(), bytes.size());
-  } catch (const std::runtime_error&) {  // an integer dataset
-    const std::vector<std::int64_t> v = HistoryWriter::read_int_column(h5, name);
-    bytes.resize(v.size() * sizeof(std::int64_t));
-    if (!v.empty()) std::memcpy(bytes.data(), v.data(), bytes.size());
-  }
-  return bytes;
-}
-
-// Index of the first differing element of two equally long arrays of 8-byte values.
-std::size_t first_difference(const std::vector<unsigned char>& a,
-                             const std::vector<unsigned char>& b) {
-  for (std::size_t i = 0; i + 8 <= a.size(); i += 8)
-    if (std::memcmp(a.data() + i, b.data() + i, 8) != 0) return i / 8;
-  return a.size() / 8;
-}
-
-void expect_same_datasets(const std::vector<fs::path>& histories);
+void expect_same_across_variants(const std::vector<fs::path>& histories);
 
 void expect_bit_identical_across_backends(const std::string& scene, const fs::path& dir) {
   std::vector<fs::path> histories;
@@ -74,26 +51,13 @@ void expect_bit_identical_across_backends(const std::string& scene, const fs::pa
     if (!fs::exists(histories[0] / file)) continue;
     std::vector<fs::path> files;
     for (const fs::path& h : histories) files.push_back(h / file);
-    expect_same_datasets(files);
+    expect_same_across_variants(files);
   }
 }
 
-void expect_same_datasets(const std::vector<fs::path>& histories) {
-  const std::string ref = histories[0].string();
-  const std::vector<std::string> names = HistoryWriter::list_datasets(ref);
-  ASSERT_FALSE(names.empty());
-  for (std::size_t k = 1; k < histories.size(); ++k) {
-    const std::string other = histories[k].string();
-    ASSERT_EQ(HistoryWriter::list_datasets(other), names) << kVariants[k].tag;
-    for (const std::string& name : names) {
-      const std::vector<unsigned char> a = raw_dataset(ref, name);
-      const std::vector<unsigned char> b = raw_dataset(other, name);
-      ASSERT_EQ(a.size(), b.size()) << name << ": " << kVariants[k].tag;
-      EXPECT_TRUE(a.empty() || std::memcmp(a.data(), b.data(), a.size()) == 0)
-          << name << " differs between " << kVariants[0].tag << " and " << kVariants[k].tag
-          << " (first at element " << first_difference(a, b) << ")";
-    }
-  }
+void expect_same_across_variants(const std::vector<fs::path>& histories) {
+  for (std::size_t k = 1; k < histories.size(); ++k)
+    expect_same_datasets(histories[0], histories[k], kVariants[0].tag + " vs " + kVariants[k].tag);
 }
 
 TEST(Determinism, CompressSmokeIsBitIdenticalAcrossBackendsAndThreads) {
@@ -150,11 +114,7 @@ TEST(Determinism, ShownSceneRunsBitIdentically) {
     const fs::path b = dir / (copy.stem().string() + "_copy");
     ASSERT_EQ(run_dem({"run", scene, "--out", a.string(), "--threads", "2"}).status, 0);
     ASSERT_EQ(run_dem({"run", copy.string(), "--out", b.string(), "--threads", "2"}).status, 0);
-    const std::string ha = (a / "history.h5").string(), hb = (b / "history.h5").string();
-    const std::vector<std::string> names = HistoryWriter::list_datasets(ha);
-    ASSERT_EQ(HistoryWriter::list_datasets(hb), names);
-    for (const std::string& name : names)
-      EXPECT_TRUE(raw_dataset(ha, name) == raw_dataset(hb, name)) << scene << ": " << name;
+    expect_same_datasets(a / "history.h5", b / "history.h5", scene + ": original vs shown");
   }
 }
 

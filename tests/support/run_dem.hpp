@@ -14,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -122,12 +123,17 @@ inline std::string quote(const std::string& s) {
 
 }  // namespace detail
 
+// Called in the parent while the child runs: its pid and the file its stdout goes to (to
+// signal it when it has printed something).
+using WhileRunning = std::function<void(pid_t, const std::filesystem::path& stdout_file)>;
+
 // Runs `program args...` with the environment changes `env`, waits for it and returns its
 // status and output. The outputs go through files in a private temporary directory, so a
 // child writing a lot to both streams cannot block. Throws std::runtime_error when the
 // child cannot be started at all.
 inline DemResult run_program(const std::string& program, const std::vector<std::string>& args,
-                             const std::vector<EnvVar>& env = {}) {
+                             const std::vector<EnvVar>& env = {},
+                             const WhileRunning& while_running = {}) {
   namespace fs = std::filesystem;
   DemResult result;
   result.command = "";
@@ -183,6 +189,7 @@ inline DemResult run_program(const std::string& program, const std::vector<std::
   }
   ::close(out_fd);
   ::close(err_fd);
+  if (while_running) while_running(pid, out_path);
   int wstatus = 0;
   while (::waitpid(pid, &wstatus, 0) < 0) {
     if (errno != EINTR) {
@@ -201,9 +208,9 @@ inline DemResult run_program(const std::string& program, const std::vector<std::
 }
 
 // Runs the `dem` executable under test: run_dem({"run", "scene.toml", "--out", dir}).
-inline DemResult run_dem(const std::vector<std::string>& args,
-                         const std::vector<EnvVar>& env = {}) {
-  return run_program(dem_binary(), args, env);
+inline DemResult run_dem(const std::vector<std::string>& args, const std::vector<EnvVar>& env = {},
+                         const WhileRunning& while_running = {}) {
+  return run_program(dem_binary(), args, env, while_running);
 }
 
 }  // namespace dem::test

@@ -1,0 +1,125 @@
+// Checkpoint and restart (`dem run --checkpoint-every`, SIGINT, `dem run --resume`): a run
+// continued from a checkpoint is the uninterrupted run, bit for bit, in its history and in
+// its final state; the triaxial smoke scene exercises servo walls, bonds and gauges.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include <chrono>
+#include <thread>
+
+#include "e2e/e2e_common.hpp"
+#include "e2e/h5_compare.hpp"
+
+namespace dem::e2e {
+namespace {
+
+std::string triaxial_smoke() { return (configs_dir() / "smoke" / "t1_smoke.toml").string(); }
+
+std::vector<std::string> run_args(const fs::path& out, std::int64_t steps) {
+  return {"run",       triaxial_smoke(),
+          "--out",     out.string(),
+          "--set",     "run.time=0",
+          "--set",     "run.steps=" + std::to_string(steps),
+          "--threads", "1"};
+}
+
+// The checkpoint datasets that hold wall times, not state.
+const std::vector<std::string> kWallTimes = {"run/reals"};
+
+TEST(Checkpoint, RunOfNStepsResumedForNMoreIsTheRunOfTwoN) {
+  const fs::path dir = test_dir();
+  const std::int64_t n = 1500;  // a multiple of history_every (50): no extra record at N
+  std::vector<std::string> whole = run_args(dir / "whole", 2 * n);
+  whole.insert(whole.end(), {"--checkpoint-every", std::to_string(2 * n)});
+  const DemResult a = run_dem(whole);
+  ASSERT_EQ(a.status, 0) << a.describe();
+  std::vector<std::string> half = run_args(dir / "halves", n);
+  half.insert(half.end(), {"--checkpoint-every", std::to_string(n)});
+  const DemResult b = run_dem(half);
+  ASSERT_EQ(b.status, 0) << b.describe();
+  EXPECT_EQ(json_number(read_text_file(dir / "halves" / "summary.json"), "n_steps"), n);
+  // Extended by N steps, on two threads this time: results do not depend on the count.
+  const DemResult c = run_dem({"run", "--resume", (dir / "halves").string(), "--set",
+                               "run.steps=" + std::to_string(2 * n), "--threads", "2"});
+  ASSERT_EQ(c.status, 0) << c.describe();
+  EXPECT_NE(c.out.find("resuming"), std::string::npos) << c.out;
+  const std::string s = read_text_file(dir / "halves" / "summary.json");
+  EXPECT_EQ(json_number(s, "n_steps"), 2 * n);
+  EXPECT_EQ(json_string(s, "resumed"), "true");
+  expect_same_datasets(dir / "whole" / "history.h5", dir / "halves" / "history.h5", "history");
+  expect_same_datasets(dir / "whole" / "breaks.h5", dir / "halves" / "breaks.h5", "breaks");
+  expect_same_datasets(dir / "whole" / "checkpoint.h5", dir / "halves" / "checkpoint.h5",
+                       "final state", kWallTimes);
+}
+
+// Waits until the child has printed its first main-stage progress line (after 2 s of
+// stage), then sends SIGINT.
+void interrupt_in_main_stage(pid_t pid, const fs::path& stdout_file) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < give_up) {
+    if (read_text_file(stdout_file).find("main stage: t =") != std::string::npos) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ::kill(pid, SIGINT);
+}
+
+TEST(Checkpoint, SigintLeavesAReadableCheckpointAndHistoryAndResumesToTheSameResult) {
+  const fs::path dir = test_dir();
+  const fs::path out = dir / "interrupted";
+  const DemResult r = run_dem(run_args(out, 100000000), {}, interrupt_in_main_stage);
+  ASSERT_EQ(r.status, 130) << r.describe();
+  EXPECT_NE(r.err.find("interrupted by SIGINT"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--resume"), std::string::npos) << r.err;
+  const std::string s = read_text_file(out / "summary.json");
+  EXPECT_EQ(json_string(s, "status"), "interrupted");
+  const double steps = json_number(s, "n_steps");
+  ASSERT_GT(steps, 0);
+  // Readable: the history's rows so far and the checkpoint's state.
+  const std::vector<double> t = HistoryWriter::read_column((out / "history.h5").string(), "time");
+  EXPECT_GT(t.size(), 1u);
+  const std::string checkpoint = (out / "checkpoint.h5").string();
+  EXPECT_EQ(HistoryWriter::read_column(checkpoint, "balls/radius").size(),
+            static_cast<std::size_t>(json_number(s, "n_particles")));
+  EXPECT_EQ(HistoryWriter::read_int_column(checkpoint, "stage/ints").at(0), steps);   // done
+  EXPECT_EQ(HistoryWriter::read_int_column(checkpoint, "run/ints").at(0), t.size());  // rows
+  const std::int64_t total = static_cast<std::int64_t>(steps) + 1000;
+  const DemResult resumed = run_dem({"run", "--resume", out.string(), "--set",
+                                     "run.steps=" + std::to_string(total), "--threads", "1"});
+  ASSERT_EQ(resumed.status, 0) << resumed.describe();
+  const DemResult reference = run_dem(run_args(dir / "reference", total));
+  ASSERT_EQ(reference.status, 0) << reference.describe();
+  expect_same_datasets(dir / "reference" / "history.h5", out / "history.h5", "history");
+  const std::string a = read_text_file(dir / "reference" / "summary.json");
+  const std::string b = read_text_file(out / "summary.json");
+  EXPECT_EQ(json_raw(a, "results"), json_raw(b, "results"));
+  EXPECT_EQ(json_string(b, "status"), "finished");
+}
+
+TEST(Checkpoint, BadFlagsAreRefusedBeforeAnyOutput) {
+  const fs::path dir = test_dir();
+  const DemResult every = run_dem(
+      {"run", triaxial_smoke(), "--out", (dir / "a").string(), "--checkpoint-every", "ten"});
+  EXPECT_EQ(every.status, 2) << every.describe();
+  EXPECT_NE(every.err.find("--checkpoint-every"), std::string::npos) << every.err;
+  EXPECT_NE(every.err.find("600s"), std::string::npos) << every.err;
+  EXPECT_FALSE(fs::exists(dir / "a"));
+  fs::create_directories(dir / "empty");
+  const DemResult none = run_dem({"run", "--resume", (dir / "empty").string()});
+  EXPECT_EQ(none.status, 2) << none.describe();
+  EXPECT_NE(none.err.find("no checkpoint.h5"), std::string::npos) << none.err;
+  ASSERT_EQ(run_dem({"run", triaxial_smoke(), "--out", (dir / "b").string(), "--set", "run.time=0",
+                     "--set", "run.steps=200", "--checkpoint-every", "100"})
+                .status,
+            0);
+  const DemResult changed =
+      run_dem({"run", "--resume", (dir / "b").string(), "--set", "material.kn=1e7"});
+  EXPECT_EQ(changed.status, 2) << changed.describe();
+  EXPECT_NE(changed.err.find("material.kn"), std::string::npos) << changed.err;
+  EXPECT_NE(changed.err.find("run.steps"), std::string::npos) << changed.err;
+  const DemResult scene = run_dem({"run", triaxial_smoke(), "--resume", (dir / "b").string()});
+  EXPECT_EQ(scene.status, 2) << scene.describe();
+}
+
+}  // namespace
+}  // namespace dem::e2e

@@ -1,10 +1,14 @@
 #include "output/table_file.hpp"
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "output/hdf5_handle.hpp"
+#include "output/history_writer.hpp"
 
 namespace dem {
 
@@ -16,7 +20,30 @@ using h5::Kind;
 struct TableFile::Impl {
   std::string path, tmp;
   Handle file;
+  std::uint64_t hash = 0;  // XOR of the items' hashes: independent of their order
+  std::string hashed_attributes;
 };
+
+namespace {
+
+// FNV-1a over a name and bytes.
+std::uint64_t item_hash(const std::string& name, const void* data, std::size_t bytes) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const unsigned char* p, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  };
+  mix(reinterpret_cast<const unsigned char*>(name.data()), name.size() + 1);
+  mix(static_cast<const unsigned char*>(data), bytes);
+  return h;
+}
+
+std::string hex(std::uint64_t h) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+}  // namespace
 
 TableFile::TableFile(const std::string& path) : impl_(std::make_unique<Impl>()) {
   impl_->path = path;
@@ -54,6 +81,7 @@ void TableFile::write(const std::string& name, const std::string& units,
     throw std::invalid_argument("table '" + name + "': size is not a multiple of the width");
   write_dataset(impl_->file.get(), name, units, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values.data(),
                 values.size() / width, width, impl_->tmp);
+  impl_->hash ^= item_hash(name, values.data(), values.size_bytes());
 }
 
 void TableFile::write_int(const std::string& name, const std::string& units,
@@ -62,16 +90,45 @@ void TableFile::write_int(const std::string& name, const std::string& units,
     throw std::invalid_argument("table '" + name + "': size is not a multiple of the width");
   write_dataset(impl_->file.get(), name, units, H5T_STD_I64LE, H5T_NATIVE_INT64, values.data(),
                 values.size() / width, width, impl_->tmp);
+  impl_->hash ^= item_hash(name, values.data(), values.size_bytes());
 }
 
 void TableFile::set_attribute(const std::string& name, const std::string& value) {
   h5::write_string_attribute(impl_->file.get(), name, value, impl_->tmp);
+  impl_->hash ^= item_hash("@" + name, value.data(), value.size());
+  impl_->hashed_attributes += name + "\n";
 }
 
 void TableFile::close() {
+  h5::write_string_attribute(impl_->file.get(), "hashed_attributes", impl_->hashed_attributes,
+                             impl_->tmp);
+  h5::write_string_attribute(impl_->file.get(), "content_hash", hex(impl_->hash), impl_->tmp);
   check(H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL), "H5Fflush", impl_->tmp);
   impl_->file.close(impl_->tmp);
   std::filesystem::rename(impl_->tmp, impl_->path);
+}
+
+void TableFile::verify(const std::string& path) {
+  using H = HistoryWriter;
+  std::uint64_t hash = 0;
+  for (const std::string& name : H::list_datasets(path)) {
+    try {
+      const std::vector<double> v = H::read_column(path, name);
+      hash ^= item_hash(name, v.data(), v.size() * sizeof(double));
+    } catch (const std::runtime_error&) {  // an integer dataset
+      const std::vector<std::int64_t> v = H::read_int_column(path, name);
+      hash ^= item_hash(name, v.data(), v.size() * sizeof(std::int64_t));
+    }
+  }
+  std::istringstream names(H::read_string_attribute(path, "hashed_attributes"));
+  for (std::string name; std::getline(names, name);) {
+    const std::string value = H::read_string_attribute(path, name);
+    hash ^= item_hash("@" + name, value.data(), value.size());
+  }
+  const std::string stored = H::read_string_attribute(path, "content_hash");
+  if (stored != hex(hash))
+    throw std::runtime_error("'" + path + "': content hash " + hex(hash) + " differs from the " +
+                             stored + " it was written with (the file was changed or damaged)");
 }
 
 }  // namespace dem

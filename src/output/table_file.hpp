@@ -25,8 +25,13 @@ class TableFile {
   void write_int(const std::string& name, const std::string& units,
                  std::span<const std::int64_t> values, int width = 1);
   void set_attribute(const std::string& name, const std::string& value);
-  // Flushes, closes and renames the temporary file to `path`.
+  // Flushes, closes and renames the temporary file to `path`. The file gets a content hash
+  // of every dataset and attribute (attributes content_hash, hashed_attributes).
   void close();
+
+  // Recomputes a TableFile's content hash; throws std::runtime_error, naming the file, when
+  // it differs (the file was changed or damaged) or cannot be read.
+  static void verify(const std::string& path);
 
  private:
   struct Impl;

@@ -171,6 +171,7 @@ void write_checkpoint(const std::string& path, const RunCheckpoint& c) {
 }
 
 RunCheckpoint read_checkpoint(const std::string& path) {
+  TableFile::verify(path);
   RunCheckpoint c;
   EngineCheckpoint& e = c.engine;
   auto real = [&](const std::string& name) { return H::read_column(path, name); };

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
+#include <stdexcept>
 
 #include "dem_version.hpp"
 #include "engine/engine.hpp"
@@ -244,7 +245,14 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   std::optional<RunCheckpoint> resumed;
   if (opt.resume) {
-    resumed = read_checkpoint(checkpoint_path);
+    try {
+      resumed = read_checkpoint(checkpoint_path);
+    } catch (const std::exception& e) {
+      throw std::invalid_argument(fmt::format(
+          "--resume {}: the checkpoint {} is unreadable (truncated or corrupted?): {}; nothing "
+          "was changed in {}",
+          opt.out_dir, checkpoint_path, e.what(), opt.out_dir));
+    }
     say(fmt::format("resuming {} at step {} of the main stage (t = {:.6g} s)", opt.out_dir,
                     resumed->stage.done, resumed->engine.time));
   }
@@ -254,16 +262,9 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   Engine& engine = *built.engine;
   // A fixed timestep above the critical one is bad input: refuse it before any output.
   if (!resumed) choose_timestep(engine, scene.timestep, false);
-  prepare_run_directory(opt.out_dir);
-  // The resolved scene (extends, overrides and defaults applied): `dem run` can rerun it.
-  write_text_file_atomically(opt.out_dir + "/scene.toml", show_scene(scene));
-  HistoryWriter history =
-      resumed ? HistoryWriter(history_path, {resumed->history_rows}) : HistoryWriter(history_path);
-  declare_columns(history, engine);
   // The gauges attach to the stage's first state (a resumed engine holds it until restored).
   const std::optional<SampleGauges> gauges =
       SampleGauges::attach(engine, scene.run.gauge_thickness);
-  if (gauges) declare_sample_columns(history);
   RunCheckpoint start;  // the parts of every checkpoint fixed at the stage start
   start.start_x = engine.positions();
   for (const WallState& w : engine.walls()) {
@@ -278,13 +279,27 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   start.specimen_source = built.source;
   start.scene = show_scene(scene);
   start.engine_version = engine_version();
-  SampleSeries series(engine.wall_index("top"), engine.wall_index("bottom"));
+  // A checkpoint that does not fit the scene is refused before any output is touched.
   if (resumed) {
-    engine.restore(resumed->engine);
-    if (gauges)
-      series.restore(history_path, resumed->history_rows,
-                     gauges->read(engine, AxialStrainGauge(resumed->stage.length0).strain(engine)));
+    try {
+      engine.restore(resumed->engine);
+    } catch (const std::runtime_error& e) {
+      throw std::invalid_argument(fmt::format(
+          "--resume {}: the checkpoint {} does not fit the run's scene {}/scene.toml: {}",
+          opt.out_dir, checkpoint_path, opt.out_dir, e.what()));
+    }
   }
+  prepare_run_directory(opt.out_dir);
+  // The resolved scene (extends, overrides and defaults applied): `dem run` can rerun it.
+  write_text_file_atomically(opt.out_dir + "/scene.toml", show_scene(scene));
+  HistoryWriter history =
+      resumed ? HistoryWriter(history_path, {resumed->history_rows}) : HistoryWriter(history_path);
+  declare_columns(history, engine);
+  if (gauges) declare_sample_columns(history);
+  SampleSeries series(engine.wall_index("top"), engine.wall_index("bottom"));
+  if (resumed && gauges)
+    series.restore(history_path, resumed->history_rows,
+                   gauges->read(engine, AxialStrainGauge(resumed->stage.length0).strain(engine)));
   std::optional<BreakRecorder> breaks;
   if (scene.bonds.enabled) {
     if (resumed)

@@ -6,6 +6,7 @@
 #include <signal.h>
 
 #include <chrono>
+#include <cstring>
 #include <thread>
 
 #include "e2e/e2e_common.hpp"
@@ -119,6 +120,39 @@ TEST(Checkpoint, BadFlagsAreRefusedBeforeAnyOutput) {
   EXPECT_NE(changed.err.find("run.steps"), std::string::npos) << changed.err;
   const DemResult scene = run_dem({"run", triaxial_smoke(), "--resume", (dir / "b").string()});
   EXPECT_EQ(scene.status, 2) << scene.describe();
+}
+
+// A damaged checkpoint is refused with a message naming it, and the run directory is left
+// as it was (history included).
+TEST(Checkpoint, TruncatedOrCorruptedCheckpointIsAClearErrorAndChangesNothing) {
+  const fs::path dir = test_dir();
+  const fs::path good = dir / "good";
+  std::vector<std::string> args = run_args(good, 300);
+  args.insert(args.end(), {"--checkpoint-every", "100"});
+  ASSERT_EQ(run_dem(args).status, 0);
+  const std::string bytes = read_text_file(good / "checkpoint.h5");
+  // One bit of the first ball radius flipped where it lies in the file.
+  const double r0 =
+      HistoryWriter::read_column((good / "checkpoint.h5").string(), "balls/radius")[0];
+  std::string pattern(sizeof r0, '\0');
+  std::memcpy(pattern.data(), &r0, sizeof r0);
+  const auto at = bytes.find(pattern);
+  ASSERT_NE(at, std::string::npos);
+  std::string flipped = bytes;
+  flipped[at + 3] = static_cast<char>(flipped[at + 3] ^ 0x10);
+  const std::vector<std::pair<std::string, std::string>> damaged = {
+      {"truncated", bytes.substr(0, bytes.size() / 2)}, {"flipped", flipped}, {"empty", ""}};
+  for (const auto& [name, content] : damaged) {
+    const fs::path run = dir / name;
+    fs::copy(good, run, fs::copy_options::recursive);
+    write_text_file(run / "checkpoint.h5", content);
+    const std::string history = read_text_file(run / "history.h5");
+    const DemResult r = run_dem({"run", "--resume", run.string()});
+    EXPECT_EQ(r.status, 2) << name << ": " << r.describe();
+    EXPECT_NE(r.err.find("checkpoint.h5 is unreadable"), std::string::npos)
+        << name << ": " << r.err;
+    EXPECT_EQ(read_text_file(run / "history.h5"), history) << name;
+  }
 }
 
 }  // namespace

@@ -65,10 +65,17 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
   MainStageReport report;
   MainStageState& st = report.state;
   KineticEnergyGuard energy_guard(run.max_kinetic_growth);
+  BoundaryWork work;
+  // The energy balance needs every external source: not with gravity or a deforming box.
+  const Vec3d& g = scene.motion.gravity;
+  const Vec3d& rate = scene.domain.strain_rate;
+  const bool balance =
+      g[0] == 0 && g[1] == 0 && g[2] == 0 && rate[0] == 0 && rate[1] == 0 && rate[2] == 0;
   if (resume) {
     // Wall velocities, removed walls and the timestep are the engine's (restored).
     st = *resume;
     energy_guard.restore(st.guard_records, st.guard_recent);
+    work.restore(st.work);
     servo.restore_error(st.servo_error);
   } else {
     for (std::size_t w = 0; w < scene.walls.size(); ++w) {
@@ -90,15 +97,27 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
     check_finite(engine, m);
     const double strain = gauge.strain(engine);
     record(engine, m, strain);
+    if (st.recorded_at < 0) st.energy_start = m.kinetic_energy + m.stored_energy;
     st.recorded_at = st.done;
-    if (const auto blown = energy_guard.check(m.kinetic_energy, m.stored_energy))
+    work.add(engine, m);
+    st.work = work.state();
+    const std::optional<double> supplied =
+        balance ? std::optional<double>(st.energy_start + work.state().absolute) : std::nullopt;
+    if (const auto blown = energy_guard.check(m.kinetic_energy, m.stored_energy, supplied))
       throw UnstableRun(fmt::format(
           "numerical instability at step {} (t = {:.6g} s): {}; lower timestep.safety (the "
           "timestep is {:.6g} s) or check the contact law's stiffness and viscosities",
           engine.step_count(), engine.time(), *blown, engine.timestep()));
-    const double dt = engine.time() - st.last_time;
-    if (gauge.available() && dt > 0) {
-      const double rate = std::abs(strain - st.last_strain) / dt;
+    st.recent_time.push_back(engine.time());
+    st.recent_strain.push_back(strain);
+    if (st.recent_time.size() > static_cast<std::size_t>(run.failure_window) + 1) {
+      st.recent_time.erase(st.recent_time.begin());
+      st.recent_strain.erase(st.recent_strain.begin());
+    }
+    const bool spanned = st.recent_time.size() == static_cast<std::size_t>(run.failure_window) + 1;
+    const double dt = engine.time() - st.recent_time.front();
+    if (gauge.available() && spanned && dt > 0) {
+      const double rate = std::abs(strain - st.recent_strain.front()) / dt;
       if (run.max_strain_rate > 0 && rate > run.max_strain_rate)
         st.failure =
             fmt::format("failure: axial strain rate {:.4g} 1/s > run.max_strain_rate = {:.4g}",
@@ -111,15 +130,11 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
             rate, run.failure_rate_ratio, st.slowest);
       if (rate > 0 && (st.slowest == 0 || rate < st.slowest)) st.slowest = rate;
     }
-    st.last_time = engine.time();
-    st.last_strain = strain;
     st.guard_records = energy_guard.records();
     st.guard_recent = energy_guard.recent();
   };
   const std::int64_t servo_every = run.servo_every;
   if (!resume) {
-    st.last_time = engine.time();
-    st.last_strain = gauge.strain(engine);
     for (const WallSettings& w : scene.walls)
       if (w.remove_at_step == 0) engine.remove_wall(w.name);
     servo.update(engine, servo_every);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "engine/engine.hpp"
+#include "protocol/energy_guard.hpp"
 #include "protocol/servo.hpp"
 #include "protocol/timestep_choice.hpp"
 #include "scene/scene.hpp"
@@ -37,11 +38,15 @@ struct MainStageState {
   std::int64_t start_step = 0;    // engine step and time at the stage start
   double start_time = 0;          // s
   double length0 = 0;             // m, axial gauge length at the start
-  // Failure criterion: strain and time at the last record, slowest rate so far (1/s).
-  double last_time = 0, last_strain = 0, slowest = 0;
+  // Failure criterion: time and strain of the last run.failure_window + 1 records, the
+  // slowest strain rate over that span so far (1/s).
+  std::vector<double> recent_time, recent_strain;
+  double slowest = 0;
   std::string failure;
   int guard_records = 0;  // kinetic energy guard
   std::vector<double> guard_recent;
+  double energy_start = 0;  // J, kinetic + stored at the first record
+  BoundaryWork::State work;
   TimestepChoice timestep;
   double servo_error = 0;
 };

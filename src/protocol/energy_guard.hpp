@@ -4,12 +4,18 @@
 // beyond its stable range) shows as kinetic energy that both exceeds the stored energy and
 // has grown more than `max_growth` times within the last `window` history records. The first
 // 2 x `window` records (the start-up transient of a test from rest) are not judged.
+// Where the energy put in from outside is known (BoundaryWork), the guard also requires the
+// balls to hold more energy (kinetic + stored) than the initial state and all the work of the
+// walls can account for: a specimen that collapses (tertiary creep, failure) turns the
+// platen's work into kinetic energy and is not a numerical instability.
 #pragma once
 
 #include <deque>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "engine/engine.hpp"
 
 namespace dem {
 
@@ -18,7 +24,10 @@ class KineticEnergyGuard {
   KineticEnergyGuard(double max_growth, int window = 10)
       : max_growth_(max_growth), window_(window) {}
   // Called at every history record; a message naming the numbers when the guard trips.
-  std::optional<std::string> check(double kinetic, double stored);
+  // `supplied` (J): the most energy the balls can have received (initial energy plus the
+  // absolute work of the walls), when known.
+  std::optional<std::string> check(double kinetic, double stored,
+                                   std::optional<double> supplied = std::nullopt);
 
   // Its memory, for checkpoints: records judged so far and the recent kinetic energies.
   int records() const { return records_; }
@@ -33,6 +42,24 @@ class KineticEnergyGuard {
   int window_;
   int records_ = 0;
   std::deque<double> recent_;
+};
+
+// Work done on the balls by the walls, record by record (trapezoidal rule): a platen's
+// compressive normal load times its inward displacement, the cylinder's load times the
+// decrease of its radius. Wall shear forces do no work on walls that only move normally.
+class BoundaryWork {
+ public:
+  struct State {
+    double net = 0, absolute = 0;          // J: sum of the increments, and of their magnitudes
+    std::vector<double> load, coordinate;  // N, m: per wall at the last record
+  };
+  // The first call only takes the walls' loads and positions.
+  void add(const Engine& engine, const Measurements& m);
+  const State& state() const { return s_; }
+  void restore(State s) { s_ = std::move(s); }
+
+ private:
+  State s_;
 };
 
 }  // namespace dem

@@ -141,8 +141,12 @@ void write_checkpoint(const std::string& path, const RunCheckpoint& c) {
 
   const MainStageState& s = c.stage;
   write_scalars(f, "stage/reals",
-                {s.start_time, s.length0, s.last_time, s.last_strain, s.slowest, s.timestep.dt,
-                 s.timestep.t_crit, s.timestep.safety, s.servo_error});
+                {s.start_time, s.length0, s.slowest, s.timestep.dt, s.timestep.t_crit,
+                 s.timestep.safety, s.servo_error, s.energy_start, s.work.net, s.work.absolute});
+  f.write("stage/recent_time", "s", s.recent_time);
+  f.write("stage/recent_strain", "1", s.recent_strain);
+  f.write("stage/work_load", "N", s.work.load);
+  f.write("stage/work_coordinate", "m", s.work.coordinate);
   f.write_int("stage/ints", "1",
               std::vector<std::int64_t>{s.done, s.recorded_at, s.start_step, s.guard_records,
                                         s.timestep.limiting_ball});
@@ -250,17 +254,22 @@ RunCheckpoint read_checkpoint(const std::string& path) {
   MainStageState& s = c.stage;
   const auto sr = real("stage/reals");
   const auto si = integer("stage/ints");
-  if (sr.size() != 9 || si.size() != 5)
+  if (sr.size() != 10 || si.size() != 5)
     throw std::runtime_error("checkpoint '" + path + "': stage/reals or stage/ints malformed");
   s.start_time = sr[0];
   s.length0 = sr[1];
-  s.last_time = sr[2];
-  s.last_strain = sr[3];
-  s.slowest = sr[4];
-  s.timestep.dt = sr[5];
-  s.timestep.t_crit = sr[6];
-  s.timestep.safety = sr[7];
-  s.servo_error = sr[8];
+  s.recent_time = real("stage/recent_time");
+  s.recent_strain = real("stage/recent_strain");
+  s.slowest = sr[2];
+  s.timestep.dt = sr[3];
+  s.timestep.t_crit = sr[4];
+  s.timestep.safety = sr[5];
+  s.servo_error = sr[6];
+  s.energy_start = sr[7];
+  s.work.net = sr[8];
+  s.work.absolute = sr[9];
+  s.work.load = real("stage/work_load");
+  s.work.coordinate = real("stage/work_coordinate");
   s.done = si[0];
   s.recorded_at = si[1];
   s.start_step = si[2];

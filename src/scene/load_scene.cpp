@@ -65,6 +65,7 @@ RunSettings read_run(const std::string& file, const toml::table& root) {
   r.number("gauge_thickness", s.gauge_thickness, kUnitAboveZero);
   r.number("max_strain_rate", s.max_strain_rate, kNonNegative);
   r.number("failure_rate_ratio", s.failure_rate_ratio, kNonNegative);
+  r.integer("failure_window", s.failure_window, 1);
   r.number("deviator_stress", s.deviator_stress, kNonNegative);
   r.number("stress_ratio", s.stress_ratio, kNonNegative);
   r.choice("backend", s.backend, {"default", "serial", "openmp", "cuda"});

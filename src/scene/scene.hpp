@@ -25,6 +25,7 @@ struct RunSettings {
   double gauge_thickness = 0.8;       // radial gauge band height / sample height (SPEC 8)
   double max_strain_rate = 0.0;       // 1/s, failure stop on |axial strain rate| (0: off)
   double failure_rate_ratio = 0.0;    // failure stop at this x the slowest rate so far (0: off)
+  std::int64_t failure_window = 10;   // history records the failure strain rate is taken over
   // Triaxial creep (SPEC 8, Eq. 7.1-7.2): deviator q and stress ratio eta = Sm/q give the
   // confining stress P = q (eta - 1/3); the top platen is servo-controlled to q + P and the
   // cylinder "lateral" to P. 0: off.

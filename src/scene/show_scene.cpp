@@ -179,6 +179,8 @@ std::string show_scene(const Scene& s) {
         "1/s, failure stop on the axial strain rate (0: off)");
   p.key("failure_rate_ratio", real(s.run.failure_rate_ratio),
         "-, failure stop at this x the slowest rate (0: off)");
+  p.key("failure_window", s.run.failure_window,
+        "history records, span of the strain rate of the failure stops");
   p.key("deviator_stress", real(s.run.deviator_stress), "Pa, triaxial creep deviator q (0: off)");
   p.key("stress_ratio", real(s.run.stress_ratio), "-, triaxial creep stress ratio eta = Sm/q");
   p.key("backend", text(s.run.backend), "-, \"default\" | \"serial\" | \"openmp\" | \"cuda\"");

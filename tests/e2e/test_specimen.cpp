@@ -168,14 +168,15 @@ TEST(Specimen, ModifiedBurgersSmokeContractsThenDilates) {
 // A runaway strain rate ends the test cleanly (exit 0, the reason recorded), not as an error.
 TEST(Specimen, StrainRateFailureEndsTheRunCleanly) {
   const fs::path out = test_dir() / "fail";
-  const DemResult r =
-      run_dem({"run", burgers_smoke(), "--out", out.string(), "--set", "run.max_strain_rate=0.5"});
+  const DemResult r = run_dem({"run", burgers_smoke(), "--out", out.string(), "--set",
+                               "run.max_strain_rate=0.5", "--set", "run.failure_window=1"});
   ASSERT_EQ(r.status, 0) << r.describe();
   const std::string s = read_text_file(out / "summary.json");
   EXPECT_EQ(json_string(s, "status"), "finished");
   EXPECT_EQ(json_string(s, "stop_reason").rfind("failure: axial strain rate", 0), 0u)
       << json_string(s, "stop_reason");
-  // It stopped at the first record above the limit, long before run.steps.
+  // It stopped at the first record above the limit (the rate over one record), long
+  // before run.steps.
   EXPECT_LT(json_number(s, "n_steps"), 1000);
   // The same run without the limit goes on to run.steps.
   const DemResult full = run_dem({"run", burgers_smoke(), "--out", (out / "full").string()});

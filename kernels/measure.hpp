@@ -69,7 +69,7 @@ PairSums pair_sums(const Exec& exec, const Law& law, const ContactSet<Law>& set)
 
 struct WallSums {
   double force[3] = {0, 0, 0};  // N, total force of the balls on the wall
-  double radial = 0;            // N, sum of outward radial components (cylinder)
+  double radial = 0;            // N, compressive normal load (platen: along -n; cylinder: radial)
   double contacts = 0;
   double stored = 0;         // J
   double magnitude_sum = 0;  // N, sum of |F| over the wall's contacts
@@ -86,7 +86,10 @@ WallSums wall_sums(const Exec& exec, const ParticleViews& p, const WallParams& w
         if (fw.x == 0 && fw.y == 0 && fw.z == 0) return;
         const WallContact c = wall_contact(w, load3(p.x, b), p.radius(b));
         acc[0] += fw.x, acc[1] += fw.y, acc[2] += fw.z;
-        acc[3] += dot(fw, c.n);
+        // Platen: the load along its outward normal (a ball at the back face or the rim
+        // counts with its axial part); cylinder: the outward radial load.
+        acc[3] +=
+            w.type == kPlaten ? -(fw.x * w.n[0] + fw.y * w.n[1] + fw.z * w.n[2]) : dot(fw, c.n);
         acc[4] += 1.0;
         acc[5] += law.stored_energy(hist, b, c.overlap);
         acc[6] += norm(fw);

@@ -1,4 +1,4 @@
-// Rigid walls (SPEC 2, 6): a finite planar platen (a disc) and an inward-facing cylinder
+// Rigid walls (SPEC 2, 6): a finite planar platen (a thin disc) and an inward-facing cylinder
 // with its axis along z. The ball-wall normal is the shortest line from the ball centre to
 // the wall; the wall plays the "second entity" of the contact law, so the law's force is
 // the force on the wall and the ball receives its opposite.
@@ -44,11 +44,13 @@ KOKKOS_INLINE_FUNCTION WallContact wall_contact(const WallParams& w, V3 x, Real 
     const Real d = dot(rel, nw);  // signed distance in front of the platen
     const V3 radial = rel - d * nw;
     const Real rho = norm(radial);
+    // A thin disc, touched from either face or at its rim: the distance to it is continuous,
+    // so is the force. (A one-sided platen would meet a ball that went round its rim as it
+    // moved back under it with an overlap of its whole radius, and shoot it off.)
     if (rho <= w.radius) {
-      c.n = -nw;
-      c.overlap = r - d;
+      c.n = d >= 0 ? -nw : nw;
+      c.overlap = r - (d >= 0 ? d : -d);
     } else {
-      if (d <= 0) return c;
       const V3 rim = (w.radius / rho) * radial - rel;  // ball centre -> nearest rim point
       const Real dist = norm(rim);
       if (dist <= 0) return c;

@@ -114,21 +114,23 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
       st.recent_time.erase(st.recent_time.begin());
       st.recent_strain.erase(st.recent_strain.begin());
     }
+    // The absolute limit judges the rate over the records so far (up to the window), so a
+    // specimen that collapses at once stops at once; the ratio needs the whole window.
     const bool spanned = st.recent_time.size() == static_cast<std::size_t>(run.failure_window) + 1;
     const double dt = engine.time() - st.recent_time.front();
-    if (gauge.available() && spanned && dt > 0) {
+    if (gauge.available() && dt > 0) {
       const double rate = std::abs(strain - st.recent_strain.front()) / dt;
       if (run.max_strain_rate > 0 && rate > run.max_strain_rate)
         st.failure =
             fmt::format("failure: axial strain rate {:.4g} 1/s > run.max_strain_rate = {:.4g}",
                         rate, run.max_strain_rate);
-      if (run.failure_rate_ratio > 0 && st.slowest > 0 &&
+      if (spanned && run.failure_rate_ratio > 0 && st.slowest > 0 &&
           rate > run.failure_rate_ratio * st.slowest)
         st.failure = fmt::format(
             "failure: axial strain rate {:.4g} 1/s > run.failure_rate_ratio = {} x the slowest "
             "rate {:.4g} 1/s",
             rate, run.failure_rate_ratio, st.slowest);
-      if (rate > 0 && (st.slowest == 0 || rate < st.slowest)) st.slowest = rate;
+      if (spanned && rate > 0 && (st.slowest == 0 || rate < st.slowest)) st.slowest = rate;
     }
     st.guard_records = energy_guard.records();
     st.guard_recent = energy_guard.recent();

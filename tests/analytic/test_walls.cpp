@@ -2,6 +2,7 @@
 // platen rim, cylinder; series stiffness; wall stress; wall motion and deletion.
 #include <gtest/gtest.h>
 
+#include "kernels/walls.hpp"
 #include "protocol/scene_setup.hpp"
 #include "support/physics_setup.hpp"
 
@@ -51,6 +52,39 @@ TEST(Walls, NoContactBehindOrBeyondAPlaten) {
   e.set_timestep(1e-9);
   e.cycle(1);
   EXPECT_EQ(e.measure().walls[0].contacts, 0);
+}
+
+// The platen is a thin disc: a ball that went round the rim to its back face is pushed
+// away from that face, and its overlap changes continuously as it moves back under the disc
+// (a one-sided platen met it with an overlap of its whole radius and shot it off, the F1
+// "blow-up").
+TEST(Walls, PlatenIsAThinDiscTouchedFromBehindWithAContinuousOverlapAroundTheRim) {
+  WallParams w;
+  w.active = 1;
+  w.radius = 7.3e-3;  // the V11 platen, facing -z at z = 0 (a top platen)
+  w.n[2] = -1;
+  const double r = 0.988e-3, behind = 0.48e-3;  // centre 0.48 mm above the top platen
+  const WallContact out = wall_contact(w, V3{7.3e-3 + 1e-9, 0, behind}, r);
+  const WallContact in = wall_contact(w, V3{7.3e-3 - 1e-9, 0, behind}, r);
+  ASSERT_TRUE(out.touching && in.touching);
+  EXPECT_NEAR(out.overlap, r - behind, 1e-8);
+  EXPECT_NEAR(in.overlap, r - behind, 1e-8);
+  EXPECT_NEAR(in.n.z, -1, 1e-12);  // ball centre -> wall: down, the ball is pushed up (away)
+  // In front of the disc nothing changed: overlap r - d, normal towards the disc.
+  const WallContact front = wall_contact(w, V3{1e-3, 0, -(r - 2e-6)}, r);
+  EXPECT_NEAR(front.overlap, 2e-6, 1e-12);
+  EXPECT_NEAR(front.n.z, 1, 1e-12);
+  // Through the engine: the back-face contact pulls on the platen (negative normal load).
+  const double kw = 1e7, u = 2e-6;
+  Engine e(plain_settings(1e6, 0, 0), BallInput{{{0, 0, -(kR - u)}}, {kR}},
+           {platen("bottom", {0, 0, 0}, {0, 0, 1}, 5e-3, kw)});
+  e.set_timestep(1e-9);
+  e.cycle(1);
+  const Measurements m = e.measure();
+  ASSERT_EQ(m.walls[0].contacts, 1);
+  EXPECT_NEAR(m.walls[0].normal, -kw * u, 1e-9 * kw * u);
+  auto f = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), e.particles().f);
+  EXPECT_NEAR(f(0, 2), -kw * u, 1e-9 * kw * u);  // pushed further down, away from the disc
 }
 
 TEST(Walls, CylinderOverlapForceAndStress) {

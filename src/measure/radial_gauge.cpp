@@ -52,11 +52,13 @@ std::vector<double> RadialGauges::strains(const std::vector<Vec3>& x) const {
   return e;
 }
 
-double RadialGauges::strain(const std::vector<Vec3>& x) const {
+double RadialGauges::strain(const std::vector<Vec3>& x, const std::vector<int>* contacts) const {
   const std::vector<double> e = strains(x);
   double sum = 0;
-  for (double v : e) sum += v;
-  return sum / static_cast<double>(e.size());
+  std::size_t used = 0;
+  for (std::size_t g = 0; g < e.size(); ++g)
+    if (!contacts || contacts->at(balls_[g]) > 0) sum += e[g], ++used;
+  return used > 0 ? sum / static_cast<double>(used) : 0.0;
 }
 
 }  // namespace dem

@@ -38,8 +38,11 @@ class RadialGauges {
 
   // Strain of each gauge, (rho - rho0) / rho0, in balls() order.
   std::vector<double> strains(const std::vector<Vec3>& x) const;
-  // Bulk radial strain e11: the mean gauge strain.
-  double strain(const std::vector<Vec3>& x) const;
+  // Bulk radial strain e11: the mean gauge strain. With `contacts` (per ball, as
+  // Engine::contact_counts) gauges without any contact are left out: a ball that has left
+  // the specimen (popped out of a bond-free surface, round a platen rim) no longer measures
+  // it, and one such ball 100 mm away would dominate the mean.
+  double strain(const std::vector<Vec3>& x, const std::vector<int>* contacts = nullptr) const;
 
  private:
   double distance(const Vec3& p) const;  // radial distance from the axis

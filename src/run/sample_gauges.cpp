@@ -24,7 +24,8 @@ SampleReading SampleGauges::read(const Engine& engine, double axial_strain) cons
   const std::vector<double> r = engine.radii();
   const auto contacts = engine.contacts();
   SampleReading out;
-  out.radial_strain = gauges_.strain(x);
+  const std::vector<int> counts = engine.contact_counts();
+  out.radial_strain = gauges_.strain(x, &counts);
   out.volumetric_strain = volumetric_strain(out.radial_strain, axial_strain);
   out.distortional_strain = distortional_strain(out.radial_strain, axial_strain);
   out.lower = spheres_[0].measure(x, r, contacts);

@@ -87,6 +87,21 @@ TEST(RadialGauges, AffineDeformationGivesTheImposedStrain) {
   }
 }
 
+// A gauge ball without contacts has left the specimen: it is not in the mean.
+TEST(RadialGauges, GaugesThatLostAllTheirContactsAreLeftOut) {
+  const Sample s = random_sample(3000, 7);
+  const RadialGauges g(s.x, s.r, s.cyl);
+  const auto y0 = affine(s, 1e-3, -2e-3);
+  std::vector<Vec3> y = y0;
+  const int escaped = g.balls().front();
+  y[escaped][0] += 0.1;  // 100 mm away
+  std::vector<int> contacts(s.x.size(), 3);
+  EXPECT_GT(g.strain(y), 1e-3 + 1e-2);  // the plain mean is dominated by it
+  contacts[escaped] = 0;
+  EXPECT_NEAR(g.strain(y, &contacts), 1e-3, 1e-12);
+  EXPECT_NEAR(g.strain(y0, &contacts), 1e-3, 1e-12);
+}
+
 TEST(RadialGauges, BandFollowsGaugeThickness) {
   const Sample s = random_sample(3000, 11);
   GaugeOptions thin;

@@ -30,6 +30,22 @@ struct ClumpViews {
   IntView offset;        // CSR of the members, size n + 1
   IntView member;        // ball index of each member
   Vec3View body_offset;  // m, member centre in body axes
+
+  void allocate(int count, int members) {
+    n = count;
+    x = Vec3View("clump_x", count);
+    v = Vec3View("clump_v", count);
+    L = Vec3View("clump_L", count);
+    w = Vec3View("clump_w", count);
+    q = QuatView("clump_q", count);
+    inv_inertia = Vec3View("clump_inv_inertia", count);
+    mass = RealView("clump_mass", count);
+    f = Vec3View("clump_f", count);
+    m = Vec3View("clump_m", count);
+    offset = IntView("clump_offset", count + 1);
+    member = IntView("clump_member", members);
+    body_offset = Vec3View("clump_body_offset", members);
+  }
 };
 
 KOKKOS_INLINE_FUNCTION Quat load_quat(const QuatView& q, int c) {

@@ -140,19 +140,7 @@ void Engine::restore(const EngineCheckpoint& s) {
     const int count = static_cast<int>(offset.integer.size()) - 1;
     const int members = static_cast<int>(find("member").integer.size());
     ClumpViews c;
-    c.n = count;
-    c.x = Vec3View("clump_x", count);
-    c.v = Vec3View("clump_v", count);
-    c.L = Vec3View("clump_L", count);
-    c.w = Vec3View("clump_w", count);
-    c.q = QuatView("clump_q", count);
-    c.inv_inertia = Vec3View("clump_inv_inertia", count);
-    c.mass = RealView("clump_mass", count);
-    c.f = Vec3View("clump_f", count);
-    c.m = Vec3View("clump_m", count);
-    c.offset = IntView("clump_offset", count + 1);
-    c.member = IntView("clump_member", members);
-    c.body_offset = Vec3View("clump_body_offset", members);
+    c.allocate(count, members);
     each_clump_array(
         c, [&](const char* name, const auto& view) { from_named(find(name), view, count); });
     from_named(offset, c.offset, count + 1);

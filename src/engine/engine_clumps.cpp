@@ -50,19 +50,7 @@ void Engine::make_clumps(const std::vector<std::vector<int>>& groups) {
   }
   const int nc = static_cast<int>(groups.size());
   ClumpViews c;
-  c.n = nc;
-  c.x = Vec3View("clump_x", nc);
-  c.v = Vec3View("clump_v", nc);
-  c.L = Vec3View("clump_L", nc);
-  c.w = Vec3View("clump_w", nc);
-  c.q = QuatView("clump_q", nc);
-  c.inv_inertia = Vec3View("clump_inv_inertia", nc);
-  c.mass = RealView("clump_mass", nc);
-  c.f = Vec3View("clump_f", nc);
-  c.m = Vec3View("clump_m", nc);
-  c.offset = IntView("clump_offset", nc + 1);
-  c.member = IntView("clump_member", members);
-  c.body_offset = Vec3View("clump_body_offset", members);
+  c.allocate(nc, members);
   auto hx = Kokkos::create_mirror_view(c.x);
   auto hv = Kokkos::create_mirror_view(c.v);
   auto hq = Kokkos::create_mirror_view(c.q);

@@ -181,6 +181,20 @@ RunCheckpoint read_checkpoint(const std::string& path) {
   auto real = [&](const std::string& name) { return H::read_column(path, name); };
   auto integer = [&](const std::string& name) { return H::read_int_column(path, name); };
   auto attr = [&](const std::string& name) { return H::read_string_attribute(path, name); };
+  // A dataset of a fixed number of values (the scalars of one part).
+  auto sized = [&](auto values, const std::string& name, std::size_t size) {
+    if (values.size() != size)
+      throw std::runtime_error("checkpoint '" + path + "': " + name + " holds " +
+                               std::to_string(values.size()) + " values, not " +
+                               std::to_string(size));
+    return values;
+  };
+  auto fixed_reals = [&](const std::string& name, std::size_t n) {
+    return sized(real(name), name, n);
+  };
+  auto fixed_ints = [&](const std::string& name, std::size_t n) {
+    return sized(integer(name), name, n);
+  };
   e.x = vec3s(real("balls/position"));
   e.v = vec3s(real("balls/velocity"));
   e.w = vec3s(real("balls/spin"));
@@ -235,10 +249,8 @@ RunCheckpoint read_checkpoint(const std::string& path) {
     b.z = static_cast<Real>(bpos[3 * k + 2]);
     e.breaks.push_back(b);
   }
-  const auto er = real("engine/reals");
-  const auto ei = integer("engine/ints");
-  if (er.size() != 11 || ei.size() != 4)
-    throw std::runtime_error("checkpoint '" + path + "': engine/reals or engine/ints malformed");
+  const auto er = fixed_reals("engine/reals", 11);
+  const auto ei = fixed_ints("engine/ints", 4);
   e.box_lo = {er[0], er[1], er[2]};
   e.box_length = {er[3], er[4], er[5]};
   e.time = er[6];
@@ -252,10 +264,8 @@ RunCheckpoint read_checkpoint(const std::string& path) {
   e.rebuild_pending = ei[3] != 0;
 
   MainStageState& s = c.stage;
-  const auto sr = real("stage/reals");
-  const auto si = integer("stage/ints");
-  if (sr.size() != 10 || si.size() != 5)
-    throw std::runtime_error("checkpoint '" + path + "': stage/reals or stage/ints malformed");
+  const auto sr = fixed_reals("stage/reals", 10);
+  const auto si = fixed_ints("stage/ints", 5);
   s.start_time = sr[0];
   s.length0 = sr[1];
   s.recent_time = real("stage/recent_time");
@@ -284,10 +294,8 @@ RunCheckpoint read_checkpoint(const std::string& path) {
   c.start_wall_radius = real("start/wall_radius");
   for (std::int64_t a : integer("start/wall_active"))
     c.start_wall_active.push_back(static_cast<int>(a));
-  const auto ri = integer("run/ints");
-  const auto rr = real("run/reals");
-  if (ri.size() != 4 || rr.size() != 2)
-    throw std::runtime_error("checkpoint '" + path + "': run/ints or run/reals malformed");
+  const auto ri = fixed_ints("run/ints", 4);
+  const auto rr = fixed_reals("run/reals", 2);
   c.history_rows = ri[0];
   c.break_rows = ri[1];
   c.snapshots = ri[2];

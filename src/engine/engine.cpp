@@ -544,9 +544,11 @@ void Engine::set_positions(const std::vector<Vec3>& x) {
   rebuild_pending_ = true;
 }
 
-std::vector<int> Engine::contact_counts() const {
+std::vector<int> Engine::contact_counts() const { return contact_counts(contacts()); }
+
+std::vector<int> Engine::contact_counts(const std::vector<ContactRecord>& ball_contacts) const {
   std::vector<int> count(particles_.n, 0);
-  for (const ContactRecord& c : contacts()) ++count[c.i], ++count[c.j];
+  for (const ContactRecord& c : ball_contacts) ++count[c.i], ++count[c.j];
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     if (!walls_[w].active) continue;
     auto f = host_copy(wall_state_.force[w]);

@@ -198,6 +198,8 @@ class Engine {
   std::vector<ContactRecord> contacts() const;
   // Contacts per ball: engaged ball-ball contacts plus touching walls (SPEC 7, step 6).
   std::vector<int> contact_counts() const;
+  // The same from contacts() already fetched (saves a second host copy).
+  std::vector<int> contact_counts(const std::vector<ContactRecord>& ball_contacts) const;
 
   const ParticleViews& particles() const { return particles_; }
 

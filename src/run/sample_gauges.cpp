@@ -24,7 +24,7 @@ SampleReading SampleGauges::read(const Engine& engine, double axial_strain) cons
   const std::vector<double> r = engine.radii();
   const auto contacts = engine.contacts();
   SampleReading out;
-  const std::vector<int> counts = engine.contact_counts();
+  const std::vector<int> counts = engine.contact_counts(contacts);
   out.radial_strain = gauges_.strain(x, &counts);
   out.volumetric_strain = volumetric_strain(out.radial_strain, axial_strain);
   out.distortional_strain = distortional_strain(out.radial_strain, axial_strain);

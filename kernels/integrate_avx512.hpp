@@ -1,8 +1,10 @@
 // CPU-only fast path of kernels/integrate.hpp for scenes without walls: eight consecutive
-// balls per AVX-512 iteration. Each lane is one ball and performs the generic kernel's
-// floating-point operations in the same order (its own pairs, then its reverse pairs, each in
-// ascending order, as masked gathers), so the results are bit-identical to the generic path
-// and independent of the thread count. The last n % 8 balls take the generic code.
+// balls per AVX-512 iteration. Each ball's pair sums are scalar loops in the generic kernel's
+// order (its own pairs, then its reverse pairs, each ascending; scalar loads of contiguous
+// rows cost less than masked gathers across eight balls), then each lane performs the
+// generic kernel's floating-point operations, so the results are bit-identical to the generic
+// path (tests/unit/test_fast_paths.cpp) and independent of the thread count. The last n % 8
+// balls take the generic code.
 #pragma once
 
 #include "kernels/contact/linear_avx512.hpp"
@@ -54,57 +56,28 @@ double integrate_avx512(const Exec& exec, const ParticleViews& p, const PairData
           for (int b = b0; b < n; ++b) step(b, disp2);
           return;
         }
+        alignas(64) double fs[24], ms[24];
+        for (int l = 0; l < 8; ++l) {
+          const int b = b0 + l;
+          double fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0;
+          if (have_pairs)
+            for (int k = offset[b]; k < offset[b + 1]; ++k) {
+              fx = fx - force[3 * k], fy = fy - force[3 * k + 1], fz = fz - force[3 * k + 2];
+              mx = mx - moment_first[3 * k], my = my - moment_first[3 * k + 1];
+              mz = mz - moment_first[3 * k + 2];
+            }
+          for (int q = rev_offset[b]; q < rev_offset[b + 1]; ++q) {
+            const double* fq = force + 3 * rev_pairs[q];
+            const double* mq = moment + 3 * rev_pairs[q];
+            fx = fx + fq[0], fy = fy + fq[1], fz = fz + fq[2];
+            mx = mx + mq[0], my = my + mq[1], mz = mz + mq[2];
+          }
+          fs[3 * l] = fx, fs[3 * l + 1] = fy, fs[3 * l + 2] = fz;
+          ms[3 * l] = mx, ms[3 * l + 1] = my, ms[3 * l + 2] = mz;
+        }
+        W3 f = load_aos(fs);
+        const W3 m = load_aos(ms);
         const __m512d zero = _mm512_setzero_pd();
-        W3 f = zero3(), m = zero3();
-        if (have_pairs) {
-          const __m256i o0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(offset + b0));
-          const __m256i o1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(offset + b0 + 1));
-          const __m256i cnt = _mm256_sub_epi32(o1, o0);
-          const __m256i o3 = _mm256_add_epi32(_mm256_add_epi32(o0, o0), o0);
-          for (int t = 0;; ++t) {
-            const __mmask8 on = _mm256_cmpgt_epi32_mask(cnt, _mm256_set1_epi32(t));
-            if (!on) break;
-            const __m256i k3 = _mm256_add_epi32(o3, _mm256_set1_epi32(3 * t));
-            f.x =
-                _mm512_mask_sub_pd(f.x, on, f.x, _mm512_mask_i32gather_pd(zero, on, k3, force, 8));
-            f.y = _mm512_mask_sub_pd(f.y, on, f.y,
-                                     _mm512_mask_i32gather_pd(zero, on, k3, force + 1, 8));
-            f.z = _mm512_mask_sub_pd(f.z, on, f.z,
-                                     _mm512_mask_i32gather_pd(zero, on, k3, force + 2, 8));
-            m.x = _mm512_mask_sub_pd(m.x, on, m.x,
-                                     _mm512_mask_i32gather_pd(zero, on, k3, moment_first, 8));
-            m.y = _mm512_mask_sub_pd(m.y, on, m.y,
-                                     _mm512_mask_i32gather_pd(zero, on, k3, moment_first + 1, 8));
-            m.z = _mm512_mask_sub_pd(m.z, on, m.z,
-                                     _mm512_mask_i32gather_pd(zero, on, k3, moment_first + 2, 8));
-          }
-        }
-        {
-          const __m256i r0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(rev_offset + b0));
-          const __m256i r1 =
-              _mm256_loadu_si256(reinterpret_cast<const __m256i*>(rev_offset + b0 + 1));
-          const __m256i cnt = _mm256_sub_epi32(r1, r0);
-          for (int t = 0;; ++t) {
-            const __mmask8 on = _mm256_cmpgt_epi32_mask(cnt, _mm256_set1_epi32(t));
-            if (!on) break;
-            const __m256i q = _mm256_add_epi32(r0, _mm256_set1_epi32(t));
-            const __m256i k =
-                _mm256_mmask_i32gather_epi32(_mm256_setzero_si256(), on, q, rev_pairs, 4);
-            const __m256i k3 = _mm256_add_epi32(_mm256_add_epi32(k, k), k);
-            f.x =
-                _mm512_mask_add_pd(f.x, on, f.x, _mm512_mask_i32gather_pd(zero, on, k3, force, 8));
-            f.y = _mm512_mask_add_pd(f.y, on, f.y,
-                                     _mm512_mask_i32gather_pd(zero, on, k3, force + 1, 8));
-            f.z = _mm512_mask_add_pd(f.z, on, f.z,
-                                     _mm512_mask_i32gather_pd(zero, on, k3, force + 2, 8));
-            m.x =
-                _mm512_mask_add_pd(m.x, on, m.x, _mm512_mask_i32gather_pd(zero, on, k3, moment, 8));
-            m.y = _mm512_mask_add_pd(m.y, on, m.y,
-                                     _mm512_mask_i32gather_pd(zero, on, k3, moment + 1, 8));
-            m.z = _mm512_mask_add_pd(m.z, on, m.z,
-                                     _mm512_mask_i32gather_pd(zero, on, k3, moment + 2, 8));
-          }
-        }
         const __m512d mb = _mm512_loadu_pd(mass + b0);
         f = add(f, W3{mul(mb, set1(g[0])), mul(mb, set1(g[1])), mul(mb, set1(g[2]))});
         store_aos(fo + 3 * b0, f);

@@ -48,6 +48,36 @@ inline W3 gather3(const double* base, __m256i idx3) {
           _mm512_i32gather_pd(idx3, base + 2, 8)};
 }
 
+// The first balls of eight consecutive pairs (the list is sorted by first ball) usually
+// span a few consecutive balls: then two vector loads and a permutation fetch their rows,
+// which costs far less than a gather. `d1` holds each lane's ball minus `base`, `d3` = 3 d1.
+struct NearRows {
+  bool near;
+  int base;
+  __m512i d1, d3;
+};
+inline NearRows near_rows(const int* first, int k0, int n, __m256i vi) {
+  NearRows r;
+  r.base = first[k0];
+  r.near = first[k0 + 7] - r.base <= 4 && r.base + 8 <= n;  // 3 d1 + 2 <= 14; loads in range
+  r.d1 = _mm512_cvtepi32_epi64(_mm256_sub_epi32(vi, _mm256_set1_epi32(r.base)));
+  r.d3 = _mm512_add_epi64(_mm512_add_epi64(r.d1, r.d1), r.d1);
+  return r;
+}
+inline W3 rows3(const NearRows& r, const double* a, __m256i idx3) {
+  if (!r.near) return gather3(a, idx3);
+  const double* p = a + 3 * r.base;
+  const __m512d lo = _mm512_loadu_pd(p), hi = _mm512_loadu_pd(p + 8);
+  const __m512i one = _mm512_set1_epi64(1);
+  const __m512i d3y = _mm512_add_epi64(r.d3, one), d3z = _mm512_add_epi64(d3y, one);
+  return {_mm512_permutex2var_pd(lo, r.d3, hi), _mm512_permutex2var_pd(lo, d3y, hi),
+          _mm512_permutex2var_pd(lo, d3z, hi)};
+}
+inline __m512d rows1(const NearRows& r, const double* a, __m256i idx) {
+  if (!r.near) return _mm512_i32gather_pd(idx, a, 8);
+  return _mm512_permutexvar_pd(r.d1, _mm512_loadu_pd(a + r.base));
+}
+
 // 24 consecutive doubles (8 row-major 3-vectors) <-> three component vectors.
 inline W3 load_aos(const double* p) {
   const __m512d a0 = _mm512_loadu_pd(p), a1 = _mm512_loadu_pd(p + 8), a2 = _mm512_loadu_pd(p + 16);
@@ -93,6 +123,7 @@ void linear_pair_forces_avx512(const Exec& exec, const LinearLaw& law, const Par
                                const ContactSet<LinearLaw>& set, const Box& box, Real dt,
                                const Tail& tail) {
   const int count = set.pairs.count;
+  const int n = p.n;
   const int blocks = count / 8;
   using namespace simd;
   const double* x = p.x.data();
@@ -134,13 +165,14 @@ void linear_pair_forces_avx512(const Exec& exec, const LinearLaw& law, const Par
         const __m256i vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(second + k0));
         const __m256i i3 = _mm256_add_epi32(_mm256_add_epi32(vi, vi), vi);
         const __m256i j3 = _mm256_add_epi32(_mm256_add_epi32(vj, vj), vj);
-        const W3 xi = gather3(x, i3), xj = gather3(x, j3);
+        const NearRows ir = near_rows(first, k0, n, vi);
+        const W3 xi = rows3(ir, x, i3), xj = gather3(x, j3);
         W3 d = sub(xj, xi);
         if (periodic[0]) d.x = image(d.x, half[0], len[0]);
         if (periodic[1]) d.y = image(d.y, half[1], len[1]);
         if (periodic[2]) d.z = image(d.z, half[2], len[2]);
         const __m512d dist = _mm512_sqrt_pd(dot(d, d));
-        const __m512d ri = _mm512_i32gather_pd(vi, rad, 8);
+        const __m512d ri = rows1(ir, rad, vi);
         const __m512d rj = _mm512_i32gather_pd(vj, rad, 8);
         const __m512d u = sub(add(ri, rj), dist);
         _mm512_storeu_pd(overlap + k0, u);
@@ -160,8 +192,8 @@ void linear_pair_forces_avx512(const Exec& exec, const LinearLaw& law, const Par
         const W3 n = mul(_mm512_div_pd(set1(1.0), dist), d);
         const __m512d hu = mul(set1(0.5), u);
         const __m512d li = sub(ri, hu), lj = sub(rj, hu);
-        const W3 wi = gather3(w, i3), wj = gather3(w, j3);
-        const W3 vvi = gather3(v, i3), vvj = gather3(v, j3);
+        const W3 wi = rows3(ir, w, i3), wj = gather3(w, j3);
+        const W3 vvi = rows3(ir, v, i3), vvj = gather3(v, j3);
         const W3 vrel = sub(sub(vvj, vvi), cross(add(mul(li, wi), mul(lj, wj)), n));
         const W3 spin = mul(set1(0.5), add(wi, wj));
         // LinearLaw::force.
@@ -183,7 +215,7 @@ void linear_pair_forces_avx512(const Exec& exec, const LinearLaw& law, const Par
         __m512d fn = mul(set1(kn), u);
         W3 ft = fs;
         if (use_mass) {
-          const __m512d mi = _mm512_i32gather_pd(vi, mass, 8);
+          const __m512d mi = rows1(ir, mass, vi);
           const __m512d mj = _mm512_i32gather_pd(vj, mass, 8);
           const __m512d root_m = _mm512_sqrt_pd(_mm512_div_pd(mul(mi, mj), add(mi, mj)));
           fn = sub(fn, mul(mul(set1(cn), root_m), vn));

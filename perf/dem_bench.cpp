@@ -45,9 +45,8 @@ int run(const dem::Scene& scene, int threads, std::int64_t warmup, std::int64_t 
         "DEM_PACK N={} tile={}x{}x{} threads={} seconds={:.3f} grow_steps={} settle_steps={} "
         "solid_fraction={:.4f} coordination={:.3f} unbalanced_ratio={:.3g}\n",
         engine->ball_count(), tile[0], tile[1], tile[2], concurrency, pack.seconds,
-        pack.report.grow_steps, pack.report.settle_steps,
-        pack.report.solid_fraction / (tile[0] * tile[1] * tile[2]), pack.report.coordination,
-        pack.report.unbalanced_ratio);
+        pack.report.grow_steps, pack.report.settle_steps, pack.report.solid_fraction,
+        pack.report.coordination, pack.report.unbalanced_ratio);
   } else {
     const auto t0 = std::chrono::steady_clock::now();
     engine = dem::bench::read_lammps_data(scene, read_data);

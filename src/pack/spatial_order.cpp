@@ -1,40 +1,29 @@
 #include "pack/spatial_order.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
 
 namespace dem {
 
-namespace {
-
-// Spreads the low 21 bits of v so that two zero bits separate consecutive bits.
-std::uint64_t spread_bits(std::uint64_t v) {
-  v &= 0x1fffff;
-  v = (v | v << 32) & 0x1f00000000ffffull;
-  v = (v | v << 16) & 0x1f0000ff0000ffull;
-  v = (v | v << 8) & 0x100f00f00f00f00full;
-  v = (v | v << 4) & 0x10c30c30c30c30c3ull;
-  v = (v | v << 2) & 0x1249249249249249ull;
-  return v;
-}
-
-}  // namespace
-
 void sort_spatially(BallInput& balls, double cell) {
   const std::size_t n = balls.x.size();
   if (n < 2 || !(cell > 0)) return;
-  Vec3 lo = balls.x[0];
+  Vec3 lo = balls.x[0], hi = balls.x[0];
   for (const Vec3& p : balls.x)
-    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]);
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
+  std::array<std::uint64_t, 3> cells{};
+  for (int a = 0; a < 3; ++a)
+    cells[a] = static_cast<std::uint64_t>(std::floor((hi[a] - lo[a]) / cell)) + 1;
+  std::array<int, 3> axes{0, 1, 2};  // slowest first
+  std::stable_sort(axes.begin(), axes.end(), [&](int a, int b) { return cells[a] > cells[b]; });
   std::vector<std::uint64_t> code(n);
   for (std::size_t i = 0; i < n; ++i) {
     std::uint64_t c = 0;
-    for (int a = 0; a < 3; ++a) {
-      const auto q = static_cast<std::uint64_t>(std::floor((balls.x[i][a] - lo[a]) / cell));
-      c |= spread_bits(q) << a;
-    }
+    for (const int a : axes)
+      c = c * cells[a] + static_cast<std::uint64_t>(std::floor((balls.x[i][a] - lo[a]) / cell));
     code[i] = c;
   }
   std::vector<std::size_t> order(n);

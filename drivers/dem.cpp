@@ -1,6 +1,7 @@
 // The `dem` command line: parses arguments and calls the library (src/). Exit status:
 // 0 success, 2 bad input (scene file, flag), 3 run stopped by a numerical instability,
-// 130 / 143 run interrupted by SIGINT / SIGTERM (checkpoint written), 1 any other failure.
+// 130 / 143 run interrupted by SIGINT / SIGTERM (checkpoint written once the main stage has
+// begun; before it the signal ends the process), 1 any other failure.
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 

@@ -60,7 +60,17 @@ inline void check_resume_flags(const std::string& dir, const std::string& scene,
   }
 }
 
-inline void on_stop_signal(int signal) { stop_request().store(signal); }
+// During the main stage: remember the signal (the run stops with a checkpoint). Before it
+// there is nothing to checkpoint, and a preparation can take an hour: end the process now,
+// with the signal's default action (async-signal-safe: signal, raise).
+inline void on_stop_signal(int signal) {
+  if (stop_deferred().load()) {
+    stop_request().store(signal);
+    return;
+  }
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
 
 inline void catch_stop_signals() {
   std::signal(SIGINT, on_stop_signal);

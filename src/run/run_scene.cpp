@@ -223,6 +223,11 @@ std::atomic<int>& stop_request() {
   return signal;
 }
 
+std::atomic<bool>& stop_deferred() {
+  static std::atomic<bool> deferred{false};
+  return deferred;
+}
+
 namespace {
 
 struct RunInterrupted {
@@ -390,6 +395,12 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
     last_checkpoint = std::chrono::steady_clock::now();
   };
   std::int64_t main_steps = 0;
+  // From here a stop signal waits for the next hook call (a checkpoint); a signal that
+  // arrived during packing or preparation has already ended the process.
+  stop_deferred().store(true);
+  struct StopDeferral {
+    ~StopDeferral() { stop_deferred().store(false); }
+  } deferral;
   try {
     main = run_main_stage(
         engine, scene,

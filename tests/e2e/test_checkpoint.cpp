@@ -1,6 +1,7 @@
 // Checkpoint and restart (`dem run --checkpoint-every`, SIGINT, `dem run --resume`): a run
 // continued from a checkpoint is the uninterrupted run, bit for bit, in its history and in
-// its final state; the triaxial smoke scene exercises servo walls, bonds and gauges.
+// its final state; the triaxial smoke scene exercises servo walls, bonds and gauges. A stop
+// signal before the main stage ends the process at once.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -95,6 +96,30 @@ TEST(Checkpoint, SigintLeavesAReadableCheckpointAndHistoryAndResumesToTheSameRes
   const std::string b = read_text_file(out / "summary.json");
   EXPECT_EQ(json_raw(a, "results"), json_raw(b, "results"));
   EXPECT_EQ(json_string(b, "status"), "finished");
+}
+
+// Before the main stage there is nothing to checkpoint, and a preparation can take an hour:
+// SIGTERM during it ends the process at once (the signal's default action), with no summary.
+TEST(Checkpoint, SigtermDuringPreparationEndsTheRunAtOnce) {
+  const fs::path out = test_dir() / "prep";
+  std::chrono::steady_clock::time_point sent;
+  const DemResult r = run_dem(
+      {"run", (configs_dir() / "experiments" / "e1_n1000.toml").string(), "--out", out.string(),
+       "--threads", "1"},
+      {}, [&](pid_t pid, const fs::path& stdout_file) {
+        const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+        while (std::chrono::steady_clock::now() < give_up &&
+               read_text_file(stdout_file).find("preparing the specimen") == std::string::npos)
+          std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        sent = std::chrono::steady_clock::now();
+        ::kill(pid, SIGTERM);
+      });
+  const double after_signal =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+  EXPECT_EQ(r.status, 128 + SIGTERM) << r.describe();
+  EXPECT_NE(r.out.find("preparing the specimen"), std::string::npos) << r.describe();
+  EXPECT_LT(after_signal, 10.0) << "the preparation of this scene takes about a minute";
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
 }
 
 TEST(Checkpoint, BadFlagsAreRefusedBeforeAnyOutput) {

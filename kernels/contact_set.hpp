@@ -23,6 +23,27 @@ struct PairData {
   PairResults results;
 };
 
+// Net pair force and moment on ball b: the pairs in which b is first (ascending second
+// ball), then those in which it is second (ascending pair index), so the same order for any
+// thread count. Shared by the generic and the SIMD per-ball kernels (bit-identical sums).
+struct BallPairSum {
+  V3 f{0, 0, 0}, m{0, 0, 0};
+};
+KOKKOS_FORCEINLINE_FUNCTION BallPairSum sum_pair_results(const PairData& set, int b) {
+  BallPairSum s;
+  if (set.pairs.count > 0)
+    for (int k = set.pairs.offset(b); k < set.pairs.offset(b + 1); ++k) {
+      s.f = s.f - load3(set.results.force, k);
+      s.m = s.m - load3(set.results.moment_first, k);
+    }
+  for (int q = set.reverse.offset(b); q < set.reverse.offset(b + 1); ++q) {
+    const int k = set.reverse.pairs(q);
+    s.f = s.f + load3(set.results.force, k);
+    s.m = s.m + load3(set.results.moment, k);
+  }
+  return s;
+}
+
 template <class Law>
 struct ContactSet {
   PairList pairs;

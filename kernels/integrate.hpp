@@ -45,30 +45,12 @@ double integrate(const Exec& exec, const ParticleViews& p, const PairData& set,
                  const WallSet& walls, const WallLaws<WallLaw>& laws,
                  const WallContactState<WallLaw>& wall_state, const Box& box,
                  const MotionParams& mp, bool has_clumps) {
-  auto rev_offset = set.reverse.offset;
-  auto rev_pairs = set.reverse.pairs;
-  auto force = set.results.force;
-  auto moment = set.results.moment;
-  auto moment_first = set.results.moment_first;
-  auto offset = set.pairs.offset;
-  const bool have_pairs = set.pairs.count > 0;
   const int nwalls = walls.count;
   double max_disp2 = 0;
   auto step = KOKKOS_LAMBDA(const int b, double& disp2) {
     const Real rb = p.radius(b);
-    // Pairs in which b is first (ascending second ball), then those in which it is second
-    // (ascending pair index): the same order for any thread count.
-    V3 f{0, 0, 0}, m{0, 0, 0};
-    const int own_end = have_pairs ? offset(b + 1) : 0;
-    for (int k = have_pairs ? offset(b) : 0; k < own_end; ++k) {
-      f = f - load3(force, k);
-      m = m - load3(moment_first, k);
-    }
-    for (int q = rev_offset(b); q < rev_offset(b + 1); ++q) {
-      const int k = rev_pairs(q);
-      f = f + load3(force, k);
-      m = m + load3(moment, k);
-    }
+    const BallPairSum sums = sum_pair_results(set, b);
+    V3 f = sums.f, m = sums.m;
     const V3 xb = load3(p.x, b);
     V3 vb = load3(p.v, b), wb = load3(p.w, b);
     const Real mb = p.mass(b);

@@ -20,13 +20,6 @@ double integrate_avx512(const Exec& exec, const ParticleViews& p, const PairData
   using namespace simd;
   const int n = p.n;
   const int blocks = n / 8;
-  const bool have_pairs = set.pairs.count > 0;
-  const int* offset = have_pairs ? set.pairs.offset.data() : nullptr;
-  const int* rev_offset = set.reverse.offset.data();
-  const int* rev_pairs = set.reverse.pairs.data();
-  const double* force = set.results.force.data();
-  const double* moment = set.results.moment.data();
-  const double* moment_first = set.results.moment_first.data();
   double* x = p.x.data();
   double* v = p.v.data();
   double* w = p.w.data();
@@ -58,22 +51,9 @@ double integrate_avx512(const Exec& exec, const ParticleViews& p, const PairData
         }
         alignas(64) double fs[24], ms[24];
         for (int l = 0; l < 8; ++l) {
-          const int b = b0 + l;
-          double fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0;
-          if (have_pairs)
-            for (int k = offset[b]; k < offset[b + 1]; ++k) {
-              fx = fx - force[3 * k], fy = fy - force[3 * k + 1], fz = fz - force[3 * k + 2];
-              mx = mx - moment_first[3 * k], my = my - moment_first[3 * k + 1];
-              mz = mz - moment_first[3 * k + 2];
-            }
-          for (int q = rev_offset[b]; q < rev_offset[b + 1]; ++q) {
-            const double* fq = force + 3 * rev_pairs[q];
-            const double* mq = moment + 3 * rev_pairs[q];
-            fx = fx + fq[0], fy = fy + fq[1], fz = fz + fq[2];
-            mx = mx + mq[0], my = my + mq[1], mz = mz + mq[2];
-          }
-          fs[3 * l] = fx, fs[3 * l + 1] = fy, fs[3 * l + 2] = fz;
-          ms[3 * l] = mx, ms[3 * l + 1] = my, ms[3 * l + 2] = mz;
+          const BallPairSum sums = sum_pair_results(set, b0 + l);
+          fs[3 * l] = sums.f.x, fs[3 * l + 1] = sums.f.y, fs[3 * l + 2] = sums.f.z;
+          ms[3 * l] = sums.m.x, ms[3 * l + 1] = sums.m.y, ms[3 * l + 2] = sums.m.z;
         }
         W3 f = load_aos(fs);
         const W3 m = load_aos(ms);

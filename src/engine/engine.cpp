@@ -119,12 +119,14 @@ void Engine::remove_wall(const std::string& name) {
   walls_[w].active = false;
 }
 
-double Engine::platen_gap() const {
+double Engine::platen_gap() const { return std::abs(platen_separation()); }
+
+double Engine::platen_separation() const {
   const int t = wall_index("top"), b = wall_index("bottom");
   if (t < 0 || b < 0) return 0.0;
   double d = 0;
   for (int a = 0; a < 3; ++a) d += (walls_[t].point[a] - walls_[b].point[a]) * walls_[b].normal[a];
-  return std::abs(d);
+  return d;
 }
 
 Vec3 Engine::box_lo() const { return {box_.lo[0], box_.lo[1], box_.lo[2]}; }

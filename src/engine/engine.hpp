@@ -168,6 +168,9 @@ class Engine {
   // m, distance between the walls named "top" and "bottom" along the bottom normal (0 when
   // either is missing): the specimen height of SPEC 8.
   double platen_gap() const;
+  // m, the same distance signed: negative once the top platen has passed the bottom one.
+  double platen_separation() const;
+  double max_radius() const { return max_radius_; }  // m, largest ball radius
 
   Measurements measure();
   // Loads of the walls alone (cheaper than measure(); the servo's input).

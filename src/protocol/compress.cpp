@@ -10,9 +10,11 @@ namespace dem {
 
 AxialStrainGauge::AxialStrainGauge(const Engine& engine) { length0_ = length(engine); }
 
+// Signed, so that platens which passed each other give a strain below -1, not a plausible one.
 double AxialStrainGauge::length(const Engine& engine) const {
-  const double gap = engine.platen_gap();
-  return gap > 0 ? gap : engine.box_length()[2];
+  if (engine.wall_index("top") >= 0 && engine.wall_index("bottom") >= 0)
+    return engine.platen_separation();
+  return engine.box_length()[2];
 }
 
 double AxialStrainGauge::strain(const Engine& engine) const {
@@ -53,6 +55,21 @@ void check_finite(const Engine& engine, const Measurements& m) {
   for (std::size_t w = 0; w < m.walls.size(); ++w)
     if (!std::isfinite(m.walls[w].stress))
       fail("the stress on wall '" + engine.walls()[w].name + "'");
+}
+
+// Platens closer than one ball diameter hold no specimen between them any more: a collapsed
+// specimen (or one squeezed out past the platen rims) whose strains would be meaningless from
+// here on. This stop is always on, whatever the scene's failure settings.
+std::string collapse_failure(const Engine& engine, double length0) {
+  if (engine.wall_index("top") < 0 || engine.wall_index("bottom") < 0 || !(length0 > 0)) return {};
+  const double separation = engine.platen_separation();
+  const double diameter = 2.0 * engine.max_radius();
+  if (separation >= diameter) return {};
+  return fmt::format(
+      "failure: the platens are {:.4g} m apart ({:.4g} % of the initial height), less than "
+      "one ball diameter ({:.4g} m): the specimen collapsed (set run.failure_rate_ratio or "
+      "run.max_strain_rate to stop at the onset of runaway creep instead)",
+      separation, 100.0 * separation / length0, diameter);
 }
 
 }  // namespace
@@ -132,6 +149,8 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
             rate, run.failure_rate_ratio, st.slowest);
       if (spanned && rate > 0 && (st.slowest == 0 || rate < st.slowest)) st.slowest = rate;
     }
+    if (const std::string collapsed = collapse_failure(engine, st.length0); !collapsed.empty())
+      st.failure = collapsed;
     st.guard_records = energy_guard.records();
     st.guard_recent = energy_guard.recent();
   };

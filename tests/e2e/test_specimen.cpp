@@ -184,5 +184,31 @@ TEST(Specimen, StrainRateFailureEndsTheRunCleanly) {
   EXPECT_EQ(json_number(read_text_file(out / "full" / "summary.json"), "n_steps"), 1000);
 }
 
+// Platens closer than one ball diameter end any run as a failure, with no failure settings.
+// The scene's top platen is renamed "cap" and held, and a new "top" platen of almost no
+// stiffness (1 mN/m) descends at 5 m/s through the balls, as if the specimen had flowed out
+// from under it. Without the stop the run would go on to run.steps with the platens crossed
+// and the strain computed from the distance between them.
+TEST(Specimen, PlatensCloserThanABallEndTheRunAsACollapse) {
+  const fs::path out = test_dir() / "collapse";
+  const DemResult r = run_dem(
+      {"run", compress_smoke(), "--out", out.string(), "--set", "run.steps=40000", "--set",
+       "run.history_every=20", "--set", "wall[1].name=cap", "--set", "wall[1].velocity=[0, 0, 0]",
+       "--set", "wall[3].name=top", "--set", "wall[3].radius=4e-3", "--set",
+       "wall[3].point=[0, 0, 0.016]", "--set", "wall[3].normal=[0, 0, -1]", "--set",
+       "wall[3].kn=1e-3", "--set", "wall[3].velocity=[0, 0, -5]"});
+  ASSERT_EQ(r.status, 0) << r.describe();
+  const std::string s = read_text_file(out / "summary.json");
+  EXPECT_EQ(json_string(s, "status"), "finished");
+  EXPECT_EQ(json_string(s, "stop_reason").rfind("failure: the platens are", 0), 0u)
+      << json_string(s, "stop_reason");
+  EXPECT_LT(json_number(s, "n_steps"), 40000);
+  // It stopped at the first record with the gap below one diameter (1.88 mm of 16 mm): the
+  // axial strain is past -(1 - 1.88/16) but still above -1, the platens not yet crossed.
+  const double strain = json_number(member(s, "results"), "axial_strain");
+  EXPECT_LT(strain, -(1.0 - 1.88 / 16.0));
+  EXPECT_GT(strain, -1.0);
+}
+
 }  // namespace
 }  // namespace dem::e2e

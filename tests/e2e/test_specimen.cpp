@@ -191,12 +191,18 @@ TEST(Specimen, StrainRateFailureEndsTheRunCleanly) {
 // and the strain computed from the distance between them.
 TEST(Specimen, PlatensCloserThanABallEndTheRunAsACollapse) {
   const fs::path out = test_dir() / "collapse";
-  const DemResult r = run_dem(
-      {"run", compress_smoke(), "--out", out.string(), "--set", "run.steps=40000", "--set",
-       "run.history_every=20", "--set", "wall[1].name=cap", "--set", "wall[1].velocity=[0, 0, 0]",
-       "--set", "wall[3].name=top", "--set", "wall[3].radius=4e-3", "--set",
-       "wall[3].point=[0, 0, 0.016]", "--set", "wall[3].normal=[0, 0, -1]", "--set",
-       "wall[3].kn=1e-3", "--set", "wall[3].velocity=[0, 0, -5]"});
+  const DemResult r = run_dem({"run",   compress_smoke(),
+                               "--out", out.string(),
+                               "--set", "run.steps=40000",
+                               "--set", "run.history_every=20",
+                               "--set", "wall[1].name=cap",
+                               "--set", "wall[1].velocity=[0, 0, 0]",
+                               "--set", "wall[3].name=top",
+                               "--set", "wall[3].radius=4e-3",
+                               "--set", "wall[3].point=[0, 0, 0.016]",
+                               "--set", "wall[3].normal=[0, 0, -1]",
+                               "--set", "wall[3].kn=1e-3",
+                               "--set", "wall[3].velocity=[0, 0, -5]"});
   ASSERT_EQ(r.status, 0) << r.describe();
   const std::string s = read_text_file(out / "summary.json");
   EXPECT_EQ(json_string(s, "status"), "finished");

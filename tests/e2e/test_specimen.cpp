@@ -165,6 +165,13 @@ TEST(Specimen, ModifiedBurgersSmokeContractsThenDilates) {
   EXPECT_GT(json_number(s, "slope"), 0.0);
 }
 
+// summary.json of a run that ended at a failure stop: finished (not an error), for `reason`.
+void expect_failure_stop(const std::string& summary, const std::string& reason) {
+  EXPECT_EQ(json_string(summary, "status"), "finished");
+  EXPECT_EQ(json_string(summary, "stop_reason").rfind(reason, 0), 0u)
+      << json_string(summary, "stop_reason");
+}
+
 // A runaway strain rate ends the test cleanly (exit 0, the reason recorded), not as an error.
 TEST(Specimen, StrainRateFailureEndsTheRunCleanly) {
   const fs::path out = test_dir() / "fail";
@@ -172,9 +179,7 @@ TEST(Specimen, StrainRateFailureEndsTheRunCleanly) {
                                "run.max_strain_rate=0.5", "--set", "run.failure_window=1"});
   ASSERT_EQ(r.status, 0) << r.describe();
   const std::string s = read_text_file(out / "summary.json");
-  EXPECT_EQ(json_string(s, "status"), "finished");
-  EXPECT_EQ(json_string(s, "stop_reason").rfind("failure: axial strain rate", 0), 0u)
-      << json_string(s, "stop_reason");
+  expect_failure_stop(s, "failure: axial strain rate");
   // It stopped at the first record above the limit (the rate over one record), long
   // before run.steps.
   EXPECT_LT(json_number(s, "n_steps"), 1000);
@@ -205,9 +210,7 @@ TEST(Specimen, PlatensCloserThanABallEndTheRunAsACollapse) {
                                "--set", "wall[3].velocity=[0, 0, -5]"});
   ASSERT_EQ(r.status, 0) << r.describe();
   const std::string s = read_text_file(out / "summary.json");
-  EXPECT_EQ(json_string(s, "status"), "finished");
-  EXPECT_EQ(json_string(s, "stop_reason").rfind("failure: the platens are", 0), 0u)
-      << json_string(s, "stop_reason");
+  expect_failure_stop(s, "failure: the platens are");
   EXPECT_LT(json_number(s, "n_steps"), 40000);
   // It stopped at the first record with the gap below one diameter (1.88 mm of 16 mm): the
   // axial strain is past -(1 - 1.88/16) but still above -1, the platens not yet crossed.

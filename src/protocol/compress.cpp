@@ -10,10 +10,15 @@ namespace dem {
 
 AxialStrainGauge::AxialStrainGauge(const Engine& engine) { length0_ = length(engine); }
 
+namespace {
+bool has_platens(const Engine& engine) {
+  return engine.wall_index("top") >= 0 && engine.wall_index("bottom") >= 0;
+}
+}  // namespace
+
 // Signed, so that platens which passed each other give a strain below -1, not a plausible one.
 double AxialStrainGauge::length(const Engine& engine) const {
-  if (engine.wall_index("top") >= 0 && engine.wall_index("bottom") >= 0)
-    return engine.platen_separation();
+  if (has_platens(engine)) return engine.platen_separation();
   return engine.box_length()[2];
 }
 
@@ -61,7 +66,7 @@ void check_finite(const Engine& engine, const Measurements& m) {
 // specimen (or one squeezed out past the platen rims) whose strains would be meaningless from
 // here on. This stop is always on, whatever the scene's failure settings.
 std::string collapse_failure(const Engine& engine, double length0) {
-  if (engine.wall_index("top") < 0 || engine.wall_index("bottom") < 0 || !(length0 > 0)) return {};
+  if (!has_platens(engine) || !(length0 > 0)) return {};
   const double separation = engine.platen_separation();
   const double diameter = 2.0 * engine.max_radius();
   if (separation >= diameter) return {};

@@ -16,6 +16,7 @@
 #include "kernels/types.hpp"
 #include "run/run_scene.hpp"
 #include "run/sweep.hpp"
+#include "run/tradeoff.hpp"
 #include "scene/load_scene.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/show_scene.hpp"
@@ -95,6 +96,24 @@ int main(int argc, char** argv) {
   cmd_sweep->add_option("--set", overrides, "override a scene key for every member");
   cmd_sweep->add_option("--threads", threads, "threads of the OpenMP backend")
       ->check(CLI::NonNegativeNumber);
+  std::string tradeoff_vary, tradeoff_reference;
+  double transient = -1;
+  auto* cmd_tradeoff = app.add_subcommand(
+      "tradeoff", "speed against accuracy: one --vary key, errors against the reference member");
+  cmd_tradeoff->add_option("scene", scene_path, "scene file (TOML; default: the embedded scene)")
+      ->check(CLI::ExistingFile);
+  cmd_tradeoff->add_option("--vary", tradeoff_vary, "key.path=v1,v2,... (one key)")->required();
+  cmd_tradeoff->add_option("--reference", tradeoff_reference,
+                           "the value taken as exact (default: the most accurate, by key)");
+  cmd_tradeoff
+      ->add_option("--transient", transient,
+                   "s of main-stage time left out of the errors (default: 10 % of the "
+                   "reference's simulated time)")
+      ->check(CLI::NonNegativeNumber);
+  cmd_tradeoff->add_option("--out", out_dir, "directory (default: runs/<run.name>-tradeoff)");
+  cmd_tradeoff->add_option("--set", overrides, "override a scene key for every member");
+  cmd_tradeoff->add_option("--threads", threads, "threads of the OpenMP backend")
+      ->check(CLI::NonNegativeNumber);
   auto* cmd_check = app.add_subcommand("check", "validate a scene file and exit");
   cmd_check->add_option("scene", scene_path, "scene file (TOML)")
       ->required()
@@ -161,8 +180,26 @@ int main(int argc, char** argv) {
       const dem::Scene base = load(scene_path, overrides);
       sweep->out_dir = out_dir.empty() ? "runs/" + base.run.name + "-sweep" : out_dir;
     }
+    std::optional<dem::TradeoffOptions> tradeoff;
+    if (*cmd_tradeoff) {
+      tradeoff.emplace();
+      tradeoff->sweep.scene_path = scene_path;
+      tradeoff->sweep.overrides = overrides;
+      tradeoff->sweep.axes.push_back(dem::parse_vary(tradeoff_vary));
+      if (!tradeoff_reference.empty()) tradeoff->reference = tradeoff_reference;
+      tradeoff->transient = transient;
+      dem::tradeoff_reference(*tradeoff);  // a bad --vary / --reference stops here
+      const dem::Scene base = load(scene_path, overrides);
+      tradeoff->sweep.out_dir = out_dir.empty() ? "runs/" + base.run.name + "-tradeoff" : out_dir;
+    }
     dem::KokkosRuntime runtime(threads);
     if (*cmd_info) return info();
+    if (tradeoff) {
+      const int status = dem::run_tradeoff(*tradeoff);
+      const int plot = dem::driver::run_python_tool("tradeoff", "dem_tradeoff_plot.py",
+                                                    {tradeoff->sweep.out_dir});
+      return status != 0 ? status : plot;
+    }
     if (sweep) {
       const int status = dem::run_sweep(*sweep);
       if (status == 0) dem::driver::run_python_tool("sweep", "dem_sweep_plot.py", {sweep->out_dir});

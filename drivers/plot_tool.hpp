@@ -43,6 +43,7 @@ inline int run_python_tool(const char* command, const char* script_name,
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  std::fflush(stdout);  // our lines first, then the script's
   pid_t pid;
   if (posix_spawnp(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
     std::fprintf(stderr, "dem %s: cannot start '%s' (install python3-matplotlib python3-h5py)\n",

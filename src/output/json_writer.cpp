@@ -115,6 +115,21 @@ const JsonValue::Object& JsonValue::as_object() const {
   return std::get<Object>(v_);
 }
 
+const JsonValue* json_at(const JsonValue& j, std::initializer_list<std::string_view> path) {
+  const JsonValue* v = &j;
+  for (std::string_view k : path) {
+    if (!v || !v->is_object()) return nullptr;
+    v = v->find(k);
+  }
+  return v;
+}
+
+std::optional<double> JsonValue::number() const {
+  if (const auto* i = std::get_if<std::int64_t>(&v_)) return static_cast<double>(*i);
+  if (const auto* d = std::get_if<double>(&v_)) return *d;
+  return std::nullopt;
+}
+
 const JsonValue::Array& JsonValue::as_array() const {
   if (!is_array()) throw std::logic_error("JsonValue: not an array");
   return std::get<Array>(v_);

@@ -6,7 +6,9 @@
 
 #include <concepts>
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -53,6 +55,10 @@ class JsonValue {
   // Throws std::logic_error when this is not an object/array.
   const Object& as_object() const;
   const Array& as_array() const;
+  // The value of a number (int64 or double); nullopt for anything else, null included.
+  std::optional<double> number() const;
+  // The text of a string value; nullptr for anything else.
+  const std::string* string() const { return std::get_if<std::string>(&v_); }
 
   // indent >= 0: one member per line, indented by that many spaces per level;
   // indent < 0: compact, on one line.
@@ -71,6 +77,9 @@ class JsonValue {
   std::variant<std::nullptr_t, bool, std::int64_t, double, std::string, Array, Object, Raw> v_{
       nullptr};
 };
+
+// The member at a path of object keys ({"results", "moduli", "poisson"}), or nullptr.
+const JsonValue* json_at(const JsonValue& j, std::initializer_list<std::string_view> path);
 
 // Writes `path`.tmp, syncs it and renames it over `path`: a reader never sees a half file.
 void write_json_file_atomically(const std::string& path, const JsonValue& value);

@@ -38,13 +38,14 @@ std::string cell(const JsonValue* v) {
   return s;
 }
 
-const JsonValue* at(const JsonValue& j, std::initializer_list<std::string_view> path) {
-  const JsonValue* v = &j;
-  for (std::string_view k : path) {
-    if (!v || !v->is_object()) return nullptr;
-    v = v->find(k);
-  }
-  return v;
+// wall[N].velocity and wall[N].radial_velocity act in the main stage only (SPEC 7 prepares at
+// rest).
+bool is_wall_velocity(const std::string& key) {
+  if (key.rfind("wall[", 0) != 0) return false;
+  const auto close = key.find("].");
+  if (close == std::string::npos) return false;
+  const std::string field = key.substr(close + 2);
+  return field == "velocity" || field == "radial_velocity";
 }
 
 }  // namespace
@@ -105,12 +106,12 @@ bool sweep_reuses_specimen(const std::vector<SweepAxis>& axes) {
                                    [&](const std::string& t) { return a.key.rfind(t, 0) == 0; });
     const bool key = std::find(free_keys.begin(), free_keys.end(), a.key) != free_keys.end();
     const bool run = a.key.rfind("run.", 0) == 0 && a.key != "run.seed";
-    if (!(table || key || run)) return false;
+    if (!(table || key || run || is_wall_velocity(a.key))) return false;
   }
   return true;
 }
 
-int run_sweep(const SweepOptions& o) {
+int run_sweep(const SweepOptions& o, std::vector<SweepResult>* results) {
   if (o.axes.empty()) throw std::invalid_argument("dem sweep: give at least one --vary");
   const std::vector<SweepMember> members = sweep_members(o.axes);
   // Every member's scene is validated before any output: a bad value stops the sweep here.
@@ -152,20 +153,21 @@ int run_sweep(const SweepOptions& o) {
       std::string v = ov.substr(ov.find('=') + 1);
       csv += "," + (v.find(',') != std::string::npos ? "\"" + v + "\"" : v);
     }
-    csv += "," + cell(at(s, {"status"})) + "," + std::to_string(r.exit_code);
+    csv += "," + cell(json_at(s, {"status"})) + "," + std::to_string(r.exit_code);
     for (const char* key : {"n_particles", "n_steps", "simulated_time_s", "wall_time_s",
                             "total_wall_time_s", "particle_steps_per_s"})
-      csv += "," + cell(at(s, {key}));
+      csv += "," + cell(json_at(s, {key}));
     for (const char* key :
          {"axial_strain", "radial_strain", "volumetric_strain", "distortional_strain"})
-      csv += "," + cell(at(s, {"results", key}));
-    csv += "," + cell(at(s, {"results", "dilation_gradient", "slope"}));
-    csv += "," + cell(at(s, {"results", "moduli", "young_Pa"}));
-    csv += "," + cell(at(s, {"results", "moduli", "poisson"}));
-    csv += "," + cell(at(s, {"results", "moduli", "bulk_Pa"}));
-    csv += "," + cell(at(s, {"results", "coordination_number"}));
-    csv += "," + cell(at(s, {"results", "bonds_broken"})) + "\n";
+      csv += "," + cell(json_at(s, {"results", key}));
+    csv += "," + cell(json_at(s, {"results", "dilation_gradient", "slope"}));
+    csv += "," + cell(json_at(s, {"results", "moduli", "young_Pa"}));
+    csv += "," + cell(json_at(s, {"results", "moduli", "poisson"}));
+    csv += "," + cell(json_at(s, {"results", "moduli", "bulk_Pa"}));
+    csv += "," + cell(json_at(s, {"results", "coordination_number"}));
+    csv += "," + cell(json_at(s, {"results", "bonds_broken"})) + "\n";
     write_text_file_atomically(o.out_dir + "/sweep.csv", csv);
+    if (results) results->push_back({m, opt.out_dir, r});
   }
   fmt::print("sweep: {}/sweep.csv ({} members)\n", o.out_dir, members.size());
   return worst;

@@ -2,7 +2,8 @@
 // varied values, one run directory per member under DIR, DIR/sweep.csv (one row per member,
 // rewritten after each) and overlay figures (tools/dem_sweep_plot.py). When every varied key
 // leaves the specimen as it is (contact law, bonds, motion, timestep, neighbour, the run
-// settings but its seed, material friction, Kc/Kt and density scaling), the specimen is
+// settings but its seed, material friction, Kc/Kt, density scaling and the walls' prescribed
+// main-stage velocities), the specimen is
 // prepared once into DIR/specimen and every member starts from it.
 #pragma once
 
@@ -37,7 +38,14 @@ struct SweepOptions {
   std::vector<SweepAxis> axes;
   std::string out_dir;
 };
+// What one member ran: its run directory and outcome (summary.json as written).
+struct SweepResult {
+  SweepMember member;
+  std::string out_dir;
+  RunOutcome outcome;
+};
 // Validates every member's scene before anything runs; returns the worst member exit code.
-int run_sweep(const SweepOptions& options);
+// `results`, when given, receives one entry per member in order.
+int run_sweep(const SweepOptions& options, std::vector<SweepResult>* results = nullptr);
 
 }  // namespace dem

@@ -271,6 +271,7 @@ PackSettings read_pack(const std::string& file, const toml::table& root,
   r.integer("settle_steps", s.settle_steps, 0);
   r.number("local_damping", s.local_damping, kUnitBelowOne);
   r.counts("tile", s.tile);
+  r.number("scale", s.scale, kPositive);
   r.finish("[pack]");
   const bool all_periodic = domain.periodic[0] && domain.periodic[1] && domain.periodic[2];
   if (s.region == "box" && !all_periodic)
@@ -439,6 +440,24 @@ void check_contact_combination(const std::string& file, const Scene& scene) {
         fmt::format("{}", std::max(scene.contact.normal_damping, scene.contact.shear_damping)));
 }
 
+// pack.scale (scene.hpp): the ball radius stays, so the ball count grows with scale^3.
+void apply_pack_scale(Scene& scene) {
+  const double f = scene.pack.scale;
+  if (f == 1.0) return;
+  scene.pack.height *= f;
+  scene.pack.diameter *= f;
+  if (scene.pack.count > 0)
+    scene.pack.count = static_cast<std::int64_t>(std::llround(scene.pack.count * f * f * f));
+  for (double& x : scene.domain.lo) x *= f;
+  for (double& x : scene.domain.hi) x *= f;
+  for (WallSettings& w : scene.walls) {
+    for (double& x : w.point) x *= f;
+    w.radius *= f;
+    w.height *= f;
+  }
+  scene.pack.scale = 1.0;
+}
+
 Scene read_scene(const std::string& file, const toml::table& root) {
   static constexpr std::string_view kTables[] = {"run",    "material", "contact",   "bonds",
                                                  "motion", "timestep", "neighbour", "domain",
@@ -464,6 +483,7 @@ Scene read_scene(const std::string& file, const toml::table& root) {
   scene.prepare = read_prepare(file, root);
   scene.clumps = read_clumps(file, root);
   scene.walls = read_walls(file, root);
+  apply_pack_scale(scene);
   check_triaxial(file, scene);
   check_contact_combination(file, scene);
   if (scene.clumps.enabled) {

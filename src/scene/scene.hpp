@@ -131,6 +131,10 @@ struct PackSettings {
   std::int64_t settle_steps = 2000;      // frictionless settling steps after expansion
   double local_damping = 0.7;            // SPEC 3 alpha while growing and settling
   std::array<int, 3> tile{1, 1, 1};      // replicate a periodic box pack nx x ny x nz times
+  // Specimen size factor: loading multiplies every length of the specimen geometry (pack
+  // region, wall points, radii and heights, periodic box, pack.count by its cube) by it and
+  // then sets it to 1, so a loaded (and a shown) scene always holds the scaled lengths.
+  double scale = 1.0;
 };
 
 // Specimen preparation after packing (SPEC 7, steps 4-8), run when enabled.

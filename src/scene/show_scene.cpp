@@ -233,6 +233,8 @@ std::string show_scene(const Scene& s) {
   p.key("settle_steps", s.pack.settle_steps, "steps, frictionless settling after expansion");
   p.key("local_damping", real(s.pack.local_damping), "-, local damping while growing and settling");
   p.key("tile", counts(s.pack.tile), "-, replicate a periodic box pack nx, ny, nz times");
+  p.key("scale", real(s.pack.scale),
+        "-, specimen size factor on every length above and of the walls (already applied)");
 
   p.header("[prepare]");
   const PrepareSettings& q = s.prepare;

@@ -572,3 +572,31 @@ TEST(SceneErrors, WhatFormat) {
 
 }  // namespace
 }  // namespace dem
+
+namespace dem {
+namespace {
+
+// pack.scale multiplies the specimen geometry (pack region, walls, box, count^3) at load and
+// is 1 afterwards, so a shown scene reloads to the same lengths.
+TEST(Scene, PackScaleMultipliesEveryLengthOnce) {
+  const Scene a = load_scene_text(kMinimal, "a.toml",
+                                  {"pack.count=1000", "wall[0].point=[0.0,0.0,0.002]",
+                                   "wall[1].height=0.03", "pack.scale=2.0"});
+  const Scene one = load_scene_text(kMinimal, "one.toml");
+  EXPECT_DOUBLE_EQ(a.pack.height, 2.0 * one.pack.height);
+  EXPECT_DOUBLE_EQ(a.pack.diameter, 2.0 * one.pack.diameter);
+  EXPECT_EQ(a.pack.count, 8000);
+  EXPECT_DOUBLE_EQ(a.walls[0].point[2], 0.004);
+  EXPECT_DOUBLE_EQ(a.walls[0].radius, 0.02);
+  EXPECT_DOUBLE_EQ(a.walls[1].radius, 0.02);
+  EXPECT_DOUBLE_EQ(a.walls[1].height, 0.06);
+  EXPECT_DOUBLE_EQ(a.pack.scale, 1.0);
+  const Scene shown = load_scene_text(show_scene(a), "shown.toml");
+  EXPECT_DOUBLE_EQ(shown.pack.height, a.pack.height);
+  EXPECT_DOUBLE_EQ(shown.walls[1].radius, a.walls[1].radius);
+  expect_scene_error(kMinimal, "pack.scale", {"pack.scale=0"});
+  expect_scene_error(kMinimal, "pack.scale", {"pack.scale=-1.5"});
+}
+
+}  // namespace
+}  // namespace dem

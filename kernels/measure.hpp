@@ -67,6 +67,54 @@ PairSums pair_sums(const Exec& exec, const Law& law, const ContactSet<Law>& set)
   return {s[0], s[1], s[2], s[3], s[4]};
 }
 
+// The stability guard's overlap check: the largest overlap over the radius of the smaller
+// ball, and the lowest index that has it (so the site is the same for any thread count).
+struct OverlapPeak {
+  double ratio = 0;
+  int index = -1;  // pair (ball-ball) or ball (ball-wall); -1: nothing touches
+};
+
+template <class Exec, class Ratio>
+OverlapPeak overlap_peak(const Exec& exec, int n, const Ratio& ratio) {
+  OverlapPeak peak;
+  peak.ratio = parallel_max(exec, n, ratio);
+  if (!(peak.ratio > 0)) return peak;
+  const double target = peak.ratio;
+  int first = n;
+  Kokkos::parallel_reduce(
+      "overlap_peak_site", Kokkos::RangePolicy<Exec>(exec, 0, n),
+      KOKKOS_LAMBDA(const int k, int& m) {
+        if (ratio(k) == target && k < m) m = k;
+      },
+      Kokkos::Min<int>(first));
+  peak.index = first;
+  return peak;
+}
+
+template <class Exec, class Law>
+OverlapPeak pair_overlap_peak(const Exec& exec, const ParticleViews& p,
+                              const ContactSet<Law>& set) {
+  auto overlap = set.results.overlap;
+  auto first = set.pairs.first;
+  auto second = set.pairs.second;
+  return overlap_peak(
+      exec, set.pairs.count, KOKKOS_LAMBDA(const int k)->double {
+        const Real u = overlap(k);
+        if (!(u > 0)) return 0.0;
+        const Real ri = p.radius(first(k)), rj = p.radius(second(k));
+        return u / (ri < rj ? ri : rj);
+      });
+}
+
+template <class Exec>
+OverlapPeak wall_overlap_peak(const Exec& exec, const ParticleViews& p, const WallParams& w) {
+  return overlap_peak(
+      exec, p.n, KOKKOS_LAMBDA(const int b)->double {
+        const WallContact c = wall_contact(w, load3(p.x, b), p.radius(b));
+        return c.touching && c.overlap > 0 ? c.overlap / p.radius(b) : 0.0;
+      });
+}
+
 struct WallSums {
   double force[3] = {0, 0, 0};  // N, total force of the balls on the wall
   double radial = 0;            // N, compressive normal load (platen: along -n; cylinder: radial)

@@ -34,6 +34,12 @@ struct ContactCarry {
   BondHistory bonds;  // empty for laws without bonds
 };
 
+// The largest overlap / smaller radius of a contact set and its balls (-1: nothing touches).
+struct PairOverlapPeak {
+  double ratio = 0;
+  int i = -1, j = -1;
+};
+
 template <class Law>
 class BallContacts {
  public:
@@ -56,6 +62,7 @@ class BallContacts {
   CriticalStep critical_timestep(const ParticleViews& p, const Box& box, const WallSet& walls,
                                  const WallLaws<LinearLaw>& wall_laws, bool conservative);
   PairSums sums();
+  PairOverlapPeak overlap_peak(const ParticleViews& p) const;
   std::vector<ContactRecord> records(const ParticleViews& p) const;
 
   // Bonds every touching contact that has never been bonded; returns how many.

@@ -149,6 +149,24 @@ PairSums BallContacts<Law>::sums() {
 }
 
 template <class Law>
+PairOverlapPeak BallContacts<Law>::overlap_peak(const ParticleViews& p) const {
+  PairOverlapPeak out;
+  with_backend(backend_, [&](auto exec) {
+    const OverlapPeak peak = pair_overlap_peak(exec, p, set_);
+    out.ratio = peak.ratio;
+    if (peak.index < 0) return;
+    auto one = [&](const IntView& v) {
+      auto h =
+          Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(v, peak.index));
+      return h();
+    };
+    out.i = one(set_.pairs.first);
+    out.j = one(set_.pairs.second);
+  });
+  return out;
+}
+
+template <class Law>
 std::vector<ContactRecord> BallContacts<Law>::records(const ParticleViews& p) const {
   std::vector<ContactRecord> out;
   const int count = set_.pairs.count;

@@ -525,6 +525,24 @@ Measurements Engine::measure() {
   return m;
 }
 
+OverlapSite Engine::largest_overlap() {
+  OverlapSite site;
+  const auto pair =
+      std::visit([&](const auto& c) { return c.overlap_peak(particles_); }, contacts_);
+  site.ratio = pair.ratio, site.ball = pair.i, site.other = pair.j;
+  with_backend(settings_.backend, [&](auto exec) {
+    const WallSet ws = device_walls();
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+      if (!walls_[w].active) continue;
+      const OverlapPeak peak = wall_overlap_peak(exec, particles_, ws.wall[w]);
+      if (peak.ratio > site.ratio) {
+        site = {peak.ratio, peak.index, -1, static_cast<int>(w)};
+      }
+    }
+  });
+  return site;
+}
+
 std::vector<Vec3> Engine::positions() const { return to_vec3(particles_.x, particles_.n); }
 std::vector<Vec3> Engine::velocities() const { return to_vec3(particles_.v, particles_.n); }
 std::vector<Vec3> Engine::angular_velocities() const { return to_vec3(particles_.w, particles_.n); }

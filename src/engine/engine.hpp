@@ -77,6 +77,15 @@ struct Measurements {
   std::vector<WallLoad> walls;    // same order as walls()
 };
 
+// The largest contact overlap relative to the radius of the smaller ball (ball-ball) or of
+// the ball (ball-wall), and where it is: the stability guard's overlap check.
+struct OverlapSite {
+  double ratio = 0;
+  int ball = -1;   // -1: nothing touches
+  int other = -1;  // the second ball of a ball-ball contact, else -1
+  int wall = -1;   // the wall of a ball-wall contact, else -1
+};
+
 // Host copy of one clump's state (Engine::clumps()).
 struct ClumpState {
   Vec3 x{0, 0, 0};                      // m, centre of mass
@@ -173,6 +182,7 @@ class Engine {
   double max_radius() const { return max_radius_; }  // m, largest ball radius
 
   Measurements measure();
+  OverlapSite largest_overlap();
   // Loads of the walls alone (cheaper than measure(); the servo's input).
   std::vector<WallLoad> wall_loads();
 

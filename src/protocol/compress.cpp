@@ -46,22 +46,6 @@ std::vector<ServoTarget> servo_targets(const Scene& scene) {
 
 namespace {
 
-void check_finite(const Engine& engine, const Measurements& m) {
-  auto fail = [&](const std::string& what) {
-    throw UnstableRun(fmt::format(
-        "numerical instability at step {} (t = {:.6g} s): {} is not finite; the timestep "
-        "{:.6g} s is probably too large for the contact stiffness (lower timestep.safety or "
-        "timestep.fixed, or raise material.density_scale)",
-        engine.step_count(), engine.time(), what, engine.timestep()));
-  };
-  if (!std::isfinite(m.kinetic_energy)) fail("the kinetic energy");
-  if (!std::isfinite(m.stored_energy)) fail("the contact energy");
-  if (!std::isfinite(m.mean_unbalanced)) fail("the unbalanced force");
-  for (std::size_t w = 0; w < m.walls.size(); ++w)
-    if (!std::isfinite(m.walls[w].stress))
-      fail("the stress on wall '" + engine.walls()[w].name + "'");
-}
-
 // Platens closer than one ball diameter hold no specimen between them any more: a collapsed
 // specimen (or one squeezed out past the platen rims) whose strains would be meaningless from
 // here on. This stop is always on, whatever the scene's failure settings.
@@ -87,6 +71,7 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
   MainStageReport report;
   MainStageState& st = report.state;
   KineticEnergyGuard energy_guard(run.max_kinetic_growth);
+  StabilityGuard guard(run);
   BoundaryWork work;
   // The energy balance needs every external source: not with gravity or a deforming box.
   const Vec3d& g = scene.motion.gravity;
@@ -109,6 +94,7 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
     st.start_step = engine.step_count();
     st.start_time = engine.time();
   }
+  guard.check_start(engine, scene);
   const AxialStrainGauge gauge(st.length0);
   const std::int64_t max_steps = run.steps > 0 ? run.steps : INT64_MAX;
 
@@ -116,7 +102,7 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
   // limit and against a multiple of the slowest rate seen so far (the secondary creep rate).
   auto measure_and_record = [&] {
     const Measurements m = engine.measure();
-    check_finite(engine, m);
+    guard.check_record(engine, m);
     const double strain = gauge.strain(engine);
     record(engine, m, strain);
     if (st.recorded_at < 0) st.energy_start = m.kinetic_energy + m.stored_energy;
@@ -126,10 +112,12 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
     const std::optional<double> supplied =
         balance ? std::optional<double>(st.energy_start + work.state().absolute) : std::nullopt;
     if (const auto blown = energy_guard.check(m.kinetic_energy, m.stored_energy, supplied))
-      throw UnstableRun(fmt::format(
-          "numerical instability at step {} (t = {:.6g} s): {}; lower timestep.safety (the "
-          "timestep is {:.6g} s) or check the contact law's stiffness and viscosities",
-          engine.step_count(), engine.time(), *blown, engine.timestep()));
+      guard.trip(
+          "kinetic_energy",
+          fmt::format(
+              "numerical instability at step {} (t = {:.6g} s): {}; lower timestep.safety (the "
+              "timestep is {:.6g} s) or check the contact law's stiffness and viscosities",
+              engine.step_count(), engine.time(), *blown, engine.timestep()));
     st.recent_time.push_back(engine.time());
     st.recent_strain.push_back(strain);
     if (st.recent_time.size() > static_cast<std::size_t>(run.failure_window) + 1) {
@@ -205,8 +193,10 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
       servo.update(engine, servo_every);
       st.servo_error = servo.relative_error();
     }
-    if (scene.timestep.update_every > 0 && done % scene.timestep.update_every == 0)
+    if (scene.timestep.update_every > 0 && done % scene.timestep.update_every == 0) {
       st.timestep = choose_timestep(engine, scene.timestep, false);
+      guard.check_start(engine, scene);
+    }
     if (done % run.history_every == 0) measure_and_record();
   }
   if (st.recorded_at != done) measure_and_record();
@@ -215,6 +205,7 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
   report.simulated_time = engine.time() - st.start_time;
   report.axial_strain = gauge.strain(engine);
   report.servo_error = servo.relative_error();
+  report.guard_warnings = guard.warnings();
   return report;
 }
 

@@ -10,6 +10,7 @@
 #include "engine/engine.hpp"
 #include "protocol/energy_guard.hpp"
 #include "protocol/servo.hpp"
+#include "protocol/stability_guard.hpp"
 #include "protocol/timestep_choice.hpp"
 #include "scene/scene.hpp"
 
@@ -59,6 +60,7 @@ struct MainStageReport {
   TimestepChoice timestep;
   double servo_error = 0;  // relative stress error of the servo-controlled walls at the end
   MainStageState state;    // at the end
+  std::vector<std::string> guard_warnings;  // run.guard = "warn": the checks that tripped
 };
 
 // P = q (eta - 1/3) of a triaxial creep scene (Eq. 7.1-7.2).
@@ -78,9 +80,5 @@ using StageHook = std::function<void(const Engine&, const MainStageState&)>;
 // from that state (the engine restored from the same checkpoint) instead of starting.
 MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorder& record,
                                const MainStageState* resume = nullptr, const StageHook& hook = {});
-
-struct UnstableRun : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 }  // namespace dem

@@ -453,6 +453,12 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
                                              : "unstable";
   summary["resumed"] = resumed.has_value();
   summary["stop_reason"] = outcome.message;
+  JsonValue guard = JsonValue::object();
+  guard["mode"] = scene.run.guard;
+  JsonValue warned = JsonValue::array();
+  for (const std::string& w : main.guard_warnings) warned.push_back(w);
+  guard["warnings"] = warned;
+  summary["guard"] = guard;
   summary["n_steps"] = main_steps;
   summary["timestep_s"] = engine.timestep();
   summary["timestep"] = timestep_json(main.timestep);

@@ -61,6 +61,9 @@ RunSettings read_run(const std::string& file, const toml::table& root) {
   r.integer("history_every", s.history_every, 1);
   r.integer("snapshot_every", s.snapshot_every, 0);
   r.number("max_kinetic_growth", s.max_kinetic_growth, kNonNegative);
+  r.choice("guard", s.guard, {"stop", "warn"});
+  r.number("max_overlap", s.max_overlap, kNonNegative);
+  r.number("max_burgers_step", s.max_burgers_step, kNonNegative);
   r.integer("servo_every", s.servo_every, 1);
   r.number("gauge_thickness", s.gauge_thickness, kUnitAboveZero);
   r.number("max_strain_rate", s.max_strain_rate, kNonNegative);

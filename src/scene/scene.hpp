@@ -35,6 +35,12 @@ struct RunSettings {
   std::uint64_t seed = 1;           // random seed (packing)
   std::int64_t snapshot_every = 0;  // steps between ParaView snapshots (0: none)
   double max_kinetic_growth = 100;  // stability guard (protocol/energy_guard.hpp; 0: off)
+  // Stability guard (protocol/stability_guard.hpp): what a tripped check does ("stop": the
+  // run ends as unstable, exit 3; "warn": one warning per check, kept in summary.json).
+  // Non-finite values always stop.
+  std::string guard = "stop";
+  double max_overlap = 0.25;      // largest contact overlap / radius of the smaller ball (0: off)
+  double max_burgers_step = 0.1;  // largest dt K/C of a Burgers element (0: off)
 };
 
 struct MaterialSettings {

@@ -172,6 +172,12 @@ std::string show_scene(const Scene& s) {
         "steps, between snapshots (DIR/snapshots.xdmf; 0: none)");
   p.key("max_kinetic_growth", real(s.run.max_kinetic_growth),
         "-, stop when the kinetic energy exceeds the stored one after growing this many times");
+  p.key("guard", text(s.run.guard),
+        "-, a tripped stability check: \"stop\" (exit 3) | \"warn\" (non-finite always stops)");
+  p.key("max_overlap", real(s.run.max_overlap),
+        "-, guard: largest overlap / radius of the smaller ball (0: off)");
+  p.key("max_burgers_step", real(s.run.max_burgers_step),
+        "-, guard: largest dt K/C of a Burgers element (0: off)");
   p.key("servo_every", s.run.servo_every, "steps, between servo updates");
   p.key("gauge_thickness", real(s.run.gauge_thickness),
         "-, radial gauge band height / sample height");

@@ -207,7 +207,9 @@ TEST(Specimen, PlatensCloserThanABallEndTheRunAsACollapse) {
                                "--set", "wall[3].point=[0, 0, 0.016]",
                                "--set", "wall[3].normal=[0, 0, -1]",
                                "--set", "wall[3].kn=1e-3",
-                               "--set", "wall[3].velocity=[0, 0, -5]"});
+                               "--set", "wall[3].velocity=[0, 0, -5]",
+                               // the stiffless platen overlaps the balls by design
+                               "--set", "run.max_overlap=0"});
   ASSERT_EQ(r.status, 0) << r.describe();
   const std::string s = read_text_file(out / "summary.json");
   expect_failure_stop(s, "failure: the platens are");

@@ -49,6 +49,9 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.run.history_every, b.run.history_every);
   EXPECT_EQ(a.run.snapshot_every, b.run.snapshot_every);
   EXPECT_DOUBLE_EQ(a.run.max_kinetic_growth, b.run.max_kinetic_growth);
+  EXPECT_EQ(a.run.guard, b.run.guard);
+  EXPECT_DOUBLE_EQ(a.run.max_overlap, b.run.max_overlap);
+  EXPECT_DOUBLE_EQ(a.run.max_burgers_step, b.run.max_burgers_step);
   EXPECT_EQ(a.run.servo_every, b.run.servo_every);
   EXPECT_DOUBLE_EQ(a.run.gauge_thickness, b.run.gauge_thickness);
   EXPECT_DOUBLE_EQ(a.run.max_strain_rate, b.run.max_strain_rate);
@@ -359,6 +362,9 @@ TEST(Scene, ShowLoadRoundTripWithEveryFieldChanged) {
   a.prepare = {true, 50.0, 2e-3, 100, 5000, 10, 5, 1.02, 7, 0.05, "isotropic-servo", "ring", 1e4};
   a.run.snapshot_every = 250;
   a.run.max_kinetic_growth = 30;
+  a.run.guard = "warn";
+  a.run.max_overlap = 0.1;
+  a.run.max_burgers_step = 0.05;
   a.clumps = {true, 0.5, 1.1, 9, 1e7, 500.0, 4, 1234, 1.8, "plate"};
   expect_same_scene(a, load_scene_text(show_scene(a), "shown.toml"));
 }

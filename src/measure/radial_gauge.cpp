@@ -34,10 +34,10 @@ RadialGauges::RadialGauges(const std::vector<Vec3>& x, const std::vector<double>
     for (int k : band)
       if (distance(x[k]) > outer - shell) balls_.push_back(k);
   }
-  if (balls_.empty()) throw std::runtime_error("radial gauges: no ball on the circumference");
+  if (balls_.empty()) throw NoGaugeBalls("radial gauges: no ball on the circumference");
   for (int k : balls_) {
     rho0_.push_back(distance(x[k]));
-    if (!(rho0_.back() > 0)) throw std::runtime_error("radial gauges: a gauge ball is on the axis");
+    if (!(rho0_.back() > 0)) throw NoGaugeBalls("radial gauges: a gauge ball is on the axis");
   }
 }
 

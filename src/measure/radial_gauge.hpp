@@ -5,6 +5,7 @@
 #pragma once
 
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "measure/measurement_sphere.hpp"
@@ -23,6 +24,11 @@ struct GaugeOptions {
   // largest (radial distance + radius) in the band and shell <= 0 meaning one mean ball
   // diameter (of the balls in the band).
   double shell = 0;  // m
+};
+
+// A sample with no ball to put a gauge on (a handful of balls, all on the axis).
+struct NoGaugeBalls : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 class RadialGauges {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "measure/engine_sample.hpp"
 #include "measure/strain_measures.hpp"
@@ -15,8 +16,18 @@ std::optional<SampleGauges> SampleGauges::attach(const Engine& engine, double ga
   options.thickness = gauge_thickness;
   for (const WallState& w : engine.walls())
     if (w.type == kCylinder && w.active) options.wall_radius = w.radius;
-  return SampleGauges(RadialGauges(engine.positions(), engine.radii(), *s, options),
-                      sample_spheres(*s));
+  try {
+    return SampleGauges(RadialGauges(engine.positions(), engine.radii(), *s, options),
+                        sample_spheres(*s));
+  } catch (const NoGaugeBalls& e) {
+    // A few balls between platens (a single ball, two): the run goes on with its axial
+    // measurements; the sample strains need a circumference.
+    std::fprintf(stderr,
+                 "dem: warning: %s; the run goes on without radial, volumetric and "
+                 "distortional strain\n",
+                 e.what());
+    return std::nullopt;
+  }
 }
 
 SampleReading SampleGauges::read(const Engine& engine, double axial_strain) const {

@@ -99,4 +99,11 @@ inline std::string json_string(const std::string& json, const std::string& key) 
   return json_raw(json, key).value_or("<absent>");
 }
 
+// The JSON text from the first `"key":` on, so that later lookups stay inside that member.
+inline std::string member(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\":");
+  EXPECT_NE(at, std::string::npos) << key << " missing";
+  return at == std::string::npos ? std::string() : json.substr(at);
+}
+
 }  // namespace dem::e2e

@@ -12,13 +12,6 @@
 namespace dem::e2e {
 namespace {
 
-// The JSON text from the first `"key":` on, so that later lookups stay inside that member.
-std::string member(const std::string& json, const std::string& key) {
-  const auto at = json.find("\"" + key + "\":");
-  EXPECT_NE(at, std::string::npos) << key << " missing";
-  return at == std::string::npos ? std::string() : json.substr(at);
-}
-
 TEST(Specimen, PreparedThousandBallSpecimenMeetsTheCriteria) {
   DEM_REQUIRE_OPENMP();
   const fs::path out = test_dir() / "v11";
@@ -196,18 +189,12 @@ TEST(Specimen, StrainRateFailureEndsTheRunCleanly) {
 // and the strain computed from the distance between them.
 TEST(Specimen, PlatensCloserThanABallEndTheRunAsACollapse) {
   const fs::path out = test_dir() / "collapse";
-  const DemResult r = run_dem({"run",   compress_smoke(),
-                               "--out", out.string(),
-                               "--set", "run.steps=40000",
-                               "--set", "run.history_every=20",
-                               "--set", "wall[1].name=cap",
-                               "--set", "wall[1].velocity=[0, 0, 0]",
-                               "--set", "wall[3].name=top",
-                               "--set", "wall[3].radius=4e-3",
-                               "--set", "wall[3].point=[0, 0, 0.016]",
-                               "--set", "wall[3].normal=[0, 0, -1]",
-                               "--set", "wall[3].kn=1e-3",
-                               "--set", "wall[3].velocity=[0, 0, -5]",
+  const DemResult r = run_dem({"run", compress_smoke(), "--out", out.string(), "--set",
+                               "run.steps=40000", "--set", "run.history_every=20", "--set",
+                               "wall[1].name=cap", "--set", "wall[1].velocity=[0, 0, 0]", "--set",
+                               "wall[3].name=top", "--set", "wall[3].radius=4e-3", "--set",
+                               "wall[3].point=[0, 0, 0.016]", "--set", "wall[3].normal=[0, 0, -1]",
+                               "--set", "wall[3].kn=1e-3", "--set", "wall[3].velocity=[0, 0, -5]",
                                // the stiffless platen overlaps the balls by design
                                "--set", "run.max_overlap=0"});
   ASSERT_EQ(r.status, 0) << r.describe();

@@ -196,8 +196,10 @@ int main(int argc, char** argv) {
     if (*cmd_info) return info();
     if (tradeoff) {
       const int status = dem::run_tradeoff(*tradeoff);
-      const int plot = dem::driver::run_python_tool("tradeoff", "dem_tradeoff_plot.py",
-                                                    {tradeoff->sweep.out_dir});
+      const std::string& dir = tradeoff->sweep.out_dir;
+      const int overlay = dem::driver::run_python_tool("tradeoff", "dem_sweep_plot.py", {dir});
+      const int plot = dem::driver::run_python_tool("tradeoff", "dem_tradeoff_plot.py", {dir});
+      if (status == 0 && overlay != 0) return overlay;
       return status != 0 ? status : plot;
     }
     if (sweep) {

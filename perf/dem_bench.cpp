@@ -12,9 +12,12 @@
 //    then S timed steps of Engine::cycle; prints one machine-readable line
 //      DEM_BENCH N=... threads=... steps=... seconds=... pps=... contacts_per_ball=... ...
 //    pps = N x S / seconds (particle-steps per second); ns_per_contact_update = seconds /
-//    (S x touching-or-bonded contacts at the end), the whole step's cost per contact.
+//    (S x touching-or-bonded contacts at the end), the whole step's cost per contact;
+//    peak_rss_bytes = the process's peak resident memory (preparation included).
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
+
+#include <sys/resource.h>
 
 #include <chrono>
 #include <cstdio>
@@ -26,6 +29,14 @@
 #include "scene/scene_error.hpp"
 
 namespace {
+
+// Peak resident memory of the process so far (bytes): pack preparation included, so an
+// upper bound on what the engine holds.
+long long peak_rss_bytes() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<long long>(u.ru_maxrss) * 1024;  // Linux reports kB
+}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -77,11 +88,13 @@ int run(const dem::Scene& scene, int threads, std::int64_t warmup, std::int64_t 
   fmt::print(
       "DEM_BENCH N={} threads={} steps={} seconds={:.6f} pps={:.0f} contacts_per_ball={:.3f} "
       "pairs_per_ball={:.3f} builds={} warmup={} warmup_seconds={:.3f} dt={:.6g} "
-      "t_crit={:.6g} backend={} model={} bonds={} ns_per_contact_update={:.3f}\n",
+      "t_crit={:.6g} backend={} model={} bonds={} ns_per_contact_update={:.3f} "
+      "peak_rss_bytes={}\n",
       n, concurrency, steps, seconds, pps, m.coordination,
       static_cast<double>(engine->pair_count()) / n, builds, warmup, warm_s, dt.dt, dt.t_crit,
       dem::backend_name(backend), scene.contact.model, m.bonds,
-      m.contacts > 0 ? seconds * 1e9 / (static_cast<double>(steps) * m.contacts) : 0.0);
+      m.contacts > 0 ? seconds * 1e9 / (static_cast<double>(steps) * m.contacts) : 0.0,
+      peak_rss_bytes());
   return 0;
 }
 

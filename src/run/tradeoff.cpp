@@ -22,8 +22,7 @@ struct MemberHistory {
 MemberHistory read_history(const std::string& run_dir) {
   const std::string path = run_dir + "/history.h5";
   MemberHistory h;
-  std::vector<double> t = HistoryWriter::read_column(path, "time");
-  for (double& x : t) x -= t.empty() ? 0.0 : t.front();
+  const std::vector<double> t = time_from_first(HistoryWriter::read_column(path, "time"));
   const std::vector<std::string> columns = HistoryWriter::list_datasets(path);
   auto series = [&](const char* name) {
     TimeSeries s;

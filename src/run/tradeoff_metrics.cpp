@@ -48,6 +48,12 @@ bool ends_with(const std::string& s, const std::string& tail) {
 
 }  // namespace
 
+std::vector<double> time_from_first(std::vector<double> t) {
+  const double t0 = t.empty() ? 0.0 : t.front();
+  for (double& x : t) x -= t0;
+  return t;
+}
+
 SeriesError series_error(const TimeSeries& ref, const TimeSeries& m, double t_from) {
   SeriesError e;
   if (ref.t.empty() || m.t.empty()) return e;

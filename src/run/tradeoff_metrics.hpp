@@ -15,6 +15,10 @@ struct TimeSeries {
   std::vector<double> t, y;
 };
 
+// `t` shifted so that the first record is at 0 (a history's time counts from the specimen's
+// start, which differs between members that prepare their own).
+std::vector<double> time_from_first(std::vector<double> t);
+
 struct SeriesError {
   double relative_l2 = std::numeric_limits<double>::quiet_NaN();   // sqrt(sum e^2 / sum y_ref^2)
   double relative_max = std::numeric_limits<double>::quiet_NaN();  // max|e| / max|y_ref|

@@ -65,6 +65,16 @@ TEST(TradeoffMetrics, ErrorsBeforeTheTransientEndAreLeftOut) {
   EXPECT_TRUE(std::isnan(peak_after(m, 5.0)));
 }
 
+// Members that prepared their own specimen start their main stage at other times.
+TEST(TradeoffMetrics, TimeCountsFromTheFirstRecord) {
+  const std::vector<double> t = time_from_first({0.625, 0.75, 1.0});
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[0], 0.0);
+  EXPECT_EQ(t[1], 0.125);
+  EXPECT_EQ(t[2], 0.375);
+  EXPECT_TRUE(time_from_first({}).empty());
+}
+
 TEST(TradeoffMetrics, RelativeDifferenceNeedsBothValues) {
   EXPECT_NEAR(relative_difference(1.1, 1.0), 0.1, 1e-15);
   EXPECT_NEAR(relative_difference(-0.9, -1.0), 0.1, 1e-15);

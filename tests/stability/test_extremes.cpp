@@ -91,21 +91,22 @@ TEST(Extremes, TimestepFractionsOfCritical) {
   EXPECT_LT(std::abs(results_number(slow, "axial_strain")), 0.1);
 }
 
+// The smoke's Burgers dashpots (Table 6.3: cm 4.5e6, ck 3.5e6 N s/m) scaled by 1e-6.
+const std::vector<std::string> kTinyViscosities = {
+    "contact.burgers.tension.cm=4.5", "contact.burgers.tension.ck=3.5",
+    "contact.burgers.shear.cm=4.5", "contact.burgers.shear.ck=3.5"};
+
 // Viscosities 1e-6 x the table: dt K/C far beyond the accurate range, stopped at the start.
 TEST(Extremes, BurgersViscositiesAMillionTimesSmallerAreStopped) {
-  run_extreme(burgers_smoke(),
-              {"contact.burgers.tension.cm=4.5", "contact.burgers.tension.ck=3.5",
-               "contact.burgers.shear.cm=4.5", "contact.burgers.shear.ck=3.5"},
-              Expect::guard_stop, "Burgers step beyond the accurate range");
+  run_extreme(burgers_smoke(), kTinyViscosities, Expect::guard_stop,
+              "Burgers step beyond the accurate range");
 }
 
 // The same stopped scene runs on with run.guard = "warn", its warning kept in summary.json.
 TEST(Extremes, GuardWarnGoesOnAndKeepsTheWarning) {
-  const std::string s = run_extreme(
-      burgers_smoke(),
-      {"contact.burgers.tension.cm=4.5", "contact.burgers.tension.ck=3.5",
-       "contact.burgers.shear.cm=4.5", "contact.burgers.shear.ck=3.5", "run.guard=\"warn\""},
-      Expect::either);
+  std::vector<std::string> sets = kTinyViscosities;
+  sets.push_back("run.guard=\"warn\"");
+  const std::string s = run_extreme(burgers_smoke(), sets, Expect::either);
   ASSERT_FALSE(s.empty());
   EXPECT_NE(s.find("Burgers step beyond the accurate range"), std::string::npos) << s;
 }

@@ -92,12 +92,16 @@ void compute_pair_forces(const Exec& exec, const Law& law, const ParticleViews& 
     return;
   }
 #endif
-  auto offset = set.pairs.offset;
+  // One work item per pair, not per ball: the half list gives balls unequal pair counts
+  // (a periodic box puts the wrap-around pairs on the low indices), so splitting the balls
+  // evenly left one thread waiting for the other at every step. The first ball's state is
+  // reloaded per pair, from cache: consecutive pairs share it.
+  auto first = set.pairs.first;
   Kokkos::parallel_for(
-      "pair_forces", Kokkos::RangePolicy<Exec>(exec, 0, p.n), KOKKOS_LAMBDA(const int i) {
-        const V3 xi = load3(p.x, i), vi = load3(p.v, i), wi = load3(p.w, i);
-        const Real ri = p.radius(i), mi = p.mass(i);
-        for (int k = offset(i); k < offset(i + 1); ++k) pk(i, k, xi, vi, wi, ri, mi);
+      "pair_forces", Kokkos::RangePolicy<Exec>(exec, 0, set.pairs.count),
+      KOKKOS_LAMBDA(const int k) {
+        const int i = first(k);
+        pk(i, k, load3(p.x, i), load3(p.v, i), load3(p.w, i), p.radius(i), p.mass(i));
       });
 }
 

@@ -19,7 +19,11 @@ struct FilmParams {
   Real initial_factor = 0;       // T_TF(A_init), set by prepare()
 
   KOKKOS_INLINE_FUNCTION Real stiffening(Real a) const {
-    return dpow(a / a0, (creep_exponent + 1) / creep_exponent) + 1;
+    const Real r = a / a0;
+    // n = 1 (the linear range, every scene of the study) squares: pow costs as much as the
+    // rest of the contact update.
+    if (creep_exponent == 1) return r * r + 1;
+    return dpow(r, (creep_exponent + 1) / creep_exponent) + 1;
   }
   void prepare() { initial_factor = stiffening(aspect_ratio); }
 };
@@ -35,6 +39,9 @@ struct FilmHistory {
     f("film_aspect_ratio", aspect_ratio);
   }
 };
+
+// x^(3/2) for x > 0 as x sqrt(x): one square root instead of a pow call (within 1.5 ulp).
+KOKKOS_INLINE_FUNCTION Real pow_three_halves(Real x) { return x * dsqrt(x); }
 
 // Advances the film by the separation change dU (m, > 0 opening). A film squeezed to
 // T <= 0 (an overlap of 2 T0 beyond formation) has no aspect ratio: A is marked -1 and
@@ -52,9 +59,9 @@ KOKKOS_INLINE_FUNCTION void film_advance(const FilmParams& p, const FilmHistory&
   if (t_new <= 0)
     a = -1;
   else if (a > 0)
-    a = a * dpow(t / t_new, Real(1.5));
+    a = a * pow_three_halves(t / t_new);
   else
-    a = p.aspect_ratio * dpow(p.half_thickness / t_new, Real(1.5));
+    a = p.aspect_ratio * pow_three_halves(p.half_thickness / t_new);
   h.half_thickness(k) = t_new;
   h.aspect_ratio(k) = a;
 }

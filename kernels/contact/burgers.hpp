@@ -45,6 +45,19 @@ KOKKOS_INLINE_FUNCTION BurgersStep burgers_step_coefficients(const BurgersParams
   return s;
 }
 
+// The coefficients for every parameter scaled by `scale` (the film factor, SPEC 5.5) from
+// those of the unscaled ones: Kk/Ck and so A and B do not change, and
+//   1/C -> scale/C,  D -> D/scale,  dt/(2 Ck A) -> dt/(2 Ck A)/scale.
+// One division per contact and step instead of the six of burgers_step_coefficients.
+KOKKOS_FORCEINLINE_FUNCTION BurgersStep scaled_step(const BurgersStep& s, Real scale) {
+  const Real inv = 1 / scale;
+  BurgersStep out = s;
+  out.inv_c = s.inv_c * scale;
+  out.d = s.d * inv;
+  out.h_over_a = s.h_over_a * inv;
+  return out;
+}
+
 // One centred step for a displacement increment du = u(t+1) - u(t):
 //   f(t+1)  = [du + (1 - B/A) uk(t) - D f(t)] / C
 //   uk(t+1) = [B uk(t) + dt/(2 Ck) (f(t+1) + f(t))] / A

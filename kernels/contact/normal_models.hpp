@@ -118,8 +118,7 @@ struct BurgersNormal {
       if (u0 > 0) f = uk = 0;
       const Real du = u - dmin(u0, Real(0));
       if constexpr (Film)
-        burgers_advance(burgers_step_coefficients(tension.scaled(tension_scale(h, k)), dt), du, f,
-                        uk);
+        burgers_advance(scaled_step(tension_step, tension_scale(h, k)), du, f, uk);
       else
         burgers_advance(tension_step, du, f, uk);
     }

@@ -667,3 +667,25 @@ TEST(BurgersTimestep, CriticalStepUsesTheInstantaneousStiffness) {
 
 }  // namespace
 }  // namespace dem
+
+namespace dem {
+namespace {
+
+// The film factor scales all four parameters of the tensile set; the step coefficients of
+// the scaled set follow from the unscaled ones (kernels/contact/burgers.hpp, scaled_step).
+TEST(BurgersElement, ScaledStepEqualsTheCoefficientsOfTheScaledParameters) {
+  const BurgersParams p{1e7, 1e5, 5e6, 1e4};
+  const Real dt = 2e-5;
+  for (const Real s : {Real(0.013), Real(0.2), Real(1), Real(7.5), Real(310)}) {
+    const BurgersStep want = burgers_step_coefficients(p.scaled(s), dt);
+    const BurgersStep got = scaled_step(burgers_step_coefficients(p, dt), s);
+    EXPECT_NEAR(got.inv_c, want.inv_c, 1e-13 * std::abs(want.inv_c)) << s;
+    EXPECT_NEAR(got.d, want.d, 1e-13 * std::abs(want.d)) << s;
+    EXPECT_NEAR(got.h_over_a, want.h_over_a, 1e-13 * std::abs(want.h_over_a)) << s;
+    EXPECT_NEAR(got.b_over_a, want.b_over_a, 1e-15) << s;
+    EXPECT_NEAR(got.kelvin_mix, want.kelvin_mix, 1e-13 * std::abs(want.kelvin_mix)) << s;
+  }
+}
+
+}  // namespace
+}  // namespace dem

@@ -6,6 +6,9 @@
 // box is applied here too (`box` is the box after this step's deformation). Returns the
 // largest squared displacement since the last neighbour build (the rebuild trigger).
 // Members of clumps only get their force and moment here; move_clumps moves them.
+// The net force and moment of a free ball are stored only when `mp.store_forces` is set (the
+// last step before the engine is read): nothing inside a step reads them, and at 1e6 balls
+// the two stores are 5 % of the memory traffic.
 #pragma once
 
 #include "kernels/box.hpp"
@@ -33,6 +36,7 @@ struct MotionParams {
   Real gravity[3] = {0, 0, 0};
   Real alpha = 0;             // local damping coefficient
   Real remap[3] = {1, 1, 1};  // affine box deformation of this step (periodic axes)
+  bool store_forces = true;   // keep F and M of free balls in p.f, p.m
 };
 
 // Local non-viscous damping: each component reduced by alpha |F_c| sign(v_c).
@@ -80,8 +84,10 @@ double integrate(const Exec& exec, const ParticleViews& p, const PairData& set,
       return;
     }
     f = f + mb * V3{mp.gravity[0], mp.gravity[1], mp.gravity[2]};
-    store3(p.f, b, f);
-    store3(p.m, b, m);
+    if (mp.store_forces) {
+      store3(p.f, b, f);
+      store3(p.m, b, m);
+    }
     const Real dtm = mp.dt / mb, dti = mp.dt / p.inertia(b);
     vb = vb +
          dtm * V3{damp(f.x, vb.x, mp.alpha), damp(f.y, vb.y, mp.alpha), damp(f.z, vb.z, mp.alpha)};

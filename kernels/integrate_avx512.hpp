@@ -29,6 +29,7 @@ double integrate_avx512(const Exec& exec, const ParticleViews& p, const PairData
   const double* mass = p.mass.data();
   const double* inertia = p.inertia.data();
   const double dt = mp.dt, alpha = mp.alpha;
+  const bool store_forces = mp.store_forces;
   double g[3], lo[3], hi[3], len[3], half[3], remap[3];
   int periodic[3];
   for (int a = 0; a < 3; ++a) {
@@ -60,8 +61,10 @@ double integrate_avx512(const Exec& exec, const ParticleViews& p, const PairData
         const __m512d zero = _mm512_setzero_pd();
         const __m512d mb = _mm512_loadu_pd(mass + b0);
         f = add(f, W3{mul(mb, set1(g[0])), mul(mb, set1(g[1])), mul(mb, set1(g[2]))});
-        store_aos(fo + 3 * b0, f);
-        store_aos(mo + 3 * b0, m);
+        if (store_forces) {
+          store_aos(fo + 3 * b0, f);
+          store_aos(mo + 3 * b0, m);
+        }
         const __m512d dtm = _mm512_div_pd(set1(dt), mb);
         const __m512d dti = _mm512_div_pd(set1(dt), _mm512_loadu_pd(inertia + b0));
         // damp(f, v): f - (alpha |f|) sign(v), with dabs and dsign as in kernels/math.hpp.

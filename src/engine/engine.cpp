@@ -218,6 +218,7 @@ void Engine::cycle_impl(const Exec& exec, std::int64_t steps) {
         contacts_);
     const WallSet ws = device_walls();
     const Box next = deformed_box(mp);
+    mp.store_forces = s + 1 == steps;  // read only between cycle calls (measurements)
     double d2 = integrate(exec, particles_, pd, ws, laws, wall_state_, next, mp, clumps_.n > 0);
     if (clumps_.n > 0) d2 = std::max(d2, move_clumps(exec, clumps_, particles_, next, clump_mp));
     box_ = next;

@@ -1,7 +1,7 @@
 // A tiny JSON value (null, bool, int64, double, string, array, object) for summary.json.
 // Objects keep insertion order so files diff cleanly between runs; doubles are written with
 // 17 significant digits so they read back bit for bit, and NaN/inf (not JSON) as null.
-// Write-only: nothing in the engine parses JSON. Host-only.
+// Read back by output/json_reader.hpp (summaries of runs made by another process). Host-only.
 #pragma once
 
 #include <concepts>

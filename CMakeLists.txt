@@ -86,16 +86,28 @@ target_include_directories(dem_kernels INTERFACE ${CMAKE_SOURCE_DIR})
 target_link_libraries(dem_kernels INTERFACE Kokkos::kokkos dem_flags)
 
 file(GLOB_RECURSE DEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
-add_library(dem_core STATIC ${DEM_SOURCES} ${CMAKE_BINARY_DIR}/generated/default_scene.cpp)
-target_include_directories(dem_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(dem_core PUBLIC dem_kernels tomlplusplus::tomlplusplus fmt::fmt Eigen3::Eigen
-                      HDF5::HDF5)
-target_compile_definitions(dem_core PUBLIC DEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-
-add_executable(dem drivers/dem.cpp)
-target_link_libraries(dem PRIVATE dem_core CLI11::CLI11)
-target_include_directories(dem PRIVATE ${CMAKE_SOURCE_DIR})
-target_compile_definitions(dem PRIVATE DEM_TOOLS_DIR="${CMAKE_SOURCE_DIR}/tools")
+# The engine library and the `dem` executable on it; `kernels` carries the precision.
+function(dem_engine core exe kernels)
+  add_library(${core} STATIC ${ARGN} ${DEM_SOURCES} ${CMAKE_BINARY_DIR}/generated/default_scene.cpp)
+  target_include_directories(${core} PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src
+                             ${CMAKE_BINARY_DIR}/generated)
+  target_link_libraries(${core} PUBLIC ${kernels} tomlplusplus::tomlplusplus fmt::fmt
+                        Eigen3::Eigen HDF5::HDF5)
+  target_compile_definitions(${core} PUBLIC DEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_executable(${exe} ${ARGN} drivers/dem.cpp)
+  target_link_libraries(${exe} PRIVATE ${core} CLI11::CLI11)
+  target_include_directories(${exe} PRIVATE ${CMAKE_SOURCE_DIR})
+  target_compile_definitions(${exe} PRIVATE DEM_TOOLS_DIR="${CMAKE_SOURCE_DIR}/tools")
+endfunction()
+dem_engine(dem_core dem dem_kernels)
+# The float engine beside the double one, for scenes with run.precision = "float" (src/run/
+# precision.hpp): not built by default, `cmake --build build/openmp --target dem-float`.
+if(DEM_PRECISION STREQUAL "double")
+  add_library(dem_kernels_float INTERFACE)
+  target_link_libraries(dem_kernels_float INTERFACE dem_kernels)
+  target_compile_definitions(dem_kernels_float INTERFACE DEM_SINGLE_PRECISION=1)
+  dem_engine(dem_core_float dem-float dem_kernels_float EXCLUDE_FROM_ALL)
+endif()
 
 if(DEM_BUILD_TESTS)
   enable_testing()

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "drivers/plot_tool.hpp"
+#include "drivers/precision_exec.hpp"
 #include "drivers/run_flags.hpp"
 #include "engine/backend.hpp"
 #include "engine/kokkos_runtime.hpp"
@@ -159,6 +160,7 @@ int main(int argc, char** argv) {
     // Validate the scene before Kokkos starts or any output directory is touched.
     std::optional<dem::Scene> scene;
     std::optional<dem::driver::CheckpointEvery> every;
+    std::string wanted_precision;  // run.precision of the scene (sweeps: of the base scene)
     if (*cmd_run) every = dem::driver::parse_checkpoint_every(checkpoint_every);
     if (*cmd_run && !resume_dir.empty()) {
       dem::driver::check_resume_flags(resume_dir, scene_path, specimen, out_dir, overrides);
@@ -169,6 +171,9 @@ int main(int argc, char** argv) {
       if (!backend.empty()) overrides.push_back("run.backend=\"" + backend + "\"");
       scene = load(scene_path, overrides);
       dem::parse_backend(scene->run.backend);
+      wanted_precision = scene->run.precision;
+      if (*cmd_prepare || resume_dir.empty())
+        dem::require_specimen_for_other_precision(*scene, *cmd_prepare ? "" : specimen);
     }
     std::optional<dem::SweepOptions> sweep;
     if (*cmd_sweep) {
@@ -179,6 +184,8 @@ int main(int argc, char** argv) {
       // Validates the base scene; every member is validated before the first run.
       const dem::Scene base = load(scene_path, overrides);
       sweep->out_dir = out_dir.empty() ? "runs/" + base.run.name + "-sweep" : out_dir;
+      sweep->threads = threads;
+      wanted_precision = base.run.precision;
     }
     std::optional<dem::TradeoffOptions> tradeoff;
     if (*cmd_tradeoff) {
@@ -191,7 +198,11 @@ int main(int argc, char** argv) {
       dem::tradeoff_reference(*tradeoff);  // a bad --vary / --reference stops here
       const dem::Scene base = load(scene_path, overrides);
       tradeoff->sweep.out_dir = out_dir.empty() ? "runs/" + base.run.name + "-tradeoff" : out_dir;
+      tradeoff->sweep.threads = threads;
+      wanted_precision = base.run.precision;
     }
+    if (dem::needs_other_precision(wanted_precision))
+      dem::driver::exec_precision(wanted_precision, argv);
     dem::KokkosRuntime runtime(threads);
     if (*cmd_info) return info();
     if (tradeoff) {

@@ -22,6 +22,7 @@
 #include "protocol/prepare_stage.hpp"
 #include "protocol/scene_setup.hpp"
 #include "run/checkpoint_file.hpp"
+#include "run/precision.hpp"
 #include "run/sample_gauges.hpp"
 #include "run/sample_results.hpp"
 #include "run/specimen_stage.hpp"
@@ -197,6 +198,7 @@ JsonValue summary_header(const Scene& scene, Backend backend, int balls) {
   summary["kokkos_version"] = kokkos_version();
   summary["backend"] = backend_name(backend);
   summary["threads"] = backend_concurrency(backend);
+  summary["precision"] = built_precision();  // of state and forces; sums are double
   summary["scene"] = scene.source;
   summary["run_name"] = scene.run.name;
   summary["n_particles"] = balls;

@@ -6,8 +6,12 @@
 #include <cctype>
 #include <stdexcept>
 
+#include <filesystem>
+
+#include "output/json_reader.hpp"
 #include "output/json_writer.hpp"
 #include "output/run_directory.hpp"
+#include "run/precision.hpp"
 #include "scene/load_scene.hpp"
 
 namespace dem {
@@ -18,6 +22,27 @@ Scene load(const SweepOptions& o, const std::vector<std::string>& extra) {
   std::vector<std::string> all = o.overrides;
   all.insert(all.end(), extra.begin(), extra.end());
   return o.scene_path.empty() ? load_default_scene(all) : load_scene_file(o.scene_path, all);
+}
+
+// A member whose run.precision is not this build's: `dem run` of the sibling executable on
+// the same scene file and overrides (and specimen), its summary.json read back.
+RunOutcome run_in_sibling(const SweepOptions& o, const SweepMember& m, const Scene& scene,
+                          const RunOptions& opt) {
+  std::vector<std::string> args{"run"};
+  if (!o.scene_path.empty()) args.push_back(o.scene_path);
+  for (const std::string& ov : o.overrides) args.insert(args.end(), {"--set", ov});
+  for (const std::string& ov : m.overrides) args.insert(args.end(), {"--set", ov});
+  args.insert(args.end(), {"--out", opt.out_dir});
+  if (!opt.specimen.empty()) args.insert(args.end(), {"--specimen", opt.specimen});
+  if (o.threads > 0) args.insert(args.end(), {"--threads", std::to_string(o.threads)});
+  const std::string binary = precision_binary(scene.run.precision);
+  fmt::print("sweep: run.precision = \"{}\": running {}\n", scene.run.precision, binary);
+  RunOutcome r;
+  r.exit_code = run_process(binary, args);
+  const std::string summary = opt.out_dir + "/summary.json";
+  if (std::filesystem::is_regular_file(summary)) r.summary = read_json_file(summary);
+  if (r.exit_code != 0) r.message = fmt::format("{} exited with status {}", binary, r.exit_code);
+  return r;
 }
 
 // A directory-name-safe form of "key=value".
@@ -117,6 +142,12 @@ int run_sweep(const SweepOptions& o, std::vector<SweepResult>* results) {
   // Every member's scene is validated before any output: a bad value stops the sweep here.
   std::vector<Scene> scenes;
   for (const SweepMember& m : members) scenes.push_back(load(o, m.overrides));
+  const bool shared_specimen = sweep_reuses_specimen(o.axes) && load(o, {}).prepare.enabled;
+  for (const Scene& s : scenes)
+    if (needs_other_precision(s.run.precision)) {
+      precision_binary(s.run.precision);  // throws when it is not built
+      require_specimen_for_other_precision(s, shared_specimen ? "shared" : "");
+    }
   for (const Scene& s : scenes)
     if (s.clumps.enabled && sweep_reuses_specimen(o.axes))
       throw std::invalid_argument(
@@ -145,7 +176,9 @@ int run_sweep(const SweepOptions& o, std::vector<SweepResult>* results) {
     fmt::print("sweep: member {} of {}: {}\n", k + 1, members.size(), m.name);
     RunOptions opt = base;
     opt.out_dir = o.out_dir + "/" + m.name;
-    const RunOutcome r = run_scene(scenes[k], opt);
+    const RunOutcome r = needs_other_precision(scenes[k].run.precision)
+                             ? run_in_sibling(o, m, scenes[k], opt)
+                             : run_scene(scenes[k], opt);
     worst = std::max(worst, r.exit_code);
     const JsonValue& s = r.summary;
     csv += m.name;

@@ -59,8 +59,11 @@ struct MemberRow {
 
 std::string csv_number(double v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : ""; }
 std::string csv_number(std::optional<double> v) { return v ? csv_number(*v) : ""; }
-std::string csv_text(const std::string& v) {
-  return v.find_first_of(",\"") != std::string::npos ? "\"" + v + "\"" : v;
+std::string csv_text(const std::string& v) {  // RFC 4180: quoted, inner quotes doubled
+  if (v.find_first_of(",\"") == std::string::npos) return v;
+  std::string out = "\"";
+  for (char c : v) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
 }
 
 // A short terminal cell: percentages for relative errors, "-" where absent.

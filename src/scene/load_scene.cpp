@@ -62,6 +62,7 @@ RunSettings read_run(const std::string& file, const toml::table& root) {
   r.integer("snapshot_every", s.snapshot_every, 0);
   r.number("max_kinetic_growth", s.max_kinetic_growth, kNonNegative);
   r.choice("guard", s.guard, {"stop", "warn"});
+  r.optional_choice("precision", s.precision, {"double", "float"});
   r.number("max_overlap", s.max_overlap, kNonNegative);
   r.number("max_burgers_step", s.max_burgers_step, kNonNegative);
   r.integer("servo_every", s.servo_every, 1);

@@ -41,6 +41,9 @@ struct RunSettings {
   std::string guard = "stop";
   double max_overlap = 0.25;      // largest contact overlap / radius of the smaller ball (0: off)
   double max_burgers_step = 0.1;  // largest dt K/C of a Burgers element (0: off)
+  // "double" | "float": the type of state and forces; a build runs a scene of the other one
+  // in its sibling executable (run/precision.hpp). Empty: the build's own.
+  std::string precision;
 };
 
 struct MaterialSettings {

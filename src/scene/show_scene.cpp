@@ -2,6 +2,8 @@
 // with the names that load_scene reads (docs/scene-reference.md has the same table).
 #include "scene/show_scene.hpp"
 
+#include "kernels/types.hpp"
+
 #include <fmt/format.h>
 
 #include <iterator>
@@ -190,6 +192,9 @@ std::string show_scene(const Scene& s) {
   p.key("deviator_stress", real(s.run.deviator_stress), "Pa, triaxial creep deviator q (0: off)");
   p.key("stress_ratio", real(s.run.stress_ratio), "-, triaxial creep stress ratio eta = Sm/q");
   p.key("backend", text(s.run.backend), "-, \"default\" | \"serial\" | \"openmp\" | \"cuda\"");
+  const std::string own = sizeof(Real) == sizeof(double) ? "double" : "float";
+  p.key("precision", text(s.run.precision.empty() ? own : s.run.precision),
+        "-, \"double\" | \"float\" state and forces (unset: this build's, " + own + ")");
   p.key("seed", s.run.seed, "-, random seed (packing)");
 
   p.header("[material]");

@@ -122,6 +122,14 @@ void TableReader::choice(const char* key, std::string& out,
     fail(key, expected, in_quotes(out) + unset_note(n));
 }
 
+void TableReader::optional_choice(const char* key, std::string& out,
+                                  std::initializer_list<std::string_view> allowed) {
+  if (has(key))
+    choice(key, out, allowed);
+  else
+    find(key);  // known, for the list of allowed keys
+}
+
 void TableReader::name(const char* key, std::string& out) {
   const toml::node* n = find(key);
   if (n) {

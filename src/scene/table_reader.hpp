@@ -71,6 +71,9 @@ class TableReader {
   void seed(const char* key, std::uint64_t& out);
 
   void choice(const char* key, std::string& out, std::initializer_list<std::string_view> allowed);
+  // A choice without a default: left empty when absent, checked when present.
+  void optional_choice(const char* key, std::string& out,
+                       std::initializer_list<std::string_view> allowed);
 
   void name(const char* key, std::string& out);
 

@@ -81,6 +81,48 @@ TEST(Tradeoff, ElasticModuliErrorsOfTheTimestepFraction) {
   EXPECT_GT(as_number(rows[0].at("speed_up")), 1.5);  // three times fewer steps
 }
 
+// run.precision: the float member runs in dem-float (the sibling of dem), from the specimen
+// the double engine prepared; its strains stay close to the double reference but are not
+// bit-identical, and `dem run` of a float scene continues in dem-float.
+TEST(Tradeoff, FloatAgainstDoublePrecision) {
+  const std::string scene = (configs_dir() / "smoke" / "v6_smoke.toml").string();
+  const fs::path dir = test_dir();  // fresh at each call: once
+  const fs::path out = dir / "precision";
+  const DemResult r = run_dem({"tradeoff", scene, "--vary", "run.precision=\"float\",\"double\"",
+                               "--set", "run.time=0.5", "--out", out.string(), "--threads", "1"});
+  ASSERT_EQ(r.status, 0) << r.describe();
+  EXPECT_NE(r.out.find("against the reference run.precision = \"double\""), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("dem-float"), std::string::npos) << r.out;
+  const auto rows = read_rows(out / "tradeoff.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1].at("reference"), "1");
+  const double l2 = as_number(rows[0].at("axial_strain_rel_l2"));
+  EXPECT_GT(l2, 0.0);   // float is not double
+  EXPECT_LT(l2, 0.05);  // but follows it
+  EXPECT_EQ(rows[0].at("n_steps"), rows[1].at("n_steps"));
+  EXPECT_NE(read_text_file(out / rows[0].at("member") / "summary.json").find("\"float\""),
+            std::string::npos);
+
+  // `dem run` of a float scene continues in dem-float, from the double engine's specimen; the
+  // float engine does not prepare one (src/run/precision.hpp), and says how to get one.
+  const std::string specimen = (out / "specimen" / "specimen.h5").string();
+  const fs::path single = dir / "precision_run";
+  const DemResult run =
+      run_dem({"run", scene, "--set", "run.precision=\"float\"", "--set", "run.time=0.05",
+               "--specimen", specimen, "--out", single.string(), "--threads", "1"});
+  ASSERT_EQ(run.status, 0) << run.describe();
+  EXPECT_NE(run.err.find("continuing in"), std::string::npos) << run.err;
+  EXPECT_NE(read_text_file(single / "summary.json").find("\"float\""), std::string::npos);
+  const fs::path refused = dir / "precision_refused";
+  const DemResult no_specimen = run_dem({"run", scene, "--set", "run.precision=\"float\"", "--out",
+                                         refused.string(), "--threads", "1"});
+  EXPECT_EQ(no_specimen.status, 2) << no_specimen.describe();
+  EXPECT_NE(no_specimen.err.find("dem prepare SCENE --out S"), std::string::npos)
+      << no_specimen.err;
+  EXPECT_FALSE(fs::exists(refused));
+}
+
 TEST(Tradeoff, BadFlagsWriteNothing) {
   const std::string scene = (configs_dir() / "smoke" / "v6_smoke.toml").string();
   const fs::path out = test_dir() / "bad";

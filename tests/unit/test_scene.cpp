@@ -50,6 +50,8 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.run.snapshot_every, b.run.snapshot_every);
   EXPECT_DOUBLE_EQ(a.run.max_kinetic_growth, b.run.max_kinetic_growth);
   EXPECT_EQ(a.run.guard, b.run.guard);
+  EXPECT_EQ(a.run.precision.empty() ? "double" : a.run.precision,
+            b.run.precision.empty() ? "double" : b.run.precision);
   EXPECT_DOUBLE_EQ(a.run.max_overlap, b.run.max_overlap);
   EXPECT_DOUBLE_EQ(a.run.max_burgers_step, b.run.max_burgers_step);
   EXPECT_EQ(a.run.servo_every, b.run.servo_every);
@@ -363,6 +365,7 @@ TEST(Scene, ShowLoadRoundTripWithEveryFieldChanged) {
   a.run.snapshot_every = 250;
   a.run.max_kinetic_growth = 30;
   a.run.guard = "warn";
+  a.run.precision = "float";
   a.run.max_overlap = 0.1;
   a.run.max_burgers_step = 0.05;
   a.clumps = {true, 0.5, 1.1, 9, 1e7, 500.0, 4, 1234, 1.8, "plate"};

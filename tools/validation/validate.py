@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""perf/validate: runs the SPEC 9 validation study and writes its report.
+
+Usage: perf/validate [--tier full|quick|smoke] [--out DIR] [--jobs N] [--only E1,V2,...]
+                     [--report-only] [--plan] [--retry-failed] [--dem PATH]
+
+Runs OUT/specimens/* (`dem prepare`) and OUT/<experiment>/<member>/ (`dem run --specimen`)
+N at a time with one thread each, skipping what is complete (see runner.py), then writes
+the report: docs/validation.md + docs/img/validation/ for the full tier, OUT/validation.md +
+OUT/img/ otherwise. Default OUT: runs/validation-<tier>.
+"""
+import argparse
+import os
+import shlex
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from validation import report, runner, studies  # noqa: E402
+
+
+def plan(jobs, n_jobs):
+    """Estimated wall time from the study's per-job estimates (longest first, n_jobs lanes)."""
+    lanes, per_exp = [0.0] * n_jobs, {}
+    for j in sorted(jobs, key=lambda j: -jobs[j]["est_s"]):
+        lanes[lanes.index(min(lanes))] += jobs[j]["est_s"]
+        per_exp[jobs[j]["experiment"]] = per_exp.get(jobs[j]["experiment"], 0) + jobs[j]["est_s"]
+    for e, s in per_exp.items():
+        print(f"{e:4s} {s / 3600:6.2f} core-h")
+    total = sum(per_exp.values())
+    print(f"total {total / 3600:.2f} core-h, about {max(lanes) / 3600:.2f} h on {n_jobs} cores "
+          f"(full-size estimates of docs/experiment-results.md; smaller tiers take far less)")
+
+
+def main(argv):
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--tier", choices=["full", "quick", "smoke"], default="full")
+    p.add_argument("--out", default=None)
+    p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--only", default="", help="comma-separated experiment ids")
+    p.add_argument("--report-only", action="store_true")
+    p.add_argument("--plan", action="store_true", help="print the jobs' estimated time, run nothing")
+    p.add_argument("--retry-failed", action="store_true")
+    p.add_argument("--dem", default=os.environ.get("DEM", "build/openmp/bin/dem"))
+    args = p.parse_args(argv)
+    only = [s.strip().upper() for s in args.only.split(",") if s.strip()]
+    unknown = [e for e in only if e not in studies.BY_ID]
+    if unknown:
+        p.error(f"unknown experiment(s) {', '.join(unknown)}; known: {', '.join(studies.BY_ID)}")
+    out = args.out or f"runs/validation-{args.tier}"
+    dem = os.path.abspath(args.dem)
+    jobs = runner.build_jobs(args.tier, only, dem, out)
+    if args.plan:
+        plan(jobs, args.jobs)
+        return 0
+    if not args.report_only:
+        if not os.access(dem, os.X_OK):
+            p.error(f"no dem binary at {dem} (build it, or give --dem / $DEM)")
+        os.makedirs(out, exist_ok=True)
+        manifest = runner.load_manifest(out)
+        manifest.update(tier=args.tier, command="perf/validate " + shlex.join(argv))
+        runner.save_manifest(out, manifest)
+        say = lambda msg: print(f"[{time.strftime('%H:%M:%S')}] {msg}", flush=True)  # noqa: E731
+        try:
+            runner.run_jobs(jobs, out, dem, args.jobs, args.retry_failed, say)
+        except KeyboardInterrupt:
+            return 130
+    md = "docs/validation.md" if args.tier == "full" else os.path.join(out, "validation.md")
+    img = "docs/img/validation" if args.tier == "full" else os.path.join(out, "img")
+    report.write(out, jobs, args.tier, only, md, img)
+    print(md)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

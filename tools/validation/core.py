@@ -1,0 +1,144 @@
+"""Report building blocks: sections, tables, verdicts and the rules they are decided by.
+
+Every verdict is computed from measured numbers by a rule stated in its own text (issue 8);
+`holds` is True, False, or None when the runs it needs are missing.
+"""
+import math
+
+import numpy as np
+
+from .data import NAN, finite, fmt, mean_sd
+
+# SPEC 10 behaviours (and the SPEC 8 mean-field remark), each judged by one or more verdicts.
+BEHAVIOURS = {
+    "K1": "Equal compressive and tensile normal stiffness gives contraction under compression",
+    "K2": "Raising Kc/Kt makes the sample dilate",
+    "K3": "The dilation gradient levels off at high Kc/Kt ratios",
+    "K4": "Lower shear stiffness gives more dilation",
+    "P1": "Poisson's ratio depends only on Ks/Kn",
+    "P2": "The bulk modulus is linear in Kn and almost independent of Ks",
+    "P3": "Moduli converge once the sample has several thousand balls",
+    "B1": "Burgers creep curves show an instantaneous, a delayed elastic and a steady viscous part",
+    "D1": "In uniaxial creep the dilation gradient does not depend on the deviator stress",
+    "D2": "In triaxial creep the dilation gradient falls as the stress ratio rises",
+    "D3": "The coordination number rises with confinement",
+    "R1": "Removing bonds increases dilation",
+    "R2": "Raising friction at the unbonded contacts increases dilation",
+    "C1": "Clumps raise the coordination number",
+    "C2": "Clumps raise the dilation once few bonds remain",
+    "S1": "Density scaling leaves the creep response essentially unchanged after the initial "
+          "transient while cutting run time by orders of magnitude",
+    "M1": "Measured bulk modulus slightly below the mean-field line (SPEC 8, Eq. 5.15)",
+}
+
+
+class Section:
+    def __init__(self, exp_id, title):
+        self.id, self.title = exp_id, title
+        self.lines, self.verdicts = [], []
+
+    def text(self, s):
+        self.lines.append(s)
+        self.lines.append("")
+
+    def fig(self, path, caption):
+        if path:
+            self.lines.append(f"![{caption}]({path})")
+            self.lines.append("")
+        else:
+            self.text(f"*(no figure: {caption}: no data)*")
+
+    def table(self, header, rows):
+        if not rows:
+            self.text("*(no runs)*")
+            return
+        self.lines.append("| " + " | ".join(header) + " |")
+        self.lines.append("|" + "---|" * len(header))
+        for r in rows:
+            self.lines.append("| " + " | ".join(c if isinstance(c, str) else fmt(c) for c in r) + " |")
+        self.lines.append("")
+
+    def verdict(self, key, holds, rule, need=None):
+        """rule: the rule with the numbers that decide it, as one sentence; need: the numbers
+        it needs (undecided when any is missing or there are fewer than two)."""
+        if need is not None:
+            v = list(need)
+            if len(v) < 2 or not all(usable(x) for x in v):
+                holds = None
+        self.verdicts.append((key, bool(holds) if holds is not None else None, rule))
+
+    def markdown(self):
+        out = list(self.lines)
+        if self.verdicts:
+            out.append("Verdicts (SPEC 10):")
+            out.append("")
+            for key, holds, rule in self.verdicts:
+                out.append(f"- {word(holds)} - {key} {BEHAVIOURS[key]}: {rule}")
+            out.append("")
+        return out
+
+
+def word(holds):
+    return {True: "**holds**", False: "**does not hold**"}.get(holds, "**undecided** (numbers missing)")
+
+
+# --- rules -----------------------------------------------------------------------------
+
+def usable(*values):
+    return all(v is not None and math.isfinite(v) for v in values)
+
+
+def spearman(x, y):
+    """Rank correlation of the finite pairs (NaN with fewer than 3)."""
+    pairs = [(a, b) for a, b in zip(x, y) if usable(a, b)]
+    if len(pairs) < 3:
+        return NAN
+    rx = np.argsort(np.argsort([p[0] for p in pairs]))
+    ry = np.argsort(np.argsort([p[1] for p in pairs]))
+    if np.std(rx) == 0 or np.std(ry) == 0:
+        return NAN
+    return float(np.corrcoef(rx, ry)[0, 1])
+
+
+def monotone(values, increasing=True):
+    v = finite(values)
+    if len(v) < 2 or len(v) != len(values):
+        return None
+    d = np.diff(v)
+    return bool(np.all(d > 0) if increasing else np.all(d < 0))
+
+
+def nums(values, digits=3):
+    return ", ".join(fmt(v, digits) for v in values)
+
+
+def line_fit(x, y):
+    """Least-squares slope and intercept of finite pairs (NaN, NaN with fewer than 2)."""
+    pairs = [(a, b) for a, b in zip(x, y) if usable(a, b)]
+    if len(pairs) < 2:
+        return NAN, NAN
+    a, b = np.polyfit([p[0] for p in pairs], [p[1] for p in pairs], 1)
+    return float(a), float(b)
+
+
+def rate(t, e, t0, t1):
+    """Slope of |e| against t over [t0, t1] (NaN with fewer than 2 records)."""
+    keep = (t >= t0) & (t <= t1)
+    if keep.sum() < 2:
+        return NAN
+    return float(np.polyfit(t[keep], np.abs(e[keep]), 1)[0])
+
+
+def ensemble_rows(groups, metrics):
+    """groups: {label: [Run]}; metrics: [(name, f(run))]. Rows: label, seeds, then
+    'mean +- sd (min..max)' of each metric over the runs that finished."""
+    rows = []
+    for label, runs in groups.items():
+        done = [r for r in runs if r.ok]
+        row = [label, str(len(done))]
+        for _, f in metrics:
+            vals = finite([f(r) for r in done])
+            mu, sd = mean_sd(vals)
+            row.append(f"{fmt(mu)} +- {fmt(sd, 2)} ({fmt(min(vals))}..{fmt(max(vals))})" if vals else "-")
+        rows.append(row)
+    return rows

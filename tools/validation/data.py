@@ -1,0 +1,100 @@
+"""Reading the run directories of a validation (summary.json, history.h5; SPEC 8 outputs)."""
+import json
+import math
+import os
+
+import h5py
+import numpy as np
+
+NAN = float("nan")
+
+
+class Run:
+    """One member's run directory; missing values read as NaN."""
+
+    def __init__(self, out, exp, name, job=None):
+        self.exp, self.name, self.job = exp, name, job or {}
+        self.dir = os.path.join(out, exp, name)
+        self.summary = None
+        try:
+            with open(os.path.join(self.dir, "summary.json")) as f:
+                self.summary = json.load(f)
+        except (OSError, ValueError):
+            pass
+        self._hist = {}
+
+    @property
+    def ok(self):
+        return self.summary is not None and self.summary.get("status") in ("finished", "unstable")
+
+    def get(self, *path, default=NAN):
+        v = self.summary or {}
+        for k in path:
+            if not isinstance(v, dict) or k not in v:
+                return default
+            v = v[k]
+        return v
+
+    def res(self, *path):
+        """A number of summary.json `results` (NaN where absent)."""
+        v = self.get("results", *path)
+        return float(v) if isinstance(v, (int, float)) else NAN
+
+    @property
+    def s(self):
+        return self.res("dilation_gradient", "slope")
+
+    @property
+    def coordination(self):
+        """Mean coordination number of the two measurement spheres at the end (SPEC 8)."""
+        lo, hi = self.res("sphere_lower", "coordination_number"), self.res("sphere_upper", "coordination_number")
+        return 0.5 * (lo + hi)
+
+    def hist(self, col):
+        """A history.h5 column (None where absent)."""
+        if col not in self._hist:
+            try:
+                with h5py.File(os.path.join(self.dir, "history.h5"), "r") as h5:
+                    self._hist[col] = h5[col][()] if col in h5 else None
+            except OSError:
+                self._hist[col] = None
+        return self._hist[col]
+
+    @property
+    def wall_s(self):
+        w = self.job.get("wall_s")
+        return float(w) if w is not None else float(self.get("total_wall_time_s"))
+
+    @property
+    def balls(self):
+        return int(self.get("n_particles", default=0))
+
+    def status_text(self):
+        if self.summary is None:
+            rc = self.job.get("rc")
+            return "not run" if rc is None else f"error (exit {rc})"
+        return f"{self.summary.get('status')}: {self.summary.get('stop_reason', '')}"
+
+
+def runs_of(out, exp, names, manifest):
+    jobs = manifest.get("jobs", {})
+    return [Run(out, exp, n, jobs.get(f"run:{exp}/{n}")) for n in names]
+
+
+def fmt(x, digits=3):
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return "-"
+    if isinstance(x, (int, np.integer)) or (isinstance(x, float) and x.is_integer() and abs(x) < 1e6):
+        return str(int(x))
+    return f"{x:.{digits}g}"
+
+
+def finite(values):
+    return [v for v in values if v is not None and math.isfinite(v)]
+
+
+def mean_sd(values):
+    v = finite(values)
+    if not v:
+        return NAN, NAN
+    return float(np.mean(v)), float(np.std(v, ddof=1)) if len(v) > 1 else NAN

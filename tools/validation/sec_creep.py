@@ -1,0 +1,251 @@
+"""Report sections V1-V11: uniaxial creep (SPEC 9; strains and s of SPEC 8, Eq. 5.18, 6.2)."""
+import numpy as np
+
+from .core import Section, ensemble_rows, nums, rate, spearman, usable
+from .data import NAN, fmt
+from .plots import pct, pct_abs, rel_time
+from .sec_elastic import level_off
+
+CREEP_HEAD = ["member", "balls", "status", "simulated (s)", "axial strain", "radial strain", "H", "E",
+              "s (R^2)", "coordination", "bonds broken / intact", "wall (s)"]
+
+
+def creep_row(r, first=None):
+    return [first or r.name, r.balls, r.status_text(), r.get("simulated_time_s"), r.res("axial_strain"),
+            r.res("radial_strain"), r.res("volumetric_strain"), r.res("distortional_strain"),
+            f"{fmt(r.s)} ({fmt(r.res('dilation_gradient', 'r2'), 3)})", r.coordination,
+            f"{fmt(r.res('bonds_broken'))} / {fmt(r.res('bonds_intact'))}", r.wall_s]
+
+
+def creep_figs(sec, ctx, tag, runs, label=None):
+    """Creep curves (|axial strain| against time), radial against axial, H against |E|."""
+    f = ctx.figs
+    sec.fig(f.curves(f"{tag}_creep.png", f"{tag.upper()}: creep curves", runs, "time", "axial_strain",
+                     "time in the main stage (s)", "|axial strain| (%)", label, rel_time, pct_abs),
+            f"{tag} creep curves")
+    sec.fig(f.curves(f"{tag}_radial_axial.png", f"{tag.upper()}: radial against axial strain", runs,
+                     "axial_strain", "radial_strain", "axial strain e33 (%)", "radial strain e11 (%)",
+                     label, pct, pct), f"{tag} radial against axial strain")
+    sec.fig(f.curves(f"{tag}_volumetric.png", f"{tag.upper()}: volumetric against distortional strain",
+                     runs, "distortional_strain", "volumetric_strain", "|distortional strain E| (%)",
+                     "volumetric strain H (%)", label, pct_abs, pct), f"{tag} H against |E|")
+
+
+def creep_parts(sec, r):
+    """B1 from one creep curve: instantaneous, delayed elastic (decelerating) and steady parts."""
+    t, e = r.hist("time"), r.hist("axial_strain")
+    if not r.ok or t is None or len(t) < 20:
+        sec.verdict("B1", None, f"{r.name}: needs a creep record")
+        return
+    t = t - t[0]
+    T, e_end = t[-1], abs(e[-1])
+    e_inst = abs(np.interp(0.02 * T, t, e))
+    early, q3, late = rate(t, e, 0.02 * T, 0.1 * T), rate(t, e, 0.5 * T, 0.75 * T), rate(t, e, 0.75 * T, T)
+    ok = (e_inst >= 0.1 * e_end and early >= 1.5 * late and late > 0 and abs(q3 - late) <= 0.3 * q3)
+    sec.verdict("B1", ok,
+                f"{r.name}: |axial strain| at 2 % of the record {fmt(e_inst)} = {100 * e_inst / e_end:.0f} % "
+                f"of the final {fmt(e_end)} (rule: >= 10 %, instantaneous); rate over 2-10 % of the record "
+                f"{fmt(early)} 1/s against {fmt(late)} 1/s over the last quarter (rule: >= 1.5 x, delayed "
+                f"elastic); third-quarter rate {fmt(q3)} 1/s (rule: last quarter > 0 and within 30 % of it, steady)")
+
+
+def simple(exp_id, title, tag, b1=False, note=None):
+    def section(ctx):
+        sec = Section(exp_id, title)
+        if note:
+            sec.text(note)
+        runs = ctx.runs(exp_id)
+        sec.table(CREEP_HEAD, [creep_row(r) for r in runs])
+        creep_figs(sec, ctx, tag, runs)
+        if b1:
+            for r in runs[:1]:
+                creep_parts(sec, r)
+        return sec
+    return section
+
+
+def number_after(name, key):
+    return float(name.split(key)[1].split("_")[0])
+
+
+def v2(ctx):
+    sec = Section("V2", "density scaling")
+    runs = ctx.runs("V2")
+    ref = next((r for r in runs if r.name.endswith("1e0") and r.ok), None)
+    rows, scales, errs, speed = [], [], [], []
+    for r in runs:
+        scale = float(r.name.split("_")[-1])
+        err = mx = NAN
+        if ref is not None and r.ok:
+            t0, e0 = rel_time(ref.hist("time")), ref.hist("axial_strain")
+            t, e = rel_time(r.hist("time")), r.hist("axial_strain")
+            keep = t0 >= 0.1 * t0[-1]
+            ei = np.interp(t0[keep], t, e)
+            err = float(np.sqrt(np.mean((ei - e0[keep]) ** 2) / np.mean(e0[keep] ** 2)))
+            mx = float(np.max(np.abs(ei - e0[keep])) / np.max(np.abs(e0[keep])))
+        up = ref.get("wall_time_s") / r.get("wall_time_s") if ref is not None and r.ok else NAN
+        rows.append([fmt(scale), r.get("n_steps"), r.get("timestep_s"), r.get("wall_time_s"), up,
+                     r.res("axial_strain"), r.res("radial_strain"), r.s, r.res("unbalanced_force_ratio"),
+                     f"{100 * err:.2f} %" if usable(err) else "-", f"{100 * mx:.2f} %" if usable(mx) else "-"])
+        scales.append(scale)
+        errs.append(err)
+        speed.append(up)
+    sec.table(["density scale", "steps", "timestep (s)", "main-stage wall (s)", "speed-up", "axial strain",
+               "radial strain", "s", "unbalanced force ratio", "rel. L2 error of e33(t), t >= 10 %",
+               "largest error / max |e33|"], rows)
+    creep_figs(sec, ctx, "v2", runs)
+    sec.fig(ctx.figs.series("v2_error_speedup.png", "V2: error and speed-up against density scale",
+                            {"rel. L2 error of e33(t) (t >= 10 %)": (scales, errs),
+                             "speed-up over 1e0 / 1000": (scales, [x / 1000 for x in speed])},
+                            "density scale", "(-)", logx=True, logy=True), "V2 error and speed-up")
+    good = [(s, e, u) for s, e, u in zip(scales, errs, speed) if s > 1 and s <= 1e4 and usable(e, u)]
+    if good:
+        worst = max(e for _, e, _ in good)
+        top = max(good)
+        sec.verdict("S1", worst <= 0.01 and top[2] >= 10,
+                    f"largest rel. L2 error of e33(t) after the first 10 % of the record over scales "
+                    f"{nums([s for s, _, _ in good])}: {100 * worst:.2f} % (rule: <= 1 %); speed-up at "
+                    f"{fmt(top[0])}: {fmt(top[2])} (rule: >= 10, at least an order of magnitude)")
+    else:
+        sec.verdict("S1", None, "needs the unscaled member and a scaled one")
+    return sec
+
+
+def sweep(exp_id, title, tag, key, xlabel, spec_first=None, logx=False):
+    """A creep sweep over one parameter parsed from the member name: table, figures, s(x)."""
+    def section(ctx):
+        sec = Section(exp_id, title)
+        runs = ctx.runs(exp_id)
+        extra = ctx.runs(spec_first[0])[:1] if spec_first else []
+        pts = [(spec_first[1], r) for r in extra] + [(number_after(r.name, key), r) for r in runs]
+        sec.table([xlabel] + CREEP_HEAD, [[fmt(x)] + creep_row(r) for x, r in pts])
+        creep_figs(sec, ctx, tag, [r for _, r in pts])
+        x, s = [p[0] for p in pts], [p[1].s for p in pts]
+        sec.fig(ctx.figs.series(f"{tag}_s.png", f"{exp_id}: dilation gradient against {xlabel}",
+                                {"s": (x, s)}, xlabel, "s = dH/d|E| (-)", logx=logx, hline=0),
+                f"{exp_id} s against {xlabel}")
+        sec.x, sec.s, sec.runs = x, s, [p[1] for p in pts]
+        return sec
+    return section
+
+
+def v3(ctx):
+    sec = sweep("V3", "missing bonds", "v3", "missing", "bonds removed (%)", ("V1", 0.0))(ctx)
+    rho = spearman(sec.x, sec.s)
+    sec.verdict("R1", usable(rho) and rho > 0 and sec.s[-1] > sec.s[0],
+                f"s = {nums(sec.s)} for {nums(sec.x)} % removed (0 %: V1): rank correlation "
+                f"{fmt(rho)} (rule: > 0) and s at the most removed above s with every bond", need=sec.s)
+    return sec
+
+
+def v4(ctx):
+    sec = Section("V4", "progressive bond breakage")
+    runs = ctx.runs("V4")
+    rows = []
+    for r in runs:
+        made = r.get("contacts", "bonds_made")
+        broken = r.res("bonds_broken")
+        rows.append(creep_row(r) + [f"{100 * broken / made:.1f} %" if usable(broken) and made else "-"])
+    sec.table(CREEP_HEAD + ["broken / made"], rows)
+    sec.fig(ctx.figs.curves("v4_breakage.png", "V4: broken bonds against axial strain", runs,
+                            "axial_strain", "bonds/broken", "|axial strain| (%)", "broken bonds (-)",
+                            fx=pct_abs), "V4 broken bonds")
+    creep_figs(sec, ctx, "v4", runs)
+    sec.text("SPEC 10 lists no breakage behaviour; the stop reason tells whether and how it failed.")
+    return sec
+
+
+def v5(ctx):
+    sec = sweep("V5", "default Burgers, Kc/Kt via the tension set", "v5", "kckt", "Kc/Kt", logx=True)(ctx)
+    if sec.s and sec.x[0] == 1:
+        sec.verdict("K1", usable(sec.s[0]) and sec.s[0] < 0,
+                    f"creep with Kc/Kt = 1 (Table 6.2): s = {fmt(sec.s[0])} (rule: < 0, contraction)",
+                    need=sec.s[:1] * 2)
+    rho = spearman(sec.x, sec.s)
+    sec.verdict("K2", usable(rho) and rho >= 0.9,
+                f"s = {nums(sec.s)} for Kc/Kt = {nums(sec.x)}: rank correlation {fmt(rho)} (rule: >= 0.9)",
+                need=sec.s)
+    return sec
+
+
+def v8(ctx):
+    sec = sweep("V8", "tension factor FT (Kc/Kt = 1/FT)", "v8", "ft", "1/FT = Kc/Kt", logx=True)(ctx)
+    rho = spearman(sec.x, sec.s)
+    sec.verdict("K2", usable(rho) and rho >= 0.9,
+                f"s = {nums(sec.s)} for Kc/Kt = 1/FT = {nums(sec.x)}: rank correlation {fmt(rho)} (rule: >= 0.9)",
+                need=sec.s)
+    level_off(sec, "V8", sec.x, sec.s)
+    sec.text("A run that ends at a stop (burst, 4 % strain) reports s over its whole record, the burst included.")
+    return sec
+
+
+def v9(ctx):
+    sec = sweep("V9", "deviator level, uniaxial", "v9", "_q", "axial stress (kPa)")(ctx)
+    s = [x for x in sec.s if usable(x)]
+    if len(s) >= 2:
+        spread = (max(s) - min(s)) / abs(np.mean(s))
+        sec.verdict("D1", spread <= 0.10,
+                    f"s = {nums(sec.s)} at {nums(sec.x)} kPa: (max - min) / |mean| = {100 * spread:.1f} % "
+                    f"(rule: <= 10 %)")
+    else:
+        sec.verdict("D1", None, "needs two deviator levels")
+    return sec
+
+
+def v7(ctx):
+    sec = Section("V7", "long creep")
+    runs = ctx.runs("V7")
+    rows = []
+    for r in runs:
+        lo, hi = r.hist("spheres/lower/porosity"), r.hist("spheres/upper/porosity")
+        n = 0.5 * (lo + hi) if lo is not None and hi is not None else None
+        rows.append(creep_row(r) + [f"{fmt(n[0], 4)} -> {fmt(n[-1], 4)}" if n is not None and len(n) else "-"])
+    sec.table(CREEP_HEAD + ["porosity of the spheres, start -> end"], rows)
+    creep_figs(sec, ctx, "v7", runs)
+    sec.fig(ctx.figs.curves("v7_porosity.png", "V7: density (sphere porosity) against |E|", runs,
+                            "distortional_strain", "spheres/lower/porosity", "|distortional strain E| (%)",
+                            "porosity, lower sphere (-)", fx=pct_abs), "V7 porosity")
+    sec.fig(ctx.figs.curves("v7_local_s.png", "V7: local dilation gradient dH/d|E|", runs,
+                            "distortional_strain", "volumetric_strain", "|distortional strain E| (%)",
+                            "dH/d|E| over 10 % windows (-)", fx=lambda x, r: local_slope(x, r)[0],
+                            fy=lambda y, r: local_slope(None, r)[1]), "V7 local s")
+    return sec
+
+
+def local_slope(_, r):
+    """dH/d|E| over sliding windows of a tenth of the record (SPEC 8, Eq. 6.2)."""
+    E, H = np.abs(r.hist("distortional_strain")), r.hist("volumetric_strain")
+    w = max(2, len(E) // 10)
+    mid, s = [], []
+    for i in range(0, len(E) - w, max(1, w // 4)):
+        dE = E[i + w] - E[i]
+        if dE > 0:
+            mid.append(100 * 0.5 * (E[i] + E[i + w]))
+            s.append((H[i + w] - H[i]) / dE)
+    return np.array(mid), np.array(s)
+
+
+def v11(ctx):
+    sec = Section("V11", "calibrated uniaxial creep")
+    runs = ctx.runs("V11")
+    sec.table(CREEP_HEAD, [creep_row(r) for r in runs])
+    base = [r for r in runs if r.name.startswith("v11_calibrated")]
+    sec.text("Ensemble over packing and bond seeds (`run.seed`, `bonds.seed`), mean +- sample sd (min..max):")
+    sec.table(["size", "seeds", "axial strain", "radial strain", "H", "s", "coordination"],
+              ensemble_rows({"1000 (V-series cylinder)": base}, ENSEMBLE_METRICS))
+    creep_figs(sec, ctx, "v11", runs)
+    for r in base[:1]:
+        creep_parts(sec, r)
+    return sec
+
+
+ENSEMBLE_METRICS = [("axial", lambda r: r.res("axial_strain")), ("radial", lambda r: r.res("radial_strain")),
+                    ("H", lambda r: r.res("volumetric_strain")), ("s", lambda r: r.s),
+                    ("coordination", lambda r: r.coordination)]
+
+SECTIONS = [simple("V1", "Burgers creep (Table 6.1)", "v1", b1=True), v2, v3, v4, v5,
+            simple("V6", "modified Burgers (Table 6.3)", "v6", b1=True,
+                   note="Missing: s against Kc/Kt(t), the ratio of the elastic compression to the "
+                        "relaxing tension stiffness over time (the engine does not record the contacts' "
+                        "current tension stiffness); H against |E| is shown."), v7, v8, v9,
+            simple("V10", "film geometry factor", "v10"), v11]

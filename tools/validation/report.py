@@ -46,7 +46,7 @@ def scenes_text(ctx, exp_id, tier):
         r = Run(ctx.out, "specimens", k)
         sp_txt.append(f"`{k}` ({fmt(r.get('n_particles'))} balls, from `{studies.SPECIMENS[k].scene}.toml`)")
     sets = sorted({s for j in runs for s in j["cmd"][j["cmd"].index("run") + 1:] if "=" in s})
-    line = "Scenes: " + ", ".join(f"`{studies.CONFIGS}/{s}.toml`" for s in scenes) + ". "
+    line = f"Scenes (`{studies.CONFIGS}/*.toml`): " + ", ".join(f"`{s}`" for s in scenes) + ". "
     line += ("Specimens (`dem prepare` once, `dem run --specimen`): " + ", ".join(sp_txt) + ". "
              if sp_txt else "Each run builds its own specimen (clumps cannot be stored). ")
     if sets:

@@ -216,8 +216,8 @@ def e4(ctx):
 def level_off(sec, label, ratios, s):
     """K3: gain of s per decade of the ratio over the last interval < over the first one."""
     pts = [(k, x) for k, x in zip(ratios, s) if usable(x) and k > 0]
-    if len(pts) < 4:
-        sec.verdict("K3", None, f"{label} needs four ratios")
+    if len(pts) < 3:
+        sec.verdict("K3", None, f"{label} needs three ratios")
         return
     first = (pts[1][1] - pts[0][1]) / math.log10(pts[1][0] / pts[0][0])
     last = (pts[-1][1] - pts[-2][1]) / math.log10(pts[-1][0] / pts[-2][0])

@@ -8,7 +8,7 @@ from . import sec_creep, sec_elastic, sec_triaxial, studies
 from .core import BEHAVIOURS, word
 from .data import Run, fmt
 from .plots import Figures
-from .runner import load_manifest
+from .runner import build_jobs, estimate, load_manifest
 
 SECTIONS = sec_elastic.SECTIONS + sec_creep.SECTIONS + sec_triaxial.SECTIONS
 
@@ -80,7 +80,12 @@ def write(out, jobs, tier, only, md_path, img_dir):
              f"- Engine version: `{manifest.get('engine_version', 'unknown')}` (`dem info`).",
              f"- Run directories: `{out}` (one per experiment, a folder per member; specimens in "
              f"`{out}/specimens`); report written {datetime.now(timezone.utc):%Y-%m-%d %H:%M UTC}.",
-             f"- Tier `{tier}`: " + TIER_TEXT[tier], ""]
+             f"- Tier `{tier}`: " + TIER_TEXT[tier],
+             "- Full tier estimate: {:.1f} core-h, about {:.1f} h on two cores (`perf/validate --plan`, from the "
+             "wall times of docs/experiment-results.md).".format(*[x / 3600 for x in full_estimate()[1:]]),
+             "- Experiments estimated above 2 h on two cores (half their core-hours): "
+             + (", ".join(f"{e} ({s / 7200:.1f} h)" for e, s in full_estimate()[0].items() if s > 14400) or "none")
+             + "; every experiment of the full tier runs at the size its scene defines.", ""]
     lines += ["## SPEC 10 behaviours", "", "| behaviour | experiment | verdict | decided by |", "|---|---|---|---|"]
     for key, text in BEHAVIOURS.items():
         for sec in sections:
@@ -105,6 +110,10 @@ def write(out, jobs, tier, only, md_path, img_dir):
     os.makedirs(md_dir, exist_ok=True)
     with open(md_path, "w") as f:
         f.write("\n".join(lines) + "\n")
+
+
+def full_estimate():
+    return estimate(build_jobs("full", [], "dem", "."), 2)
 
 
 def anchor(sec):

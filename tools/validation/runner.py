@@ -65,6 +65,16 @@ def build_jobs(tier, only, dem, out):
     return jobs
 
 
+def estimate(jobs, n_jobs):
+    """Per-experiment and total core-seconds, and the wall time of n_jobs lanes filled
+    longest first, from the study's full-size estimates (studies.py est_s)."""
+    lanes, per_exp = [0.0] * n_jobs, {}
+    for j in sorted(jobs, key=lambda j: -jobs[j]["est_s"]):
+        lanes[lanes.index(min(lanes))] += jobs[j]["est_s"]
+        per_exp[jobs[j]["experiment"]] = per_exp.get(jobs[j]["experiment"], 0) + jobs[j]["est_s"]
+    return per_exp, sum(per_exp.values()), max(lanes)
+
+
 def load_manifest(out):
     path = os.path.join(out, "manifest.json")
     if os.path.isfile(path):

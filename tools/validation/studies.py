@@ -75,6 +75,9 @@ def _experiments():
     v1 = spec("v1_burgers_creep", "v1_burgers_creep", 163)
     v6 = spec("v6_modified_burgers", "v6_modified_burgers", 182)
     creep = ["run.time=4"]
+    # run.max_strain_rate judges the loading ramp too, whose strain rate grows as the smoke
+    # specimens shrink (servo speed / height): off in the smoke tier, the other stops remain.
+    weak = creep + ["run.max_strain_rate=0"]
     ex = [
         Experiment("E1", "elastic uniaxial compression, size effect",
                    [m(s, spec(s, s, p, "E"), r) for s, p, r in E1_SIZES],
@@ -136,15 +139,15 @@ def _experiments():
                     for b, t in (("20", 160), ("50", 30)) for u in ("0", "05", "10")]
                    + [m(f"f1_bonds100_mu{u}", spec("f1_bonds100", "f1_bonds100_mu05", 90, "T"), 130)
                       for u in ("0", "05", "10")],
-                   smoke_run_sets=creep),
+                   smoke_run_sets=weak),
         Experiment("F2", "calibrated dilation (6000 size, 20 % bonds removed, mu 0.7)",
                    [m(f"f2_eta{e}", spec(f"f2_eta{e}", f"f2_eta{e}", 880, "T", s), 800, s)
                     for e in ETAS for s in SEEDS],
-                   smoke_run_sets=creep, seeds=SEEDS),
+                   smoke_run_sets=weak, seeds=SEEDS),
         Experiment("C1", "two-ball clumps, bonds removed",
                    [m(f"c1_bonds{b}", None, t) for b, t in
                     (("0", 840), ("20", 1290), ("50", 930), ("100", 850))],
-                   smoke_run_sets=creep + ["clumps.max_stage_steps=20000"]),
+                   smoke_run_sets=weak + ["clumps.max_stage_steps=20000"]),
     ]
     return ex
 

@@ -20,16 +20,12 @@ from validation import report, runner, studies  # noqa: E402
 
 
 def plan(jobs, n_jobs):
-    """Estimated wall time from the study's per-job estimates (longest first, n_jobs lanes)."""
-    lanes, per_exp = [0.0] * n_jobs, {}
-    for j in sorted(jobs, key=lambda j: -jobs[j]["est_s"]):
-        lanes[lanes.index(min(lanes))] += jobs[j]["est_s"]
-        per_exp[jobs[j]["experiment"]] = per_exp.get(jobs[j]["experiment"], 0) + jobs[j]["est_s"]
-    for e, s in per_exp.items():
-        print(f"{e:4s} {s / 3600:6.2f} core-h")
-    total = sum(per_exp.values())
-    print(f"total {total / 3600:.2f} core-h, about {max(lanes) / 3600:.2f} h on {n_jobs} cores "
-          f"(full-size estimates of docs/experiment-results.md; smaller tiers take far less)")
+    per_exp, total, wall = runner.estimate(jobs, n_jobs)
+    for e in studies.BY_ID:
+        if e in per_exp:
+            print(f"{e:4s} {per_exp[e] / 3600:6.2f} core-h")
+    print(f"total {total / 3600:.2f} core-h, about {wall / 3600:.2f} h on {n_jobs} cores "
+          f"(full-size estimates of docs/experiment-results.md; the smoke tier takes far less)")
 
 
 def main(argv):
@@ -67,7 +63,8 @@ def main(argv):
             return 130
     md = "docs/validation.md" if args.tier == "full" else os.path.join(out, "validation.md")
     img = "docs/img/validation" if args.tier == "full" else os.path.join(out, "img")
-    report.write(out, jobs, args.tier, only, md, img)
+    # The report covers the whole tier (experiments not run yet read "not run"), --only or not.
+    report.write(out, runner.build_jobs(args.tier, [], dem, out), args.tier, only, md, img)
     print(md)
     return 0
 

@@ -14,6 +14,9 @@ class Figures:
     def __init__(self, img_dir, md_dir):
         self.img_dir, self.md_dir = img_dir, md_dir
         os.makedirs(img_dir, exist_ok=True)
+        for f in os.listdir(img_dir):   # the folder is the report's own: no stale figures
+            if f.endswith(".png"):
+                os.remove(os.path.join(img_dir, f))
 
     def _save(self, fig, name):
         path = os.path.join(self.img_dir, name)

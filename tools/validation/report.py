@@ -105,7 +105,7 @@ def write(out, jobs, tier, only, md_path, img_dir):
         lines += [f"## {sec.id}: {sec.title}", ""]
         if sec.id != "MF":
             w, n = wall_of(ctx, sec.id)
-            lines += [scenes_text(ctx, sec.id, tier), "", f"Wall time: {w:.0f} s over {n} jobs.", ""]
+            lines += [scenes_text(ctx, sec.id, tier), "", f"Wall time: {w:.0f} s, the sum of its {n} jobs' wall times (one core each).", ""]
         lines += sec.markdown()
     os.makedirs(md_dir, exist_ok=True)
     with open(md_path, "w") as f:

@@ -4,8 +4,9 @@ Jobs: one `dem prepare` per specimen (OUT/specimens/KEY/), one `dem run` per mem
 (OUT/<experiment>/<member>/), each with --threads 1 and OMP_WAIT_POLICY=passive, `jobs` at a
 time, longest estimate first, a run only once its specimen exists. A job is skipped when it
 already completed with the same command (manifest entry with an exit status, or a run
-directory whose summary.json is final), so an interrupted validation resumes; a partial
-directory is removed and the job rerun. OUT/manifest.json records every job's command, exit
+directory whose summary.json is final and that the manifest does not know), so an
+interrupted validation resumes; a partial directory, or one made by another command (the
+study changed), is removed and the job rerun. OUT/manifest.json records every job's command, exit
 status and wall time, the sessions' wall times and the engine version (`dem info`).
 """
 import json
@@ -101,7 +102,9 @@ def summary_status(run_dir):
 def state(job, entry, retry_failed):
     """'ok' (complete, usable), 'failed' (complete with an error: not rerun unless
     retry_failed) or None (to run). Commands compare without the binary's path."""
-    if entry and entry.get("cmd", [])[1:] == job["cmd"][1:] and entry.get("rc") is not None:
+    if entry and entry.get("cmd", [])[1:] != job["cmd"][1:]:
+        return None   # the study changed this job: run it again
+    if entry and entry.get("rc") is not None:
         if entry["rc"] in (0, 3):
             return "ok" if summary_status(job["out"]) is not None else None
         return None if retry_failed else "failed"
@@ -122,7 +125,7 @@ def run_jobs(jobs, out, dem, n_jobs, retry_failed, say):
     states = {j: state(job, manifest["jobs"].get(j), retry_failed) for j, job in jobs.items()}
     done = {j for j, s in states.items() if s == "ok"}
     for j in done:   # adopt runs made before the manifest knew them
-        if manifest["jobs"].get(j, {}).get("cmd", [])[1:] != jobs[j]["cmd"][1:]:
+        if j not in manifest["jobs"]:
             manifest["jobs"][j] = dict(jobs[j], rc=0, wall_s=None, adopted=True)
     todo = sorted((j for j, s in states.items() if s is None), key=lambda j: -jobs[j]["est_s"])
     say(f"{len(jobs)} jobs, {len(done)} already complete, {len(jobs) - len(done) - len(todo)} "

@@ -60,11 +60,10 @@ class Section:
 
     def verdict(self, key, holds, rule, need=None):
         """rule: the rule with the numbers that decide it, as one sentence; need: the numbers
-        it needs (undecided when any is missing or there are fewer than two)."""
-        if need is not None:
-            v = list(need)
-            if len(v) < 2 or not all(usable(x) for x in v):
-                holds = None
+        it judges (undecided with fewer than two of them measured: missing ones, e.g. a run
+        that stopped before its fit, are left out of the rule)."""
+        if need is not None and len([x for x in need if usable(x)]) < 2:
+            holds = None
         self.verdicts.append((key, bool(holds) if holds is not None else None, rule))
 
     def markdown(self):

@@ -12,6 +12,7 @@ status and wall time, the sessions' wall times and the engine version (`dem info
 import json
 import os
 import shutil
+import signal
 import subprocess
 import time
 from datetime import datetime, timezone
@@ -133,6 +134,11 @@ def run_jobs(jobs, out, dem, n_jobs, retry_failed, say):
     session = dict(started=now(), jobs_run=0, wall_s=0.0)
     manifest["sessions"].append(session)
     env = dict(os.environ, OMP_WAIT_POLICY="passive", OMP_NUM_THREADS="1", OMP_PROC_BIND="false")
+
+    def stop(signum, frame):   # SIGTERM, and SIGINT where a background start ignored it
+        raise KeyboardInterrupt
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, stop)
     running, t0 = {}, time.monotonic()
     try:
         while todo or running:

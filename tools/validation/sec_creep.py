@@ -2,7 +2,7 @@
 import numpy as np
 
 from .core import Section, ensemble_rows, nums, rate, spearman, usable
-from .data import NAN, fmt
+from .data import NAN, finite, fmt
 from .plots import pct, pct_abs, rel_time
 from .sec_elastic import level_off
 
@@ -132,9 +132,11 @@ def sweep(exp_id, title, tag, key, xlabel, spec_first=None, logx=False):
 def v3(ctx):
     sec = sweep("V3", "missing bonds", "v3", "missing", "bonds removed (%)", ("V1", 0.0))(ctx)
     rho = spearman(sec.x, sec.s)
-    sec.verdict("R1", usable(rho) and rho > 0 and sec.s[-1] > sec.s[0],
+    got = finite(sec.s)
+    sec.verdict("R1", usable(rho) and rho > 0 and len(got) >= 2 and got[-1] > got[0],
                 f"s = {nums(sec.s)} for {nums(sec.x)} % removed (0 %: V1): rank correlation "
-                f"{fmt(rho)} (rule: > 0) and s at the most removed above s with every bond", need=sec.s)
+                f"{fmt(rho)} (rule: > 0) and s at the most removed (of those measured) above s with every bond",
+                need=sec.s)
     return sec
 
 

@@ -4,7 +4,7 @@ import math
 import numpy as np
 
 from .core import Section, nums, spearman, usable
-from .data import fmt
+from .data import finite, fmt
 from .plots import pct, pct_abs
 
 GPa = 1e9
@@ -194,7 +194,7 @@ def e4(ctx):
                             fx=pct_abs, fy=pct), "E4a H against E")
     if 1 in ratios:
         v1 = [s[v][0] for v in "abc"]
-        sec.verdict("K1", all(usable(x) for x in v1) and max(v1) < 0,
+        sec.verdict("K1", max(finite(v1), default=0) < 0,
                     f"s at Kc/Kt = 1: {nums(v1)} (rule: < 0, contraction)", need=v1)
     for v in "ab":
         rho = spearman(ratios, s[v])

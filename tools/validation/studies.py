@@ -75,9 +75,7 @@ def _experiments():
     v1 = spec("v1_burgers_creep", "v1_burgers_creep", 163)
     v6 = spec("v6_modified_burgers", "v6_modified_burgers", 182)
     creep = ["run.time=4"]
-    # run.max_strain_rate judges the loading ramp too, whose strain rate grows as the smoke
-    # specimens shrink (servo speed / height): off in the smoke tier, the other stops remain.
-    weak = creep + ["run.max_strain_rate=0"]
+    weak = creep
     ex = [
         Experiment("E1", "elastic uniaxial compression, size effect",
                    [m(s, spec(s, s, p, "E"), r) for s, p, r in E1_SIZES],
@@ -187,6 +185,12 @@ def specimen_sets(sp, tier):
     return sets
 
 
+# run.max_strain_rate judges the loading ramp too, whose strain rate grows as the smoke
+# specimens shrink (servo speed / height): off in the smoke tier (V3, F1, F2, C1 set it); the
+# runaway-creep and collapse stops remain.
+SMOKE_RUN = ["run.max_strain_rate=0"]
+
+
 def member_sets(exp, mem, tier):
     if mem.specimen is not None:
         sets = specimen_sets(SPECIMENS[mem.specimen], tier)
@@ -194,7 +198,7 @@ def member_sets(exp, mem, tier):
         sets = seed_sets(mem.seed)
         if tier == "smoke":
             sets += [f"pack.scale={smoke_scale(mem.scene)}"] + SMOKE_PREPARE["V"]
-    return sets + (exp.smoke_run_sets if tier == "smoke" else [])
+    return sets + (exp.smoke_run_sets + SMOKE_RUN if tier == "smoke" else [])
 
 
 def selected_members(exp, tier):

@@ -55,8 +55,9 @@ class Figures:
         return self._save(fig, name)
 
     def series(self, name, title, series, xlabel, ylabel, logx=False, logy=False, diagonal=False,
-               hline=None):
-        """series: {label: (x, y[, yerr])}, one marked line each; NaN points are left out."""
+               hline=None, scatter=False):
+        """series: {label: (x, y[, yerr])}, one marked line each (markers only with scatter);
+        NaN points are left out."""
         fig, ax = self._axes(title, xlabel, ylabel, logx, logy)
         drawn = 0
         for lab, xy in series.items():
@@ -72,7 +73,7 @@ class Figures:
                 e = np.nan_to_num(np.asarray(xy[2], float))
                 ax.errorbar(x[keep], y[keep], yerr=e[keep], marker="o", capsize=3, label=lab)
             else:
-                ax.plot(x[keep], y[keep], "o-", label=lab)
+                ax.plot(x[keep], y[keep], "o" if scatter else "o-", label=lab)
             drawn += 1
         if not drawn:
             plt.close(fig)

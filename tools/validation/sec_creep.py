@@ -94,10 +94,13 @@ def v2(ctx):
                "radial strain", "s", "unbalanced force ratio", "rel. L2 error of e33(t), t >= 10 %",
                "largest error / max |e33|"], rows)
     creep_figs(sec, ctx, "v2", runs)
-    sec.fig(ctx.figs.series("v2_error_speedup.png", "V2: error and speed-up against density scale",
-                            {"rel. L2 error of e33(t) (t >= 10 %)": (scales, errs),
-                             "speed-up over 1e0 / 1000": (scales, [x / 1000 for x in speed])},
-                            "density scale", "(-)", logx=True, logy=True), "V2 error and speed-up")
+    sec.fig(ctx.figs.series("v2_error.png", "V2: error of the creep curve against density scale",
+                            {"rel. L2 error of e33(t), t >= 10 % of the record": (scales, errs)},
+                            "density scale", "error against the unscaled run (-)", logx=True, logy=True),
+            "V2 error")
+    sec.fig(ctx.figs.series("v2_speedup.png", "V2: speed-up against density scale",
+                            {"main-stage wall time of 1e0 / of the member": (scales, speed)},
+                            "density scale", "speed-up (-)", logx=True, logy=True), "V2 speed-up")
     good = [(s, e, u) for s, e, u in zip(scales, errs, speed) if s > 1 and s <= 1e4 and usable(e, u)]
     if good:
         worst = max(e for _, e, _ in good)

@@ -157,7 +157,7 @@ def mean_field(ctx):
                "mean-field K (GPa)", "K / mean-field"], rows)
     sec.fig(ctx.figs.series("mean_field.png", "Measured against mean-field bulk modulus", series,
                             "mean-field K, Eq. 5.15 (GPa)", "measured K (GPa)", logx=True, logy=True,
-                            diagonal=True), "K against mean field")
+                            diagonal=True, scatter=True), "K against mean field")
     q = [row[7] for row in rows if row[0] == "E3" and usable(row[7])]
     if q:
         sec.verdict("M1", all(0.75 <= x < 1.0 for x in q),

@@ -52,10 +52,10 @@ class Section:
         if not rows:
             self.text("*(no runs)*")
             return
-        self.lines.append("| " + " | ".join(header) + " |")
+        self.lines.append("| " + " | ".join(cell(h) for h in header) + " |")
         self.lines.append("|" + "---|" * len(header))
         for r in rows:
-            self.lines.append("| " + " | ".join(c if isinstance(c, str) else fmt(c) for c in r) + " |")
+            self.lines.append("| " + " | ".join(cell(c if isinstance(c, str) else fmt(c)) for c in r) + " |")
         self.lines.append("")
 
     def verdict(self, key, holds, rule, need=None):
@@ -75,6 +75,11 @@ class Section:
                 out.append(f"- {word(holds)} - {key} {BEHAVIOURS[key]}: {rule}")
             out.append("")
         return out
+
+
+def cell(text):
+    """Text for a markdown table cell: its pipes (|E|, |axial strain|) escaped."""
+    return text.replace("|", "\\|")
 
 
 def word(holds):

@@ -73,7 +73,8 @@ class Run:
         if self.summary is None:
             rc = self.job.get("rc")
             return "not run" if rc is None else f"error (exit {rc})"
-        return f"{self.summary.get('status')}: {self.summary.get('stop_reason', '')}"
+        reason = self.summary.get("stop_reason", "")
+        return f"{self.summary.get('status')}: {reason[:90] + '...' if len(reason) > 90 else reason}"
 
 
 def runs_of(out, exp, names, manifest):

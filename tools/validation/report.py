@@ -5,7 +5,7 @@ import os
 from datetime import datetime, timezone
 
 from . import sec_creep, sec_elastic, sec_triaxial, studies
-from .core import BEHAVIOURS, word
+from .core import BEHAVIOURS, cell, word
 from .data import Run, fmt
 from .plots import Figures
 from .runner import build_jobs, estimate, load_manifest
@@ -91,7 +91,7 @@ def write(out, jobs, tier, only, md_path, img_dir):
         for sec in sections:
             for k, holds, rule in sec.verdicts:
                 if k == key:
-                    lines.append(f"| {key} {text} | [{sec.id}](#{anchor(sec)}) | {word(holds)} | {rule} |")
+                    lines.append(f"| {key} {text} | [{sec.id}](#{anchor(sec)}) | {word(holds)} | {cell(rule)} |")
     lines += ["", "## Wall time per experiment", "", "| experiment | jobs | wall time, sum of its jobs (s) |",
               "|---|---|---|"]
     for sec in sections:

@@ -1,0 +1,38 @@
+// perf/validate's report generator (tools/validation/): tools/validation/selftest.py writes
+// synthetic run directories of the smoke tier, generates validation.md from them and checks
+// that every SPEC 9 experiment has its section, every SPEC 10 verdict is decided and every
+// figure exists (about 10 s; no `dem` run).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "e2e/e2e_common.hpp"
+
+namespace dem::e2e {
+namespace {
+
+std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+
+TEST(Validation, ReportFromSyntheticRuns) {
+  const fs::path dir = test_dir();
+  const fs::path script = configs_dir().parent_path() / "tools" / "validation" / "selftest.py";
+  const char* env = std::getenv("DEM_PYTHON");
+  const std::string python =
+      env ? env : (fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3");
+  const fs::path log = dir / "selftest.log";
+  const std::string command =
+      python + " " + quoted(script) + " " + quoted(dir / "out") + " > " + quoted(log) + " 2>&1";
+  const int status = std::system(command.c_str());
+  const std::string output = fs::exists(log) ? read_text_file(log) : "";
+  ASSERT_EQ(status, 0) << command << "\n" << output;
+  const std::string md = read_text_file(dir / "out" / "validation.md");
+  for (const char* text : {"# Validation of the SPEC 9 experiments", "## SPEC 10 behaviours",
+                           "## Wall time per experiment", "## E3: stiffness sweep",
+                           "## MF: mean-field bulk modulus", "## C1: two-ball clumps",
+                           "Ensemble over packing and bond seeds"})
+    EXPECT_NE(md.find(text), std::string::npos) << "validation.md lacks: " << text;
+  EXPECT_TRUE(fs::exists(dir / "out" / "img" / "mean_field.png"));
+}
+
+}  // namespace
+}  // namespace dem::e2e

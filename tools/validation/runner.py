@@ -185,6 +185,8 @@ def run_jobs(jobs, out, dem, n_jobs, retry_failed, say):
     finally:
         session["ended"] = now()
         session["wall_s"] = round(time.monotonic() - t0, 1)
+        if not session["jobs_run"]:   # nothing left to run: not a session of the study
+            manifest["sessions"].remove(session)
         manifest["total_wall_s"] = round(sum(s["wall_s"] for s in manifest["sessions"]), 1)
         save_manifest(out, manifest)
     return manifest

@@ -1,27 +1,30 @@
-"""Reading the run directories of a validation (summary.json, history.h5; SPEC 8 outputs)."""
+"""Reading a validation's results store (store.py): summary.json, history columns (SPEC 8)."""
 import json
 import math
 import os
 
-import h5py
 import numpy as np
+
+from .store import read_history
 
 NAN = float("nan")
 
 
 class Run:
-    """One member's run directory; missing values read as NaN."""
+    """One member's stored results (entry: its store manifest entry, None: not run yet);
+    missing values read as NaN."""
 
-    def __init__(self, out, exp, name, job=None):
-        self.exp, self.name, self.job = exp, name, job or {}
-        self.dir = os.path.join(out, exp, name)
+    def __init__(self, store, exp, name, entry=None):
+        self.exp, self.name, self.job = exp, name, entry or {}
+        self.dir = os.path.join(store, exp, name)
         self.summary = None
         try:
-            with open(os.path.join(self.dir, "summary.json")) as f:
-                self.summary = json.load(f)
+            if entry is not None:
+                with open(os.path.join(self.dir, "summary.json")) as f:
+                    self.summary = json.load(f)
         except (OSError, ValueError):
             pass
-        self._hist = {}
+        self._hist = None
 
     @property
     def ok(self):
@@ -51,14 +54,10 @@ class Run:
         return 0.5 * (lo + hi)
 
     def hist(self, col):
-        """A history.h5 column (None where absent)."""
-        if col not in self._hist:
-            try:
-                with h5py.File(os.path.join(self.dir, "history.h5"), "r") as h5:
-                    self._hist[col] = h5[col][()] if col in h5 else None
-            except OSError:
-                self._hist[col] = None
-        return self._hist[col]
+        """A stored history column (None where absent; store.COLUMNS are stored)."""
+        if self._hist is None:
+            self._hist = read_history(os.path.join(self.dir, "history.csv.gz")) if self.summary else {}
+        return self._hist.get(col)
 
     @property
     def wall_s(self):
@@ -72,14 +71,9 @@ class Run:
     def status_text(self):
         if self.summary is None:
             rc = self.job.get("rc")
-            return "not run" if rc is None else f"error (exit {rc})"
+            return "not run yet" if rc is None else f"error (exit {rc})"
         reason = self.summary.get("stop_reason", "")
         return f"{self.summary.get('status')}: {reason[:90] + '...' if len(reason) > 90 else reason}"
-
-
-def runs_of(out, exp, names, manifest):
-    jobs = manifest.get("jobs", {})
-    return [Run(out, exp, n, jobs.get(f"run:{exp}/{n}")) for n in names]
 
 
 def fmt(x, digits=3):

@@ -1,28 +1,31 @@
-"""Writes the validation report (docs/validation.md, issue 8) from OUT/manifest.json and the
-run directories: per experiment the scenes, figures, a table of headline numbers, the wall
-time and the SPEC 10 verdicts; a summary of every verdict at the top."""
+"""Writes the validation report (docs/validation.md, issue 8) from the results store alone
+(store.py: its manifest and the stored summaries and history columns): per experiment the
+scenes, figures, a table of headline numbers, the wall time and the SPEC 10 verdicts; a
+summary of every verdict at the top. A partial study reads "not run yet" where no job of an
+experiment is in the store."""
 import os
+import re
 from datetime import datetime, timezone
 
-from . import sec_creep, sec_elastic, sec_triaxial, studies
+from . import sec_creep, sec_elastic, sec_triaxial, store, studies
 from .core import BEHAVIOURS, cell, word
 from .data import Run, fmt
 from .plots import Figures
-from .runner import build_jobs, estimate, load_manifest
+from .runner import build_jobs, estimate
 
 SECTIONS = sec_elastic.SECTIONS + sec_creep.SECTIONS + sec_triaxial.SECTIONS
+NEEDS = {"MF": ("E1", "E3")}   # sections that read other experiments' runs
 
 
 class Ctx:
-    def __init__(self, out, manifest, jobs, figs):
-        self.out, self.manifest, self.jobs, self.figs = out, manifest, jobs, figs
+    def __init__(self, store_dir, manifest, entries, jobs, figs):
+        self.store, self.manifest, self.entries, self.jobs, self.figs = store_dir, manifest, entries, jobs, figs
         self.done, self._runs = {}, {}
 
     def runs(self, exp):
         if exp not in self._runs:
             names = [j["member"] for j in self.jobs.values() if j["kind"] == "run" and j["experiment"] == exp]
-            mj = self.manifest.get("jobs", {})
-            self._runs[exp] = [Run(self.out, exp, n, mj.get(f"run:{exp}/{n}")) for n in names]
+            self._runs[exp] = [Run(self.store, exp, n, self.entries.get(f"run:{exp}/{n}")) for n in names]
         return self._runs[exp]
 
     def member(self, exp, name):
@@ -30,6 +33,11 @@ class Ctx:
 
     def first(self, exp):
         return next(iter(self.runs(exp)), None)
+
+    def progress(self, exp):
+        """(jobs done, jobs) of an experiment, its specimens included."""
+        js = [j for j, job in self.jobs.items() if job["experiment"] == exp]
+        return sum(store.done(self.entries.get(j), self.jobs[j]) for j in js), len(js)
 
 
 def hours(s):
@@ -43,7 +51,7 @@ def scenes_text(ctx, exp_id, tier):
     specs = sorted({j["specimen"] for j in runs if j["specimen"]})
     sp_txt = []
     for k in specs:
-        r = Run(ctx.out, "specimens", k)
+        r = Run(ctx.store, "specimens", k, ctx.entries.get(f"prepare:{k}"))
         sp_txt.append(f"`{k}` ({fmt(r.get('n_particles'))} balls, from `{studies.SPECIMENS[k].scene}.toml`)")
     sets = sorted({s for j in runs for s in j["cmd"][j["cmd"].index("run") + 1:] if "=" in s})
     line = f"Scenes (`{studies.CONFIGS}/*.toml`): " + ", ".join(f"`{s}`" for s in scenes) + ". "
@@ -55,61 +63,107 @@ def scenes_text(ctx, exp_id, tier):
 
 
 def wall_of(ctx, exp_id):
-    js = [(k, j) for k, j in ctx.manifest.get("jobs", {}).items() if j.get("experiment") == exp_id and k in ctx.jobs]
-    return sum(j.get("wall_s") or 0 for _, j in js), len(js)
+    """Sum of the stored wall times of an experiment's jobs (a specimen's last preparation)."""
+    return sum(e.get("wall_s") or 0 for j, e in ctx.entries.items() if ctx.jobs[j]["experiment"] == exp_id)
 
 
-def write(out, jobs, tier, only, md_path, img_dir):
-    manifest = load_manifest(out)
-    md_dir = os.path.dirname(os.path.abspath(md_path))
-    ctx = Ctx(out, manifest, jobs, Figures(img_dir, md_dir))
-    exp_ids = {j["experiment"] for j in jobs.values()}
-    sections = []
-    for fn in SECTIONS:
-        sec = fn(ctx)
-        if sec.id in exp_ids or (sec.id == "MF" and "E3" in exp_ids):
-            ctx.done[sec.id] = sec
-            sections.append(sec)
-    sessions = manifest.get("sessions", [])
+def progress(ctx, sec):
+    done, n = (sum(x) for x in zip(*[ctx.progress(e) for e in NEEDS.get(sec.id, (sec.id,))]))
+    return done, n
+
+
+def session_lines(sessions):
+    out = []
+    for i, s in enumerate(sessions, 1):
+        stop = f"; {s['stopped']}" if s.get("stopped") not in (None, "complete") else ""
+        out.append(f"  - session {i}: {s.get('started', '-')} to {s.get('ended', '-')}, {hours(s.get('wall_s'))}, "
+                   f"{s.get('jobs_run', 0)} jobs ({s.get('parallel', 2)} at a time), engine `{s.get('engine_version', 'unknown')}`{stop}: "
+                   f"`{s.get('command', '-')}`")
+    return out
+
+
+def header(ctx, tier, store_dir):
+    m, jobs, entries = ctx.manifest, ctx.jobs, ctx.entries
+    sessions = m.get("sessions", [])
+    n_done = sum(store.done(e, jobs[j]) for j, e in entries.items())
+    n_failed = len(entries) - n_done
+    again = [w for e in entries.values() for w in e.get("earlier_wall_s", []) if w]
+    versions = {}
+    for e in entries.values():
+        versions[e.get("engine_version", "unknown")] = versions.get(e.get("engine_version", "unknown"), 0) + 1
+    partial = n_done < len(jobs)
     lines = [f"# Validation of the SPEC 9 experiments ({tier} tier)", "",
-             "Generated by `perf/validate` (tools/validation/) from the run directories; do not edit by hand.",
-             "", "```bash", manifest.get("command", f"perf/validate --tier {tier}"), "```", "",
-             f"- Total wall time: {hours(manifest.get('total_wall_s'))} on two cores, two one-thread jobs at a "
-             f"time (`OMP_WAIT_POLICY=passive`), over {len(sessions)} session(s) "
-             f"({sessions[0]['started'] if sessions else '-'} to {sessions[-1].get('ended', '-') if sessions else '-'}).",
-             f"- Engine version: `{manifest.get('engine_version', 'unknown')}` (`dem info`).",
-             f"- Run directories: `{out}` (one per experiment, a folder per member; specimens in "
-             f"`{out}/specimens`); report written {datetime.now(timezone.utc):%Y-%m-%d %H:%M UTC}.",
-             f"- Tier `{tier}`: " + TIER_TEXT[tier],
-             "- Full tier estimate: {:.1f} core-h, about {:.1f} h on two cores (`perf/validate --plan`, from the "
-             "wall times of docs/experiment-results.md).".format(*[x / 3600 for x in full_estimate()[1:]]),
-             "- Experiments estimated above 2 h on two cores (half their core-hours): "
-             + (", ".join(f"{e} ({s / 7200:.1f} h)" for e, s in full_estimate()[0].items() if s > 14400) or "none")
-             + "; every experiment of the full tier runs at the size its scene defines.", ""]
+             "Generated by `perf/validate` (tools/validation/) from the committed results store; do not edit by hand.",
+             "", "```bash", f"perf/validate --tier {tier}" + (" --max-hours H   # continues the study" if partial else ""),
+             f"perf/validate --tier {tier} --report-only   # this report, from the store alone", "```", "",
+             f"- Jobs done: {n_done} of {len(jobs)} in the store ({n_failed} failed, "
+             f"{len(jobs) - n_done - n_failed} not run yet)"
+             + (": **the study is partial**; experiments without stored jobs read \"not run yet\"." if partial else "."),
+             f"- Total wall time: {hours(m.get('total_wall_s', 0))}, the sum over {len(sessions)} session(s) on "
+             "two cores, one-thread jobs (`OMP_WAIT_POLICY=passive`), two at a time unless stated:"]
+    lines += session_lines(sessions) or ["  - no session yet"]
+    lines += [f"- Specimen preparation may be repeated across sessions: specimens (`specimen.h5`) are not "
+              f"stored, so a session whose runs need a specimen an earlier session prepared prepares it again. "
+              f"Repeats so far: {len(again)} ({sum(again):.0f} s), counted in the session wall times; the "
+              f"per-experiment wall times below count each specimen's last preparation.",
+              "- Engine version (`dem info`): " + (", ".join(f"`{v}` ({n} jobs)" for v, n in versions.items()) or "-") + ".",
+              f"- Results store: `{store_dir}` (committed; per job its `summary.json` and the history columns "
+              f"the figures use, at most {store.MAX_ROWS} rows); report written "
+              f"{datetime.now(timezone.utc):%Y-%m-%d %H:%M UTC}.",
+              f"- Tier `{tier}`: " + TIER_TEXT[tier],
+              "- Full tier estimate: {:.1f} core-h, about {:.1f} h on two cores (`perf/validate --plan`, from the "
+              "wall times of docs/experiment-results.md).".format(*[x / 3600 for x in full_estimate()[1:]]),
+              "- Experiments estimated above 2 h on two cores (half their core-hours): "
+              + (", ".join(f"{e} ({s / 7200:.1f} h)" for e, s in full_estimate()[0].items() if s > 14400) or "none")
+              + "; every experiment of the full tier runs at the size its scene defines.", ""]
+    return lines
+
+
+def write(store_dir, out, jobs, tier, md_path, img_dir):
+    """The report of the whole tier (jobs) from store_dir; out: the run folder the jobs'
+    commands name (it only normalises them, store.portable)."""
+    manifest = store.load(store_dir)
+    md_dir = os.path.dirname(os.path.abspath(md_path))
+    ctx = Ctx(store_dir, manifest, store.current(manifest, jobs, out), jobs, Figures(img_dir, md_dir))
+    sections = [fn(ctx) for fn in SECTIONS]
+    for sec in sections:
+        ctx.done[sec.id] = sec
+    lines = header(ctx, tier, store_dir)
     lines += ["## SPEC 10 behaviours", "", "| behaviour | experiment | verdict | decided by |", "|---|---|---|---|"]
     for key, text in BEHAVIOURS.items():
         for sec in sections:
+            ran = progress(ctx, sec)[0] > 0
             for k, holds, rule in sec.verdicts:
                 if k == key:
-                    lines.append(f"| {key} {text} | [{sec.id}](#{anchor(sec)}) | {word(holds)} | {cell(rule)} |")
-    lines += ["", "## Wall time per experiment", "", "| experiment | jobs | wall time, sum of its jobs (s) |",
+                    lines.append(f"| {key} {text} | [{sec.id}](#{anchor(sec)}) | "
+                                 f"{word(holds) if ran else 'not run yet'} | {cell(rule) if ran else '-'} |")
+    lines += ["", "## Wall time per experiment", "", "| experiment | jobs done | wall time, sum of its jobs (s) |",
               "|---|---|---|"]
     for sec in sections:
-        if sec.id != "MF":
-            w, n = wall_of(ctx, sec.id)
-            lines.append(f"| {sec.id} | {n} | {w:.0f} |")
-    lines.append("")
-    lines.append("Shared specimens count in the first experiment that needs them.")
-    lines.append("")
+        if sec.id not in NEEDS:
+            done, n = progress(ctx, sec)
+            lines.append(f"| {sec.id} | {done} of {n} | {wall_of(ctx, sec.id):.0f} |")
+    lines += ["", "Shared specimens count in the first experiment that needs them.", ""]
     for sec in sections:
         lines += [f"## {sec.id}: {sec.title}", ""]
-        if sec.id != "MF":
-            w, n = wall_of(ctx, sec.id)
-            lines += [scenes_text(ctx, sec.id, tier), "", f"Wall time: {w:.0f} s, the sum of its {n} jobs' wall times (one core each).", ""]
+        done, n = progress(ctx, sec)
+        if sec.id not in NEEDS:
+            lines += [scenes_text(ctx, sec.id, tier), ""]
+        if not done:
+            lines += [f"Not run yet: none of its {n} jobs is in the store.", ""]
+            continue
+        if sec.id not in NEEDS:
+            lines += [f"Wall time: {wall_of(ctx, sec.id):.0f} s, the sum of its stored jobs' wall times "
+                      f"(one core each); {done} of {n} jobs done.", ""]
         lines += sec.markdown()
     os.makedirs(md_dir, exist_ok=True)
+    text = "\n".join(lines) + "\n"
     with open(md_path, "w") as f:
-        f.write("\n".join(lines) + "\n")
+        f.write(text)
+    used = {os.path.basename(p) for p in re.findall(r"\]\(([^)]+\.png)\)", text)}
+    for name in os.listdir(img_dir):   # figures of sections that read "not run yet"
+        if name.endswith(".png") and name not in used:
+            os.remove(os.path.join(img_dir, name))
 
 
 def full_estimate():

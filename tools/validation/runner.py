@@ -2,14 +2,14 @@
 
 Jobs: one `dem prepare` per specimen (OUT/specimens/KEY/), one `dem run` per member
 (OUT/<experiment>/<member>/), each with --threads 1 and OMP_WAIT_POLICY=passive, `jobs` at a
-time, longest estimate first, a run only once its specimen exists. A job is skipped when it
-already completed with the same command (manifest entry with an exit status, or a run
-directory whose summary.json is final and that the manifest does not know), so an
-interrupted validation resumes; a partial directory, or one made by another command (the
-study changed), is removed and the job rerun. OUT/manifest.json records every job's command, exit
-status and wall time, the sessions' wall times and the engine version (`dem info`).
+time. A job that ends goes into the committed store (store.py) at once; a job the store holds
+with the same command is done and skipped (one that failed is rerun only with retry_failed),
+so successive sessions continue the study. A stored specimen whose specimen.h5 is not in OUT
+(a new session) is prepared again when runs that need it remain. Runs whose specimen is
+ready start first (longest first), then new specimens, so a session that stops leaves few
+prepared specimens unused. max_hours: no job starts after that much wall time, running ones
+finish. SIGINT/SIGTERM stop the running jobs and remove their partial run directories.
 """
-import json
 import os
 import shutil
 import signal
@@ -17,9 +17,7 @@ import subprocess
 import time
 from datetime import datetime, timezone
 
-from . import studies
-
-FINAL = {"finished", "unstable"}
+from . import store, studies
 
 
 def now():
@@ -77,61 +75,35 @@ def estimate(jobs, n_jobs):
     return per_exp, sum(per_exp.values()), max(lanes)
 
 
-def load_manifest(out):
-    path = os.path.join(out, "manifest.json")
-    if os.path.isfile(path):
-        with open(path) as f:
-            return json.load(f)
-    return {"sessions": [], "jobs": {}}
 
 
-def save_manifest(out, manifest):
-    path = os.path.join(out, "manifest.json")
-    with open(path + ".tmp", "w") as f:
-        json.dump(manifest, f, indent=1)
-    os.replace(path + ".tmp", path)
+def states(jobs, entries, retry_failed):
+    """{job: 'ok' | 'failed' | None (to run)} from the current store entries."""
+    st = {j: None if j not in entries else "ok" if store.done(entries[j], job)
+          else None if retry_failed else "failed" for j, job in jobs.items()}
+    for j, job in jobs.items():   # specimens are not stored: prepare again for runs to do
+        need = job["needs"]
+        if st[j] is None and need and st[need] == "ok" and \
+                not os.path.isfile(os.path.join(jobs[need]["out"], "specimen.h5")):
+            st[need] = None
+    return st
 
 
-def summary_status(run_dir):
-    try:
-        with open(os.path.join(run_dir, "summary.json")) as f:
-            return json.load(f).get("status", "prepared")
-    except (OSError, ValueError):
-        return None
-
-
-def state(job, entry, retry_failed):
-    """'ok' (complete, usable), 'failed' (complete with an error: not rerun unless
-    retry_failed) or None (to run). Commands compare without the binary's path."""
-    if entry and entry.get("cmd", [])[1:] != job["cmd"][1:]:
-        return None   # the study changed this job: run it again
-    if entry and entry.get("rc") is not None:
-        if entry["rc"] in (0, 3):
-            return "ok" if summary_status(job["out"]) is not None else None
-        return None if retry_failed else "failed"
-    status = summary_status(job["out"])
-    if job["kind"] == "prepare":
-        usable = status is not None and os.path.isfile(os.path.join(job["out"], "specimen.h5"))
-    else:
-        usable = status in FINAL
-    return "ok" if usable else None
-
-
-def run_jobs(jobs, out, dem, n_jobs, retry_failed, say):
-    """Runs what is not complete yet; returns the session record."""
+def run_jobs(jobs, out, store_dir, dem, n_jobs, retry_failed, max_hours, info, say):
+    """Runs what the store does not hold yet; info: tier and command of this session."""
     os.makedirs(os.path.join(out, "logs"), exist_ok=True)
-    manifest = load_manifest(out)
-    manifest["engine_version"] = engine_version(dem)
-    manifest["dem"] = dem
-    states = {j: state(job, manifest["jobs"].get(j), retry_failed) for j, job in jobs.items()}
-    done = {j for j, s in states.items() if s == "ok"}
-    for j in done:   # adopt runs made before the manifest knew them
-        if j not in manifest["jobs"]:
-            manifest["jobs"][j] = dict(jobs[j], rc=0, wall_s=None, adopted=True)
-    todo = sorted((j for j, s in states.items() if s is None), key=lambda j: -jobs[j]["est_s"])
-    say(f"{len(jobs)} jobs, {len(done)} already complete, {len(jobs) - len(done) - len(todo)} "
-        f"failed before (--retry-failed reruns them), {len(todo)} to run ({n_jobs} at a time)")
-    session = dict(started=now(), jobs_run=0, wall_s=0.0)
+    manifest = store.load(store_dir)
+    manifest.update(info)
+    version = engine_version(dem)
+    st = states(jobs, store.current(manifest, jobs, out), retry_failed)
+    done = {j for j, s in st.items() if s == "ok"}
+    todo = sorted((j for j, s in st.items() if s is None),
+                  key=lambda j: (jobs[j]["kind"] != "run", -jobs[j]["est_s"]))
+    say(f"{len(jobs)} jobs: {len(done)} in the store {store_dir}, {len(jobs) - len(done) - len(todo)} "
+        f"failed before (--retry-failed reruns them), {len(todo)} to run ({n_jobs} at a time"
+        + (f", none started after {max_hours} h" if max_hours is not None else "") + ")")
+    session = dict(started=now(), command=info.get("command"), engine_version=version,
+                   max_hours=max_hours, parallel=n_jobs, jobs_run=0, wall_s=0.0)
     manifest["sessions"].append(session)
     env = dict(os.environ, OMP_WAIT_POLICY="passive", OMP_NUM_THREADS="1", OMP_PROC_BIND="false")
 
@@ -140,16 +112,18 @@ def run_jobs(jobs, out, dem, n_jobs, retry_failed, say):
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, stop)
     running, t0 = {}, time.monotonic()
+    deadline = t0 + 3600 * max_hours if max_hours is not None else float("inf")
+    session["stopped"] = "complete"
     try:
-        while todo or running:
+        while running or (todo and time.monotonic() < deadline):
             for j in list(todo):
-                if len(running) >= n_jobs:
+                if len(running) >= n_jobs or time.monotonic() >= deadline:
                     break
                 need = jobs[j]["needs"]
                 if need and need not in done:
                     if need not in todo and need not in running:   # its specimen failed
                         todo.remove(j)
-                        manifest["jobs"][j] = dict(jobs[j], rc=None, skipped=f"{need} failed")
+                        say(f"skip  {j}: {need} failed")
                     continue
                 todo.remove(j)
                 shutil.rmtree(jobs[j]["out"], ignore_errors=True)
@@ -166,27 +140,39 @@ def run_jobs(jobs, out, dem, n_jobs, retry_failed, say):
                 log.close()
                 del running[j]
                 wall = time.monotonic() - start
-                manifest["jobs"][j] = dict(jobs[j], rc=rc, wall_s=round(wall, 2), ended=now(),
-                                           log=os.path.relpath(log.name, out))
-                if rc == 0 or (rc == 3 and jobs[j]["kind"] == "run"):
+                entry = dict(cmd=store.portable(jobs[j]["cmd"], out), rc=rc, wall_s=round(wall, 2),
+                             ended=now(), engine_version=version, session=len(manifest["sessions"]))
+                prev = manifest["jobs"].get(j)
+                if prev and prev.get("cmd") == entry["cmd"] and store.done(prev, jobs[j]):
+                    # a specimen prepared again: its earlier preparations' wall times
+                    entry["earlier_wall_s"] = prev.get("earlier_wall_s", []) + [prev.get("wall_s")]
+                store.put(store_dir, jobs[j], out, log.name, rc)
+                manifest["jobs"][j] = entry
+                if store.done(entry, jobs[j]):
                     done.add(j)
                 session["jobs_run"] += 1
                 session["wall_s"] = round(time.monotonic() - t0, 1)
-                save_manifest(out, manifest)
-                say(f"done  {j}: exit {rc}, {wall:.0f} s ({len(done)}/{len(jobs)})")
+                store.save(store_dir, manifest)
+                say(f"done  {j}: exit {rc}, {wall:.0f} s ({len(done)}/{len(jobs)} done)")
+        if todo:
+            session["stopped"] = f"--max-hours {max_hours}: {len(todo)} jobs left"
+            say(f"time limit of {max_hours} h: {len(todo)} jobs left; the same command continues")
     except KeyboardInterrupt:
         for j, (proc, _, log) in running.items():
             proc.terminate()
             proc.wait()
             log.close()
             shutil.rmtree(jobs[j]["out"], ignore_errors=True)
+        session["stopped"] = "interrupted"
         say("interrupted: partial run directories removed; rerun the same command to resume")
         raise
     finally:
         session["ended"] = now()
         session["wall_s"] = round(time.monotonic() - t0, 1)
-        if not session["jobs_run"]:   # nothing left to run: not a session of the study
+        if not session["jobs_run"]:   # nothing ran: not a session of the study
             manifest["sessions"].remove(session)
         manifest["total_wall_s"] = round(sum(s["wall_s"] for s in manifest["sessions"]), 1)
-        save_manifest(out, manifest)
+        store.save(store_dir, manifest)
+        if session["jobs_run"]:
+            say(f"store: {store_dir} (commit it: git add {store_dir} && git commit)")
     return manifest

@@ -1,7 +1,9 @@
-// perf/validate's report generator (tools/validation/): tools/validation/selftest.py writes
-// synthetic run directories of the smoke tier, generates validation.md from them and checks
-// that every SPEC 9 experiment has its section, every SPEC 10 verdict is decided and every
-// figure exists (about 10 s; no `dem` run).
+// perf/validate's results store and report generator (tools/validation/):
+// tools/validation/selftest.py writes a synthetic store of the smoke tier, generates
+// validation.md from it alone and checks that every SPEC 9 experiment has its section, every
+// SPEC 10 verdict is decided and every figure exists; then a partial report (experiments
+// removed from the store read "not run yet") and the runner's sessions with a fake `dem`
+// (about 16 s; no real `dem` run).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -32,6 +34,11 @@ TEST(Validation, ReportFromSyntheticRuns) {
                            "Ensemble over packing and bond seeds"})
     EXPECT_NE(md.find(text), std::string::npos) << "validation.md lacks: " << text;
   EXPECT_TRUE(fs::exists(dir / "out" / "img" / "mean_field.png"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "store" / "manifest.json"));
+  const std::string partial = read_text_file(dir / "out" / "validation_partial.md");
+  for (const char* text : {"**the study is partial**", "Not run yet: none of its",
+                           "| not run yet |", "## C1: two-ball clumps"})
+    EXPECT_NE(partial.find(text), std::string::npos) << "validation_partial.md lacks: " << text;
 }
 
 }  // namespace

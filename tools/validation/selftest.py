@@ -1,27 +1,33 @@
 #!/usr/bin/env python3
-"""Self-test of the report generator on synthetic run directories (no `dem` needed).
+"""Self-test of perf/validate's results store and report (no real `dem` needed).
 
 Usage: selftest.py WORK_DIR   (the e2e test Validation.ReportFromSyntheticRuns runs it)
 
-Writes a fake smoke-tier validation into WORK_DIR (summary.json and history.h5 of the
-fields the report reads, random but complete), generates WORK_DIR/validation.md and checks
-that every experiment has its section, every verdict is decided and every figure exists.
+1. A synthetic store of the whole smoke tier (WORK_DIR/store: summary.json and
+   history.csv.gz of the fields the report reads, random but complete) -> validation.md:
+   every experiment has its section, every verdict is decided, every figure exists.
+2. The same store with some experiments' jobs removed -> validation_partial.md: those read
+   "not run yet", the top counts the jobs done.
+3. The runner with a fake `dem` (V1: a specimen and a run): jobs go into a store, a second
+   session skips them, a fresh run folder prepares the specimen again for a run still to do,
+   --max-hours 0 starts nothing.
 Exit status 0 when all holds, 1 with the failed checks printed.
 """
 import json
 import os
 import re
+import shutil
 import sys
 import zlib
 
-import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from validation import report, runner, studies  # noqa: E402
+from validation import report, runner, store, studies  # noqa: E402
 
 
-def fake_run(path, name, rng):
+def fake_run(path, rng):
+    """A stored job: summary.json and history.csv.gz."""
     os.makedirs(path, exist_ok=True)
     t = np.linspace(0, 4, 80)
     e33 = -(1e-3 + 2e-4 * (1 - np.exp(-t)) + rng.uniform(1, 3) * 1e-4 * t)
@@ -49,15 +55,74 @@ def fake_run(path, name, rng):
                           "ball_coordination_number": 3.0, "height_to_diameter": 2.0, "unconverged_stages": 0}}
     with open(os.path.join(path, "summary.json"), "w") as f:
         json.dump(summary, f)
-    with h5py.File(os.path.join(path, "history.h5"), "w") as h5:
-        cols = {"time": t, "axial_strain": e33, "radial_strain": e11, "volumetric_strain": H,
-                "distortional_strain": E, "coordination_number": z + 0 * t, "bonds/broken": 3 * t,
-                "walls/top/stress": -1e11 * e33, "walls/bottom/stress": -0.99e11 * e33}
-        for s in ("lower", "upper"):
-            cols[f"spheres/{s}/porosity"] = 0.37 + 0.01 * t
-            cols[f"spheres/{s}/coordination_number"] = z + 0.01 * t
-        for k, v in cols.items():
-            h5[k] = v
+    cols = {"time": t, "axial_strain": e33, "radial_strain": e11, "volumetric_strain": H,
+            "distortional_strain": E, "coordination_number": z + 0 * t, "bonds/broken": 3 * t,
+            "walls/top/stress": -1e11 * e33}
+    for s in ("lower", "upper"):
+        cols[f"spheres/{s}/porosity"] = 0.37 + 0.01 * t
+        cols[f"spheres/{s}/coordination_number"] = z + 0.01 * t
+    store.write_history(os.path.join(path, "history.csv.gz"), cols)
+
+
+FAKE_DEM = """#!{python}
+import json, os, sys
+a = sys.argv[1:]
+if a[0] == "info":
+    sys.exit(print("asphalt-dem selftest"))
+out = a[a.index("--out") + 1]
+os.makedirs(out, exist_ok=True)
+if a[0] == "prepare":
+    open(os.path.join(out, "specimen.h5"), "w").close()
+else:
+    assert os.path.isfile(a[a.index("--specimen") + 1])
+    import h5py, numpy
+    with h5py.File(os.path.join(out, "history.h5"), "w") as h5:
+        h5["time"] = numpy.linspace(0, 1, 3000)
+        h5["axial_strain"] = -numpy.linspace(0, 1e-3, 3000)
+json.dump({{"status": "finished" if a[0] == "run" else "prepared", "n_particles": 10}},
+          open(os.path.join(out, "summary.json"), "w"))
+"""
+
+
+def check_runner(work):
+    """Part 3: sessions of the runner on V1 of the smoke tier with a fake dem."""
+    dem = os.path.join(work, "fake_dem")
+    with open(dem, "w") as f:
+        f.write(FAKE_DEM.format(python=sys.executable))
+    os.chmod(dem, 0o755)
+    out, st = os.path.join(work, "runs"), os.path.join(work, "runner_store")
+    jobs = runner.build_jobs("smoke", ["V1"], dem, out)
+    session = lambda hours=None: runner.run_jobs(jobs, out, st, dem, 2, False, hours,  # noqa: E731
+                                                 dict(tier="smoke", command="selftest"), lambda msg: None)
+    fails = []
+    m = session()
+    if sorted(m["jobs"]) != sorted(jobs) or any(e["rc"] != 0 for e in m["jobs"].values()):
+        fails.append(f"session 1 stored {m['jobs']}")
+    rows = store.read_history(os.path.join(st, "V1", "v1_burgers_creep", "history.csv.gz")).get("time", [])
+    if len(rows) != store.MAX_ROWS or rows[-1] != 1.0:
+        fails.append(f"stored history: {len(rows)} rows (3000 downsampled to {store.MAX_ROWS} expected)")
+    if len(session()["sessions"]) != 1:
+        fails.append("session 2 ran jobs the store holds")
+    shutil.rmtree(out)   # a fresh clone: no specimen.h5; one run still to do
+    m["jobs"].pop("run:V1/v1_burgers_creep")
+    store.save(st, m)
+    if len(session(0)["sessions"]) != 1:
+        fails.append("--max-hours 0 started a job")
+    m = session()
+    prep = m["jobs"]["prepare:v1_burgers_creep"]
+    if len(m["sessions"]) != 2 or "run:V1/v1_burgers_creep" not in m["jobs"] or len(prep.get("earlier_wall_s", [])) != 1:
+        fails.append(f"session 3 did not prepare the specimen again for the run: {m}")
+    return fails
+
+
+def check_report(text, out, partial):
+    fails = [f"no section {e.id}" for e in studies.EXPERIMENTS if f"## {e.id}:" not in text]
+    fails += [f"missing figure {img}" for img in re.findall(r"!\[[^]]*\]\(([^)]+)\)", text)
+              if not os.path.isfile(os.path.join(out, img))]
+    if not partial:
+        fails += [f"undecided: {line[:120]}" for line in text.splitlines() if "undecided" in line]
+        fails += [f"no figure: {line[:100]}" for line in text.splitlines() if line.startswith("*(no figure")]
+    return fails
 
 
 def main(argv):
@@ -65,29 +130,52 @@ def main(argv):
         print(__doc__, file=sys.stderr)
         return 2
     out = argv[0]
-    jobs = runner.build_jobs("smoke", [], "dem", out)
-    manifest = {"command": "perf/validate --tier smoke", "engine_version": "selftest",
-                "sessions": [{"started": "start", "ended": "end", "wall_s": 1.0}], "total_wall_s": 1.0,
-                "jobs": {}}
+    st = os.path.join(out, "store")
+    jobs = runner.build_jobs("smoke", [], "dem", os.path.join(out, "runs"))
+    manifest = {"tier": "smoke", "total_wall_s": 3.0, "jobs": {},
+                "sessions": [{"started": "start 1", "ended": "end 1", "wall_s": 1.0, "jobs_run": 60,
+                              "command": "perf/validate --tier smoke --max-hours 1", "engine_version": "selftest"},
+                             {"started": "start 2", "ended": "end 2", "wall_s": 2.0, "jobs_run": 62,
+                              "command": "perf/validate --tier smoke", "engine_version": "selftest"}]}
     for j, job in jobs.items():
         rng = np.random.default_rng(zlib.crc32(j.encode()))
-        fake_run(job["out"], j, rng)   # specimens too: the report reads their ball count
-        manifest["jobs"][j] = dict(job, rc=0, wall_s=1.0)
-    runner.save_manifest(out, manifest)
+        fake_run(store.job_dir(st, job, os.path.join(out, "runs")), rng)   # specimens too: their ball count
+        manifest["jobs"][j] = dict(cmd=store.portable(job["cmd"], os.path.join(out, "runs")), rc=0,
+                                   wall_s=1.0, engine_version="selftest", session=2)
+    manifest["jobs"]["prepare:v1_burgers_creep"]["earlier_wall_s"] = [1.0]
+    store.save(st, manifest)
     md = os.path.join(out, "validation.md")
-    report.write(out, jobs, "smoke", [], md, os.path.join(out, "img"))
+    report.write(st, os.path.join(out, "runs"), jobs, "smoke", md, os.path.join(out, "img"))
     text = open(md).read()
-    fails = [f"no section {e.id}" for e in studies.EXPERIMENTS if f"## {e.id}:" not in text]
-    fails += [f"undecided: {line[:120]}" for line in text.splitlines() if "undecided" in line]
-    for img in re.findall(r"!\[[^]]*\]\(([^)]+)\)", text):
-        if not os.path.isfile(os.path.join(out, img)):
-            fails.append(f"missing figure {img}")
-    fails += [f"no figure: {line[:100]}" for line in text.splitlines() if line.startswith("*(no figure")]
+    fails = check_report(text, out, False)
+    if "Not run yet" in text or "| not run yet |" in text or f"Jobs done: {len(jobs)} of {len(jobs)}" not in text:
+        fails.append("the complete store reads as partial")
+    n_fig = len(re.findall(r"!\[", text))
+    n_verdicts = text.count("**holds**") + text.count("**does not hold**")
+    # Part 2: E3, V7 and C1 not run, one T1 member and its specimen not run.
+    gone = [j for j, job in jobs.items() if job["experiment"] in ("E3", "V7", "C1")
+            or j in ("run:T1/t1_eta06", "prepare:t1_eta06")]
+    for j in gone:
+        manifest["jobs"].pop(j)
+    store.save(st, manifest)
+    md = os.path.join(out, "validation_partial.md")
+    report.write(st, os.path.join(out, "runs"), jobs, "smoke", md, os.path.join(out, "img_partial"))
+    text = open(md).read()
+    fails += check_report(text, out, True)
+    for e in ("E3", "V7", "C1"):
+        sec = text.split(f"## {e}:")[1].split("\n## ")[0]
+        if "Not run yet: none of its" not in sec:
+            fails.append(f"partial report: {e} does not read not run yet")
+    t1 = text.split("## T1:")[1].split("\n## ")[0]
+    if "not run yet" not in t1 or "jobs done" not in t1:
+        fails.append("partial report: T1 does not show its missing member")
+    if f"Jobs done: {len(jobs) - len(gone)} of {len(jobs)}" not in text or "**the study is partial**" not in text:
+        fails.append("partial report: no count of the jobs done")
+    fails += check_runner(out)
     for f in fails:
         print(f"selftest: {f}")
-    n_fig = len(re.findall(r"!\[", text))
-    print(f"selftest: {n_fig} figures, "
-          f"{text.count('**holds**') + text.count('**does not hold**')} verdicts, {len(fails)} failures")
+    print(f"selftest: {n_fig} figures, {n_verdicts} verdicts; partial report of {len(jobs) - len(gone)} of "
+          f"{len(jobs)} jobs; runner sessions; {len(fails)} failures")
     return 1 if fails else 0
 
 

@@ -1,0 +1,178 @@
+"""Job graph and two-core scheduler of perf/validate.
+
+Jobs: one `dem prepare` per specimen (OUT/specimens/KEY/), one `dem run` per member
+(OUT/<experiment>/<member>/), each with --threads 1 and OMP_WAIT_POLICY=passive, `jobs` at a
+time. A job that ends goes into the committed store (store.py) at once; a job the store holds
+with the same command is done and skipped (one that failed is rerun only with retry_failed),
+so successive sessions continue the study. A stored specimen whose specimen.h5 is not in OUT
+(a new session) is prepared again when runs that need it remain. Runs whose specimen is
+ready start first (longest first), then new specimens, so a session that stops leaves few
+prepared specimens unused. max_hours: no job starts after that much wall time, running ones
+finish. SIGINT/SIGTERM stop the running jobs and remove their partial run directories.
+"""
+import os
+import shutil
+import signal
+import subprocess
+import time
+from datetime import datetime, timezone
+
+from . import store, studies
+
+
+def now():
+    return datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M:%S UTC")
+
+
+def engine_version(dem):
+    try:
+        out = subprocess.run([dem, "info", "--threads", "1"], capture_output=True, text=True,
+                             timeout=60).stdout
+        return out.splitlines()[0].replace("asphalt-dem ", "") if out else "unknown"
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+
+
+def build_jobs(tier, only, dem, out):
+    """Ordered dict id -> job for the selected experiments (with the specimens they need)."""
+    jobs = {}
+    for exp in studies.EXPERIMENTS:
+        if only and exp.id not in only:
+            continue
+        for mem in studies.selected_members(exp, tier):
+            sets = studies.member_sets(exp, mem, tier)
+            cmd = [dem, "run", f"{studies.CONFIGS}/{mem.scene}.toml", "--threads", "1",
+                   "--out", os.path.join(out, exp.id, mem.name)]
+            need = None
+            if mem.specimen:
+                sp = studies.SPECIMENS[mem.specimen]
+                need = f"prepare:{sp.key}"
+                if need not in jobs:
+                    jobs[need] = dict(kind="prepare", experiment=exp.id, specimen=sp.key,
+                                      scene=sp.scene, est_s=sp.est_s, needs=None,
+                                      out=os.path.join(out, "specimens", sp.key),
+                                      cmd=[dem, "prepare", f"{studies.CONFIGS}/{sp.scene}.toml",
+                                           "--threads", "1", "--out",
+                                           os.path.join(out, "specimens", sp.key)]
+                                      + [a for s in studies.specimen_sets(sp, tier)
+                                         for a in ("--set", s)])
+                cmd += ["--specimen", os.path.join(out, "specimens", sp.key, "specimen.h5")]
+            cmd += [a for s in sets for a in ("--set", s)]
+            jobs[f"run:{exp.id}/{mem.name}"] = dict(
+                kind="run", experiment=exp.id, member=mem.name, scene=mem.scene, seed=mem.seed,
+                specimen=mem.specimen, est_s=mem.est_s, needs=need,
+                out=os.path.join(out, exp.id, mem.name), cmd=cmd)
+    return jobs
+
+
+def estimate(jobs, n_jobs):
+    """Per-experiment and total core-seconds, and the wall time of n_jobs lanes filled
+    longest first, from the study's full-size estimates (studies.py est_s)."""
+    lanes, per_exp = [0.0] * n_jobs, {}
+    for j in sorted(jobs, key=lambda j: -jobs[j]["est_s"]):
+        lanes[lanes.index(min(lanes))] += jobs[j]["est_s"]
+        per_exp[jobs[j]["experiment"]] = per_exp.get(jobs[j]["experiment"], 0) + jobs[j]["est_s"]
+    return per_exp, sum(per_exp.values()), max(lanes)
+
+
+
+
+def states(jobs, entries, retry_failed):
+    """{job: 'ok' | 'failed' | None (to run)} from the current store entries."""
+    st = {j: None if j not in entries else "ok" if store.done(entries[j], job)
+          else None if retry_failed else "failed" for j, job in jobs.items()}
+    for j, job in jobs.items():   # specimens are not stored: prepare again for runs to do
+        need = job["needs"]
+        if st[j] is None and need and st[need] == "ok" and \
+                not os.path.isfile(os.path.join(jobs[need]["out"], "specimen.h5")):
+            st[need] = None
+    return st
+
+
+def run_jobs(jobs, out, store_dir, dem, n_jobs, retry_failed, max_hours, info, say):
+    """Runs what the store does not hold yet; info: tier and command of this session."""
+    os.makedirs(os.path.join(out, "logs"), exist_ok=True)
+    manifest = store.load(store_dir)
+    manifest.update(info)
+    version = engine_version(dem)
+    st = states(jobs, store.current(manifest, jobs, out), retry_failed)
+    done = {j for j, s in st.items() if s == "ok"}
+    todo = sorted((j for j, s in st.items() if s is None),
+                  key=lambda j: (jobs[j]["kind"] != "run", -jobs[j]["est_s"]))
+    say(f"{len(jobs)} jobs: {len(done)} in the store {store_dir}, {len(jobs) - len(done) - len(todo)} "
+        f"failed before (--retry-failed reruns them), {len(todo)} to run ({n_jobs} at a time"
+        + (f", none started after {max_hours} h" if max_hours is not None else "") + ")")
+    session = dict(started=now(), command=info.get("command"), engine_version=version,
+                   max_hours=max_hours, parallel=n_jobs, jobs_run=0, wall_s=0.0)
+    manifest["sessions"].append(session)
+    env = dict(os.environ, OMP_WAIT_POLICY="passive", OMP_NUM_THREADS="1", OMP_PROC_BIND="false")
+
+    def stop(signum, frame):   # SIGTERM, and SIGINT where a background start ignored it
+        raise KeyboardInterrupt
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, stop)
+    running, t0 = {}, time.monotonic()
+    deadline = t0 + 3600 * max_hours if max_hours is not None else float("inf")
+    session["stopped"] = "complete"
+    try:
+        while running or (todo and time.monotonic() < deadline):
+            for j in list(todo):
+                if len(running) >= n_jobs or time.monotonic() >= deadline:
+                    break
+                need = jobs[j]["needs"]
+                if need and need not in done:
+                    if need not in todo and need not in running:   # its specimen failed
+                        todo.remove(j)
+                        say(f"skip  {j}: {need} failed")
+                    continue
+                todo.remove(j)
+                shutil.rmtree(jobs[j]["out"], ignore_errors=True)
+                os.makedirs(os.path.dirname(jobs[j]["out"]), exist_ok=True)
+                log = open(os.path.join(out, "logs", j.replace(":", "_").replace("/", "_") + ".log"), "w")
+                proc = subprocess.Popen(jobs[j]["cmd"], stdout=log, stderr=subprocess.STDOUT, env=env)
+                running[j] = (proc, time.monotonic(), log)
+                say(f"start {j}")
+            time.sleep(0.5)
+            for j, (proc, start, log) in list(running.items()):
+                rc = proc.poll()
+                if rc is None:
+                    continue
+                log.close()
+                del running[j]
+                wall = time.monotonic() - start
+                entry = dict(cmd=store.portable(jobs[j]["cmd"], out), rc=rc, wall_s=round(wall, 2),
+                             ended=now(), engine_version=version, session=len(manifest["sessions"]))
+                prev = manifest["jobs"].get(j)
+                if prev and prev.get("cmd") == entry["cmd"] and store.done(prev, jobs[j]):
+                    # a specimen prepared again: its earlier preparations' wall times
+                    entry["earlier_wall_s"] = prev.get("earlier_wall_s", []) + [prev.get("wall_s")]
+                store.put(store_dir, jobs[j], out, log.name, rc)
+                manifest["jobs"][j] = entry
+                if store.done(entry, jobs[j]):
+                    done.add(j)
+                session["jobs_run"] += 1
+                session["wall_s"] = round(time.monotonic() - t0, 1)
+                store.save(store_dir, manifest)
+                say(f"done  {j}: exit {rc}, {wall:.0f} s ({len(done)}/{len(jobs)} done)")
+        if todo:
+            session["stopped"] = f"--max-hours {max_hours}: {len(todo)} jobs left"
+            say(f"time limit of {max_hours} h: {len(todo)} jobs left; the same command continues")
+    except KeyboardInterrupt:
+        for j, (proc, _, log) in running.items():
+            proc.terminate()
+            proc.wait()
+            log.close()
+            shutil.rmtree(jobs[j]["out"], ignore_errors=True)
+        session["stopped"] = "interrupted"
+        say("interrupted: partial run directories removed; rerun the same command to resume")
+        raise
+    finally:
+        session["ended"] = now()
+        session["wall_s"] = round(time.monotonic() - t0, 1)
+        if not session["jobs_run"]:   # nothing ran: not a session of the study
+            manifest["sessions"].remove(session)
+        manifest["total_wall_s"] = round(sum(s["wall_s"] for s in manifest["sessions"]), 1)
+        store.save(store_dir, manifest)
+        if session["jobs_run"]:
+            say(f"store: {store_dir} (commit it: git add {store_dir} && git commit)")
+    return manifest

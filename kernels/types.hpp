@@ -13,18 +13,14 @@ using Real = double;
 #endif
 
 // All compiled backends of one build share one memory space: HostSpace for Serial/OpenMP
-// builds, the device space for a CUDA build.
-#if defined(DEM_BACKEND_CUDA)
-using MemSpace = Kokkos::CudaSpace;
-#else
-using MemSpace = Kokkos::HostSpace;
-#endif
-
+// builds, the default execution space's for a device build (DEM_DEVICE_MEMORY, set by CMake).
 // 3-vectors: the three components of one item share a cache line on CPUs (pairs read the
-// other ball's state at random); on GPUs the component-major layout coalesces.
-#if defined(DEM_BACKEND_CUDA)
+// other ball's state at random); on a device the component-major layout coalesces.
+#if defined(DEM_DEVICE_MEMORY)
+using MemSpace = Kokkos::DefaultExecutionSpace::memory_space;
 using Vec3Layout = Kokkos::LayoutLeft;
 #else
+using MemSpace = Kokkos::HostSpace;
 using Vec3Layout = Kokkos::LayoutRight;
 #endif
 

@@ -6,8 +6,8 @@
 // result. Branches become lane masks. The last count % 8 pairs take the generic code.
 #pragma once
 
-#if defined(__AVX512F__) && defined(__AVX512DQ__) && !defined(DEM_BACKEND_CUDA) && \
-    !defined(DEM_SINGLE_PRECISION) && !defined(DEM_NO_SIMD)
+#if defined(__AVX512F__) && defined(__AVX512DQ__) && !defined(DEM_SINGLE_PRECISION) && \
+    !defined(DEM_NO_SIMD)
 #define DEM_HAVE_LINEAR_AVX512 1
 
 #include <immintrin.h>

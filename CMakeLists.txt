@@ -75,6 +75,13 @@ endif()
 if(NOT DEM_SIMD OR DEM_DEVICE_BUILD)
   target_compile_definitions(dem_flags INTERFACE DEM_NO_SIMD=1)
 endif()
+if(CMAKE_CXX_COMPILER MATCHES "nvcc_wrapper")
+  # No fused multiply-add in device code either (same reason as -ffp-contract=off).
+  target_compile_options(dem_flags INTERFACE --fmad=false)
+  # fmt drops constexpr under nvcc but keeps consteval format strings, which then cannot be
+  # evaluated (fmt 9, C++20): keep its constexpr functions constexpr.
+  target_compile_definitions(dem_flags INTERFACE FMT_USE_CONSTEXPR=1)
+endif()
 if(DEM_PRECISION STREQUAL "float")
   target_compile_definitions(dem_flags INTERFACE DEM_SINGLE_PRECISION=1)
 elseif(NOT DEM_PRECISION STREQUAL "double")
@@ -108,6 +115,12 @@ target_include_directories(dem_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DI
 target_link_libraries(dem_core PUBLIC dem_kernels tomlplusplus::tomlplusplus fmt::fmt Eigen3::Eigen
                       HDF5::HDF5)
 target_compile_definitions(dem_core PUBLIC DEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+if(CMAKE_CXX_COMPILER MATCHES "nvcc_wrapper")
+  # Scene parsing is host-only and includes no Kokkos (ARCHITECTURE.md): the host compiler
+  # builds it, since nvcc 13 cannot compile toml++ 3.3's table::for_each.
+  file(GLOB DEM_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/scene/*.cpp)
+  set_source_files_properties(${DEM_SCENE_SOURCES} PROPERTIES COMPILE_OPTIONS --host-only)
+endif()
 
 add_executable(dem drivers/dem.cpp)
 target_link_libraries(dem PRIVATE dem_core CLI11::CLI11)

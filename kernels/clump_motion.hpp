@@ -58,16 +58,18 @@ struct ClumpMotion {
   Real alpha = 0;  // local damping
 };
 
+// Local damping of a clump's force or moment: each component reduced by alpha |f_c| sign(v_c).
+KOKKOS_INLINE_FUNCTION V3 damped(V3 f, V3 v, Real alpha) {
+  return V3{f.x - alpha * dabs(f.x) * dsign(v.x), f.y - alpha * dabs(f.y) * dsign(v.y),
+            f.z - alpha * dabs(f.z) * dsign(v.z)};
+}
+
 // Returns the largest squared member displacement since the last neighbour build.
 template <class Exec>
 double move_clumps(const Exec& exec, const ClumpViews& c, const ParticleViews& p, const Box& box,
                    const ClumpMotion& mp) {
   double max_disp2 = 0;
   if (c.n == 0) return max_disp2;
-  const auto damped = [](V3 f, V3 v, Real alpha) {
-    return V3{f.x - alpha * dabs(f.x) * dsign(v.x), f.y - alpha * dabs(f.y) * dsign(v.y),
-              f.z - alpha * dabs(f.z) * dsign(v.z)};
-  };
   Kokkos::parallel_reduce(
       "move_clumps", Kokkos::RangePolicy<Exec>(exec, 0, c.n),
       KOKKOS_LAMBDA(const int k, double& disp2) {

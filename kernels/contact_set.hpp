@@ -64,6 +64,19 @@ struct ContactSet {
   }
 };
 
+// The bond state `memory` holds for fresh pair k = (i, j); nothing for laws without bonds.
+// (A function, not an `if constexpr` in the kernel: device lambdas cannot first-capture
+// variables inside one.)
+template <class Law>
+KOKKOS_INLINE_FUNCTION void restore_bond_state(
+    [[maybe_unused]] const typename Law::History& h, [[maybe_unused]] int k,
+    [[maybe_unused]] const BondMemory& memory,
+    [[maybe_unused]] const Kokkos::View<int*, MemSpace>& gid, [[maybe_unused]] int i,
+    [[maybe_unused]] int j) {
+  if constexpr (Law::kBonds)
+    if (memory.count > 0) h.b.state(k) = remembered_state(memory, pair_key(gid(i), gid(j)));
+}
+
 // Copies history from `old_set` into `fresh` for the pairs present in both; new pairs start
 // from the law's reset state (with the bond state `memory` holds for them, laws with bonds).
 template <class Exec, class Law>
@@ -106,9 +119,7 @@ void carry_history(const Exec& exec, const ContactSet<Law>& old_set, ContactSet<
         } else {
           Law::reset(new_hist, k);
           new_overlap(k) = 0;
-          if constexpr (Law::kBonds)
-            if (memory.count > 0)
-              new_hist.b.state(k) = remembered_state(memory, pair_key(gid(i), gid(j)));
+          restore_bond_state<Law>(new_hist, k, memory, gid, i, j);
         }
       });
   exec.fence();

@@ -10,6 +10,117 @@
 
 namespace dem {
 
+// The kernels of BallContacts as function templates of the execution space: a device lambda
+// may not be defined inside the generic lambdas that with_backend() calls.
+namespace ball_contacts_detail {
+
+// Marks the bonded pairs of `set` that `pairs` lacks; returns how many.
+template <class Exec, class Law>
+int mark_missing_bonds(const Exec& exec, const ContactSet<Law>& set, const PairList& pairs,
+                       const IntView& missing) {
+  int kept = 0;
+  auto state = set.history.b.state;
+  auto first = set.pairs.first, second = set.pairs.second;
+  auto offset = pairs.offset, next_second = pairs.second;
+  const bool have_new = pairs.count > 0;
+  Kokkos::parallel_reduce(
+      "bonds_missing", Kokkos::RangePolicy<Exec>(exec, 0, set.pairs.count),
+      KOKKOS_LAMBDA(const int k, int& acc) {
+        missing(k) = 0;
+        if (state(k) != kBonded) return;
+        const int i = first(k), j = second(k);
+        bool found = false;
+        if (have_new)
+          for (int q = offset(i); q < offset(i + 1) && !found; ++q) found = next_second(q) == j;
+        if (!found) missing(k) = 1, ++acc;
+      },
+      kept);
+  return kept;
+}
+
+// Bond state of pair k = (i, j) handed over from another law: carried when that law had
+// bonds, else from `memory`; nothing for laws without bonds. (A function, not an
+// `if constexpr` in the kernel: device lambdas cannot first-capture variables inside one.)
+template <class Law>
+KOKKOS_INLINE_FUNCTION void adopt_bond_state([[maybe_unused]] const typename Law::History& hist,
+                                             [[maybe_unused]] int k,
+                                             [[maybe_unused]] bool carry_bonds,
+                                             [[maybe_unused]] const BondHistory& old_bonds,
+                                             [[maybe_unused]] const BondMemory& memory,
+                                             [[maybe_unused]] const IntView& gid,
+                                             [[maybe_unused]] int i, [[maybe_unused]] int j) {
+  if constexpr (Law::kBonds) {
+    if (carry_bonds) {
+      hist.b.state(k) = old_bonds.state(k);
+      hist.b.phi_n(k) = old_bonds.phi_n(k);
+      hist.b.phi_s(k) = old_bonds.phi_s(k);
+    } else {
+      restore_bond_state<Law>(hist, k, memory, gid, i, j);
+    }
+  }
+}
+
+// Fresh history for the pairs of `set` (the list of `from`), bond states carried over.
+template <class Exec, class Law>
+void adopt_contacts(const Exec& exec, const ContactSet<Law>& set, const ContactCarry& from,
+                    const IntView& gid, const BondMemory& memory) {
+  auto hist = set.history;
+  auto overlap = set.results.overlap;
+  auto old_overlap = from.overlap;
+  auto old_bonds = from.bonds;
+  auto first = set.pairs.first, second = set.pairs.second;
+  const bool carry_bonds = Law::kBonds && old_bonds.state.extent(0) > 0;
+  Kokkos::parallel_for(
+      "adopt_contacts", Kokkos::RangePolicy<Exec>(exec, 0, from.pairs.count),
+      KOKKOS_LAMBDA(const int k) {
+        Law::reset(hist, k);
+        overlap(k) = old_overlap(k);
+        adopt_bond_state<Law>(hist, k, carry_bonds, old_bonds, memory, gid, first(k), second(k));
+      });
+  exec.fence();
+}
+
+// The stored shear force, bond state and engagement of the first n pairs of `set`.
+template <class Exec, class Law>
+void contact_records(const Exec& exec, const Law& law, const ContactSet<Law>& set, int n,
+                     const Kokkos::View<Real* [3], Vec3Layout, MemSpace>& shear,
+                     const IntView& bond, const IntView& engaged) {
+  auto hist = set.history;
+  auto ov = set.results.overlap;
+  Kokkos::parallel_for(
+      "contact_records", Kokkos::RangePolicy<Exec>(exec, 0, n), KOKKOS_LAMBDA(const int k) {
+        store3(shear, k, Law::shear_force(hist, k));
+        bond(k) = law.bond_state(hist, k);
+        engaged(k) = law.engaged(hist, k, ov(k)) ? 1 : 0;
+      });
+  exec.fence();
+}
+
+// Bonds every touching pair of `set` that has never been bonded; returns how many.
+template <class Exec, class Law>
+int bond_touching(const Exec& exec, const ContactSet<Law>& set, const BondStrength& strength,
+                  const ParticleViews& p, const Box& box) {
+  int made = 0;
+  auto hist = set.history;
+  auto first = set.pairs.first, second = set.pairs.second;
+  auto gid = p.gid;
+  Kokkos::parallel_reduce(
+      "bond_touching", Kokkos::RangePolicy<Exec>(exec, 0, set.pairs.count),
+      KOKKOS_LAMBDA(const int k, int& acc) {
+        // Overlap from the current positions: the stored one is that of the last force
+        // computation (0 for a pair new to the list, e.g. in a fresh engine).
+        const int i = first(k), j = second(k);
+        const Real u = p.radius(i) + p.radius(j) - norm(box.delta(load3(p.x, i), load3(p.x, j)));
+        if (u <= 0 || hist.b.state(k) != kUnbonded) return;
+        make_bond(strength, hist.b, k, gid(first(k)), gid(second(k)));
+        ++acc;
+      },
+      made);
+  return made;
+}
+
+}  // namespace ball_contacts_detail
+
 template <class Law>
 BallContacts<Law>::BallContacts(const Law& law, Backend backend) : law_(law), backend_(backend) {
   if constexpr (Law::kBonds) {
@@ -38,22 +149,8 @@ int BallContacts<Law>::adopt(PairList pairs, ReverseIndex reverse, const Particl
       // current list that the new one lacks (beyond its cut-off) are added to it.
       const int old_count = set_.pairs.count;
       IntView missing("bonds_missing", old_count);
-      auto state = set_.history.b.state;
       auto first = set_.pairs.first, second = set_.pairs.second;
-      auto offset = pairs.offset, next_second = pairs.second;
-      const bool have_new = pairs.count > 0;
-      Kokkos::parallel_reduce(
-          "bonds_missing", Kokkos::RangePolicy<decltype(exec)>(exec, 0, old_count),
-          KOKKOS_LAMBDA(const int k, int& acc) {
-            missing(k) = 0;
-            if (state(k) != kBonded) return;
-            const int i = first(k), j = second(k);
-            bool found = false;
-            if (have_new)
-              for (int q = offset(i); q < offset(i + 1) && !found; ++q) found = next_second(q) == j;
-            if (!found) missing(k) = 1, ++acc;
-          },
-          kept);
+      kept = ball_contacts_detail::mark_missing_bonds(exec, set_, pairs, missing);
       if (kept > 0) {
         auto h_missing = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), missing);
         auto h_first = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), first);
@@ -90,31 +187,8 @@ void BallContacts<Law>::adopt_from(const ContactCarry& from, const ParticleViews
   set_.pairs = from.pairs;
   set_.reverse = from.reverse;
   set_.reserve(from.pairs.count);
-  const int count = from.pairs.count;
-  auto hist = set_.history;
-  auto overlap = set_.results.overlap;
-  auto old_overlap = from.overlap;
-  auto old_bonds = from.bonds;
-  auto first = set_.pairs.first, second = set_.pairs.second;
-  auto gid = p.gid;
-  const bool carry_bonds = Law::kBonds && old_bonds.state.extent(0) > 0;
   with_backend(backend_, [&](auto exec) {
-    Kokkos::parallel_for(
-        "adopt_contacts", Kokkos::RangePolicy<decltype(exec)>(exec, 0, count),
-        KOKKOS_LAMBDA(const int k) {
-          Law::reset(hist, k);
-          overlap(k) = old_overlap(k);
-          if constexpr (Law::kBonds) {
-            if (carry_bonds) {
-              hist.b.state(k) = old_bonds.state(k);
-              hist.b.phi_n(k) = old_bonds.phi_n(k);
-              hist.b.phi_s(k) = old_bonds.phi_s(k);
-            } else if (memory.count > 0) {
-              hist.b.state(k) = remembered_state(memory, pair_key(gid(first(k)), gid(second(k))));
-            }
-          }
-        });
-    exec.fence();
+    ball_contacts_detail::adopt_contacts(exec, set_, from, p.gid, memory);
   });
   size_log();
 }
@@ -187,18 +261,8 @@ std::vector<ContactRecord> BallContacts<Law>::records(const ParticleViews& p) co
   {
     Kokkos::View<Real* [3], Vec3Layout, MemSpace> shear_d("shear_d", n);
     IntView bond_d("bond_d", n), engaged_d("engaged_d", n);
-    auto hist = set_.history;
-    auto ov = set_.results.overlap;
-    const Law law = law_;
     with_backend(backend_, [&](auto exec) {
-      Kokkos::parallel_for(
-          "contact_records", Kokkos::RangePolicy<decltype(exec)>(exec, 0, n),
-          KOKKOS_LAMBDA(const int k) {
-            store3(shear_d, k, Law::shear_force(hist, k));
-            bond_d(k) = law.bond_state(hist, k);
-            engaged_d(k) = law.engaged(hist, k, ov(k)) ? 1 : 0;
-          });
-      exec.fence();
+      ball_contacts_detail::contact_records(exec, law_, set_, n, shear_d, bond_d, engaged_d);
     });
     Kokkos::deep_copy(shear, shear_d);
     Kokkos::deep_copy(bond, bond_d);
@@ -223,24 +287,8 @@ template <class Law>
 int BallContacts<Law>::bond_touching(const ParticleViews& p, const Box& box) {
   int made = 0;
   if constexpr (Law::kBonds) {
-    auto hist = set_.history;
-    auto first = set_.pairs.first, second = set_.pairs.second;
-    auto gid = p.gid;
-    const BondStrength strength = law_.bonds.strength;
     with_backend(backend_, [&](auto exec) {
-      Kokkos::parallel_reduce(
-          "bond_touching", Kokkos::RangePolicy<decltype(exec)>(exec, 0, set_.pairs.count),
-          KOKKOS_LAMBDA(const int k, int& acc) {
-            // Overlap from the current positions: the stored one is that of the last force
-            // computation (0 for a pair new to the list, e.g. in a fresh engine).
-            const int i = first(k), j = second(k);
-            const Real u =
-                p.radius(i) + p.radius(j) - norm(box.delta(load3(p.x, i), load3(p.x, j)));
-            if (u <= 0 || hist.b.state(k) != kUnbonded) return;
-            make_bond(strength, hist.b, k, gid(first(k)), gid(second(k)));
-            ++acc;
-          },
-          made);
+      made = ball_contacts_detail::bond_touching(exec, set_, law_.bonds.strength, p, box);
     });
   }
   return made;
@@ -347,9 +395,11 @@ void BallContacts<Law>::restore(const ContactArrays& a, int n) {
   with_backend(backend_, [&](auto exec) { set_.reverse = build_reverse_index(exec, n, pairs); });
   NamedArray overlap{"overlap", 1, false, a.overlap, {}};
   engine_detail::from_named(overlap, set_.results.overlap, count);
-  for (const auto& [name, view] : {std::pair{"result/force", set_.results.force},
-                                   {"result/moment", set_.results.moment},
-                                   {"result/moment_first", set_.results.moment_first}})
+  const std::pair<const char*, Vec3View> results[] = {
+      {"result/force", set_.results.force},
+      {"result/moment", set_.results.moment},
+      {"result/moment_first", set_.results.moment_first}};
+  for (const auto& [name, view] : results)
     if (const NamedArray* saved = a.find(name)) engine_detail::from_named(*saved, view, count);
   set_.history.each([&](const char* name, const auto& view) {
     const NamedArray* saved = a.find(name);

@@ -13,6 +13,40 @@
 
 namespace dem {
 
+// The engine's own kernels as function templates of the execution space: a device lambda may
+// not be defined inside the generic lambdas that with_backend() calls, nor in a private member.
+namespace engine_kernels {
+
+// Solid-sphere masses and moments of inertia from the radii; returns the largest radius.
+template <class Exec>
+double update_masses(const Exec& exec, const ParticleViews& p, double density) {
+  Kokkos::parallel_for(
+      "update_masses", Kokkos::RangePolicy<Exec>(exec, 0, p.n), KOKKOS_LAMBDA(const int i) {
+        const Real r = p.radius(i);
+        p.mass(i) = static_cast<Real>(density * 4.0 / 3.0 * std::numbers::pi * r * r * r);
+        p.inertia(i) = Real(0.4) * p.mass(i) * r * r;
+      });
+  return parallel_max(
+      exec, p.n, KOKKOS_LAMBDA(int i) { return p.radius(i); });
+}
+
+// The largest coordinate `a` of the first n balls (of their negatives when `negate`).
+template <class Exec>
+double max_coordinate(const Exec& exec, const Vec3View& x, int n, int a, bool negate) {
+  return parallel_max(
+      exec, n, KOKKOS_LAMBDA(int i) { return negate ? -x(i, a) : x(i, a); });
+}
+
+template <class Exec>
+void scale_radii(const Exec& exec, const RealView& r, int n, double factor) {
+  Kokkos::parallel_for(
+      "scale_radii", Kokkos::RangePolicy<Exec>(exec, 0, n),
+      KOKKOS_LAMBDA(const int i) { r(i) *= static_cast<Real>(factor); });
+  exec.fence();
+}
+
+}  // namespace engine_kernels
+
 using engine_detail::from_vec3;
 using engine_detail::host_copy;
 using engine_detail::to_vec3;
@@ -67,17 +101,8 @@ Engine::Engine(const EngineSettings& settings, const BallInput& balls, std::vect
 void Engine::update_masses() {
   const double density = settings_.density;
   auto p = particles_;
-  with_backend(settings_.backend, [&](auto exec) {
-    using Exec = decltype(exec);
-    Kokkos::parallel_for(
-        "update_masses", Kokkos::RangePolicy<Exec>(exec, 0, p.n), KOKKOS_LAMBDA(const int i) {
-          const Real r = p.radius(i);
-          p.mass(i) = static_cast<Real>(density * 4.0 / 3.0 * std::numbers::pi * r * r * r);
-          p.inertia(i) = Real(0.4) * p.mass(i) * r * r;
-        });
-    max_radius_ = parallel_max(
-        exec, p.n, KOKKOS_LAMBDA(int i) { return p.radius(i); });
-  });
+  with_backend(settings_.backend,
+               [&](auto exec) { max_radius_ = engine_kernels::update_masses(exec, p, density); });
   if (clumps_.n > 0) apply_member_masses();
 }
 
@@ -151,12 +176,8 @@ void Engine::rebuild(const Exec& exec) {
       grid.n[a] = std::max(1, static_cast<int>(std::floor(box_.len[a] / cut)));
       grid.cell[a] = box_.len[a] / grid.n[a];
     } else {
-      const double hi = n ? parallel_max(
-                                exec, n, KOKKOS_LAMBDA(int i) { return x(i, a); })
-                          : 0;
-      const double lo = n ? -parallel_max(
-                                exec, n, KOKKOS_LAMBDA(int i) { return -x(i, a); })
-                          : 0;
+      const double hi = n ? engine_kernels::max_coordinate(exec, x, n, a, false) : 0;
+      const double lo = n ? -engine_kernels::max_coordinate(exec, x, n, a, true) : 0;
       grid.lo[a] = lo;
       grid.cell[a] = cut;
       grid.n[a] = std::max(1, static_cast<int>(std::floor((hi - lo) / cut)) + 1);
@@ -398,12 +419,8 @@ void Engine::scale_radii(double factor) {
   if (!(factor > 0)) throw std::invalid_argument("radius scale factor must be > 0");
   if (clumps_.n > 0) throw std::logic_error("scale_radii: the radii of clump members are fixed");
   auto r = particles_.radius;
-  with_backend(settings_.backend, [&](auto exec) {
-    Kokkos::parallel_for(
-        "scale_radii", Kokkos::RangePolicy<decltype(exec)>(exec, 0, particles_.n),
-        KOKKOS_LAMBDA(const int i) { r(i) *= static_cast<Real>(factor); });
-    exec.fence();
-  });
+  with_backend(settings_.backend,
+               [&](auto exec) { engine_kernels::scale_radii(exec, r, particles_.n, factor); });
   const double old_max = max_radius_;
   update_masses();
   if (max_radius_ > old_max) growth_since_build_ += max_radius_ - old_max;

@@ -21,9 +21,15 @@ function(dem_test_suite label)
   # need two threads say so: e2e tests pass --threads to dem, in-process ones are added below.
   # gtest_discover_tests passes one variable only (a list is split into property arguments);
   # the passive wait policy for the dem processes the tests start is set in kokkos_main.cpp.
+  # A device build's test programs need a device to start (Kokkos::initialize) and the build
+  # machine may have none: there they list their tests when ctest runs, not after linking.
+  set(discovery_mode POST_BUILD)
+  if(DEM_DEVICE_BUILD)
+    set(discovery_mode PRE_TEST)
+  endif()
   gtest_discover_tests(dem_${label}_tests
     PROPERTIES LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1
-    DISCOVERY_TIMEOUT 60)
+    DISCOVERY_TIMEOUT 60 DISCOVERY_MODE ${discovery_mode})
 endfunction()
 
 foreach(label unit analytic stability e2e)

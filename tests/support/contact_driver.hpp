@@ -67,6 +67,12 @@ class ContactDriver {
       law_.bonds.log.count = Kokkos::View<int, MemSpace>("driver_break_count");
     }
     law_.prepare(dt_);
+    reset_history();
+  }
+
+  // Law::reset on the contact's history. (Not in the constructor itself: nvcc allows device
+  // lambdas only in functions whose address can be taken.)
+  void reset_history() {
     auto h = h_;
     Kokkos::parallel_for(
         "driver_reset", DriverPolicy(0, 1), KOKKOS_LAMBDA(int) { Law::reset(h, 0); });

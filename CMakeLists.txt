@@ -55,8 +55,32 @@ target_compile_options(dem_flags INTERFACE
 if(DEM_NATIVE AND NOT "Cuda" IN_LIST DEM_BACKENDS)
   target_compile_options(dem_flags INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang>:-march=native>)
 endif()
-if(NOT DEM_SIMD)
+# A device backend keeps all state in device memory: one memory space for every compiled
+# backend (kernels/types.hpp), and no host-only SIMD fast paths.
+set(DEM_DEVICE_BACKENDS Cuda)
+set(DEM_DEVICE_BUILD OFF)
+foreach(backend IN LISTS DEM_DEVICE_BACKENDS)
+  if(backend IN_LIST DEM_BACKENDS)
+    set(DEM_DEVICE_BUILD ON)
+  endif()
+endforeach()
+if(DEM_DEVICE_BUILD)
+  list(LENGTH DEM_BACKENDS n_backends)
+  if(n_backends GREATER 1)
+    message(FATAL_ERROR "DEM_BACKENDS='${DEM_BACKENDS}': a device backend cannot share its "
+                        "memory space with host backends; build it alone")
+  endif()
+  target_compile_definitions(dem_flags INTERFACE DEM_DEVICE_MEMORY=1)
+endif()
+if(NOT DEM_SIMD OR DEM_DEVICE_BUILD)
   target_compile_definitions(dem_flags INTERFACE DEM_NO_SIMD=1)
+endif()
+if(CMAKE_CXX_COMPILER MATCHES "nvcc_wrapper")
+  # No fused multiply-add in device code either (same reason as -ffp-contract=off).
+  target_compile_options(dem_flags INTERFACE --fmad=false)
+  # fmt drops constexpr under nvcc but keeps consteval format strings, which then cannot be
+  # evaluated (fmt 9, C++20): keep its constexpr functions constexpr.
+  target_compile_definitions(dem_flags INTERFACE FMT_USE_CONSTEXPR=1)
 endif()
 if(DEM_PRECISION STREQUAL "float")
   target_compile_definitions(dem_flags INTERFACE DEM_SINGLE_PRECISION=1)
@@ -86,6 +110,12 @@ target_include_directories(dem_kernels INTERFACE ${CMAKE_SOURCE_DIR})
 target_link_libraries(dem_kernels INTERFACE Kokkos::kokkos dem_flags)
 
 file(GLOB_RECURSE DEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+if(CMAKE_CXX_COMPILER MATCHES "nvcc_wrapper")
+  # Scene parsing is host-only and includes no Kokkos (ARCHITECTURE.md): the host compiler
+  # builds it, since nvcc 13 cannot compile toml++ 3.3's table::for_each.
+  file(GLOB DEM_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/scene/*.cpp)
+  set_source_files_properties(${DEM_SCENE_SOURCES} PROPERTIES COMPILE_OPTIONS --host-only)
+endif()
 # The engine library and the `dem` executable on it; `kernels` carries the precision.
 function(dem_engine core exe kernels)
   add_library(${core} STATIC ${ARGN} ${DEM_SOURCES} ${CMAKE_BINARY_DIR}/generated/default_scene.cpp)

@@ -1,19 +1,25 @@
 // Persistent ball-ball contact set: the Verlet pair list plus per-pair results and the
 // contact law's history. History survives a rebuild by matching each new pair (i, j)
 // against the previous list (sorted, so a binary search in i's old segment), never by
-// recomputing it (ARCHITECTURE.md, Storage). Arrays grow by capacity, never overflow.
+// recomputing it (ARCHITECTURE.md, Storage). Arrays are allocated for the list they hold.
 #pragma once
+
+#include <cstddef>
+#include <type_traits>
 
 #include "kernels/contact/bond.hpp"
 #include "kernels/neighbour_list.hpp"
 
 namespace dem {
 
+// The moments follow from n x F: M_i = (x_c - x_i) x (-F) = -l_i n x F and
+// M_j = (x_c - x_j) x F = -l_j n x F, with l = R - U/2 for either ball, so each ball's
+// gather forms its own moment from its radius and the overlap (SPEC 3, step 2), and no
+// per-pair moment is stored.
 struct PairResults {
-  Vec3View force;         // N, force on the second ball of each pair
-  Vec3View moment;        // N m, moment on the second ball of each pair
-  Vec3View moment_first;  // N m, minus the moment on the first ball of each pair
-  RealView overlap;       // m, <= 0 when apart
+  Vec3View force;    // N, force on the second ball of each pair
+  Vec3View torque;   // N, n x force (n from the first ball to the second)
+  RealView overlap;  // m, <= 0 when apart
 };
 
 // The law-independent part of a contact set: what the per-ball gather reads.
@@ -26,20 +32,24 @@ struct PairData {
 // Net pair force and moment on ball b: the pairs in which b is first (ascending second
 // ball), then those in which it is second (ascending pair index), so the same order for any
 // thread count. Shared by the generic and the SIMD per-ball kernels (bit-identical sums).
+// rb: ball b's radius; the moment of pair k on b is -(rb - U/2) n x F in either role.
 struct BallPairSum {
   V3 f{0, 0, 0}, m{0, 0, 0};
 };
-KOKKOS_FORCEINLINE_FUNCTION BallPairSum sum_pair_results(const PairData& set, int b) {
+KOKKOS_FORCEINLINE_FUNCTION V3 pair_moment_arm_term(const PairResults& r, int k, Real rb) {
+  return (rb - Real(0.5) * r.overlap(k)) * load3(r.torque, k);
+}
+KOKKOS_FORCEINLINE_FUNCTION BallPairSum sum_pair_results(const PairData& set, int b, Real rb) {
   BallPairSum s;
   if (set.pairs.count > 0)
     for (int k = set.pairs.offset(b); k < set.pairs.offset(b + 1); ++k) {
       s.f = s.f - load3(set.results.force, k);
-      s.m = s.m - load3(set.results.moment_first, k);
+      s.m = s.m - pair_moment_arm_term(set.results, k, rb);
     }
   for (int q = set.reverse.offset(b); q < set.reverse.offset(b + 1); ++q) {
     const int k = set.reverse.pairs(q);
     s.f = s.f + load3(set.results.force, k);
-    s.m = s.m + load3(set.results.moment, k);
+    s.m = s.m - pair_moment_arm_term(set.results, k, rb);
   }
   return s;
 }
@@ -52,15 +62,29 @@ struct ContactSet {
   typename Law::History history;
   int capacity = 0;
 
+  // Sized exactly: every rebuild allocates a fresh set (BallContacts::adopt).
   void reserve(int count) {
     if (count <= capacity) return;
-    const int cap = count + count / 4 + 64;
+    const int cap = count;
     results.force = Vec3View("pair_force", cap);
-    results.moment = Vec3View("pair_moment", cap);
-    results.moment_first = Vec3View("pair_moment_first", cap);
+    results.torque = Vec3View("pair_torque", cap);
     results.overlap = RealView("pair_overlap", cap);
     history = Law::allocate(cap);
     capacity = cap;
+  }
+
+  // Bytes of every array the set holds: the pair list and its reverse index, the per-pair
+  // results and the law's history (a memory statement, docs/performance.md).
+  std::size_t bytes() const {
+    std::size_t sum = 0;
+    auto add = [&sum](const auto& view) {
+      sum += view.span() * sizeof(typename std::decay_t<decltype(view)>::value_type);
+    };
+    add(pairs.offset), add(pairs.first), add(pairs.second);
+    add(reverse.offset), add(reverse.pairs);
+    add(results.force), add(results.torque), add(results.overlap);
+    history.each([&](const char*, const auto& view) { add(view); });
+    return sum;
   }
 };
 

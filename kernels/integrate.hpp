@@ -53,7 +53,7 @@ double integrate(const Exec& exec, const ParticleViews& p, const PairData& set,
   double max_disp2 = 0;
   auto step = KOKKOS_LAMBDA(const int b, double& disp2) {
     const Real rb = p.radius(b);
-    const BallPairSum sums = sum_pair_results(set, b);
+    const BallPairSum sums = sum_pair_results(set, b, rb);
     V3 f = sums.f, m = sums.m;
     const V3 xb = load3(p.x, b);
     V3 vb = load3(p.v, b), wb = load3(p.w, b);

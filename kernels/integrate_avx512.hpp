@@ -52,7 +52,7 @@ double integrate_avx512(const Exec& exec, const ParticleViews& p, const PairData
         }
         alignas(64) double fs[24], ms[24];
         for (int l = 0; l < 8; ++l) {
-          const BallPairSum sums = sum_pair_results(set, b0 + l);
+          const BallPairSum sums = sum_pair_results(set, b0 + l, p.radius(b0 + l));
           fs[3 * l] = sums.f.x, fs[3 * l + 1] = sums.f.y, fs[3 * l + 2] = sums.f.z;
           ms[3 * l] = sums.m.x, ms[3 * l + 1] = sums.m.y, ms[3 * l + 2] = sums.m.z;
         }

@@ -2,6 +2,7 @@
 // index; `gid` holds the global id that contacts are keyed by.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "kernels/types.hpp"
@@ -36,6 +37,13 @@ struct ParticleViews {
     inertia = RealView("inertia", count);
     body = IntView("body", count);
     Kokkos::deep_copy(body, -1);
+  }
+  // Bytes of the per-ball arrays above.
+  std::size_t bytes() const {
+    return gid.span() * sizeof(int) + body.span() * sizeof(int) +
+           (x.span() + v.span() + w.span() + f.span() + m.span() + x_ref.span() + radius.span() +
+            mass.span() + inertia.span()) *
+               sizeof(Real);
   }
 };
 

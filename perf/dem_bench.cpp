@@ -13,11 +13,14 @@
 //      DEM_BENCH N=... threads=... steps=... seconds=... pps=... contacts_per_ball=... ...
 //    pps = N x S / seconds (particle-steps per second); ns_per_contact_update = seconds /
 //    (S x touching-or-bonded contacts at the end), the whole step's cost per contact;
-//    peak_rss_bytes = the process's peak resident memory (preparation included).
+//    peak_rss_bytes = the process's peak resident memory (preparation included), rss_bytes =
+//    its resident memory after the timed steps, ball_bytes / contact_bytes = the bytes of
+//    the per-ball arrays / of the contact set (pairs, results, history, break log).
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -36,6 +39,16 @@ long long peak_rss_bytes() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return static_cast<long long>(u.ru_maxrss) * 1024;  // Linux reports kB
+}
+
+// Resident memory now (bytes): after the timed steps, what the engine holds.
+long long rss_bytes() {
+  long long pages = 0, resident = 0;
+  if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%lld %lld", &pages, &resident) != 2) resident = 0;
+    std::fclose(f);
+  }
+  return resident * sysconf(_SC_PAGESIZE);
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -89,12 +102,12 @@ int run(const dem::Scene& scene, int threads, std::int64_t warmup, std::int64_t 
       "DEM_BENCH N={} threads={} steps={} seconds={:.6f} pps={:.0f} contacts_per_ball={:.3f} "
       "pairs_per_ball={:.3f} builds={} warmup={} warmup_seconds={:.3f} dt={:.6g} "
       "t_crit={:.6g} backend={} model={} bonds={} ns_per_contact_update={:.3f} "
-      "peak_rss_bytes={}\n",
+      "peak_rss_bytes={} rss_bytes={} ball_bytes={} contact_bytes={}\n",
       n, concurrency, steps, seconds, pps, m.coordination,
       static_cast<double>(engine->pair_count()) / n, builds, warmup, warm_s, dt.dt, dt.t_crit,
       dem::backend_name(backend), scene.contact.model, m.bonds,
       m.contacts > 0 ? seconds * 1e9 / (static_cast<double>(steps) * m.contacts) : 0.0,
-      peak_rss_bytes());
+      peak_rss_bytes(), rss_bytes(), engine->particles().bytes(), engine->contact_bytes());
   return 0;
 }
 

@@ -36,7 +36,7 @@ if [ "${SKIP_BUILD:-0}" != 1 ]; then
 fi
 mkdir -p "$WORK/logs"
 CSV="$RESULTS/scaling.csv"
-echo "rep,scene,size,threads,N,steps,seconds,pps,contacts_per_ball,builds,peak_rss_bytes" > "$CSV"
+echo "rep,scene,size,threads,N,steps,seconds,pps,contacts_per_ball,builds,peak_rss_bytes,rss_bytes,ball_bytes,contact_bytes" > "$CSV"
 {
   echo "date: $(date -Iseconds)"
   echo "engine: $(git -C "$ROOT" describe --always --dirty)"
@@ -62,7 +62,7 @@ for rep in $(seq 1 "$REPS"); do
           { cat "$out"; exit 1; }
         line=$(grep '^DEM_BENCH' "$out")
         get() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" <<< " $line"; }
-        echo "$rep,$scene,$size,$threads,$(get N),$(get steps),$(get seconds),$(get pps),$(get contacts_per_ball),$(get builds),$(get peak_rss_bytes)" >> "$CSV"
+        echo "$rep,$scene,$size,$threads,$(get N),$(get steps),$(get seconds),$(get pps),$(get contacts_per_ball),$(get builds),$(get peak_rss_bytes),$(get rss_bytes),$(get ball_bytes),$(get contact_bytes)" >> "$CSV"
         log "rep $rep $scene $size t$threads: pps=$(get pps) rss=$(get peak_rss_bytes)"
       done
     done

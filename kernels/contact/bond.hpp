@@ -29,8 +29,9 @@ struct BreakEvent {
   int mode = 0;              // BreakMode
 };
 
-// Device log of breaks: a counter and a buffer with room for every bond of the contact set
-// (a bond breaks once, and the engine drains the log at each neighbour rebuild).
+// Device log of breaks: a counter and a buffer with room for every bond that can break
+// before the engine drains the log at the next neighbour rebuild (a bond breaks once;
+// BallContacts::size_log).
 struct BreakLog {
   Kokkos::View<BreakEvent*, MemSpace> events;
   Kokkos::View<int, MemSpace> count;

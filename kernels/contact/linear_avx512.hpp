@@ -134,8 +134,7 @@ void linear_pair_forces_avx512(const Exec& exec, const LinearLaw& law, const Par
   const int* first = set.pairs.first.data();
   const int* second = set.pairs.second.data();
   double* force = set.results.force.data();
-  double* moment = set.results.moment.data();
-  double* moment_first = set.results.moment_first.data();
+  double* torque = set.results.torque.data();
   double* overlap = set.results.overlap.data();
   double* shear = set.history.shear.data();
   const bool use_mass = law.uses_mass();
@@ -184,8 +183,7 @@ void linear_pair_forces_avx512(const Exec& exec, const LinearLaw& law, const Par
           const W3 z = zero3();
           store_aos(sh, z);
           store_aos(force + 3 * k0, z);
-          store_aos(moment + 3 * k0, z);
-          store_aos(moment_first + 3 * k0, z);
+          store_aos(torque + 3 * k0, z);
           return;
         }
         // Geometry (ContactGeometry as the generic kernel fills it).
@@ -237,12 +235,10 @@ void linear_pair_forces_avx512(const Exec& exec, const LinearLaw& law, const Par
           fs = blend(slip, fs, fs_s);
         }
         const W3 f = add(mul(fn, n), ft);
-        const W3 t = cross(n, f);
         const W3 z = zero3();
         store_aos(sh, blend(on, z, fs));
         store_aos(force + 3 * k0, blend(on, z, f));
-        store_aos(moment + 3 * k0, blend(on, z, mul(_mm512_xor_pd(lj, set1(-0.0)), t)));
-        store_aos(moment_first + 3 * k0, blend(on, z, mul(li, t)));
+        store_aos(torque + 3 * k0, blend(on, z, cross(n, f)));
       });
 }
 

@@ -1,7 +1,7 @@
 // Force-displacement law at every ball-ball pair (SPEC 3, step 2), written once for any
 // contact-law policy. Every pair is independent: it stores the force on its second ball
-// and the moments on both balls; each ball's gather (kernels/integrate.hpp) sums its pairs
-// in a fixed order. No atomics, so the sums do not depend on the thread count.
+// and n x F, from which each ball's gather (kernels/integrate.hpp) forms its moment, summing
+// its pairs in a fixed order. No atomics, so the sums do not depend on the thread count.
 #pragma once
 
 #include <type_traits>
@@ -19,7 +19,7 @@ template <class Law>
 struct PairKernel {
   Law law;
   ParticleViews p;
-  Vec3View force, moment, moment_first;
+  Vec3View force, torque;
   RealView overlap;
   typename Law::History hist;
   IntView second;
@@ -38,8 +38,7 @@ struct PairKernel {
     if (!law.engaged(hist, k, u) || dist <= 0) {
       Law::release(hist, k);
       store3(force, k, V3{0, 0, 0});
-      store3(moment, k, V3{0, 0, 0});
-      store3(moment_first, k, V3{0, 0, 0});
+      store3(torque, k, V3{0, 0, 0});
       return;
     }
     ContactGeometry g;
@@ -59,11 +58,8 @@ struct PairKernel {
       g.m_eff = mi * mj / (mi + mj);
     }
     const V3 f = law.force(hist, k, g, dt);
-    // M_i = (x_c - x_i) x (-f) = -l_i n x f;  M_j = (x_c - x_j) x f = -l_j n x f.
-    const V3 t = cross(g.n, f);
     store3(force, k, f);
-    store3(moment, k, -g.lj * t);
-    store3(moment_first, k, g.li * t);
+    store3(torque, k, cross(g.n, f));  // the moments, -l n x f, in sum_pair_results
   }
 };
 
@@ -73,8 +69,7 @@ void compute_pair_forces(const Exec& exec, const Law& law, const ParticleViews& 
   const PairKernel<Law> pk{law,
                            p,
                            set.results.force,
-                           set.results.moment,
-                           set.results.moment_first,
+                           set.results.torque,
                            set.results.overlap,
                            set.history,
                            set.pairs.second,

@@ -48,6 +48,8 @@ class BallContacts {
   Law& law() { return law_; }
   const Law& law() const { return law_; }
   const ContactSet<Law>& set() const { return set_; }
+  // Bytes held: the contact set and the break log (one event per pair, bonded laws).
+  std::size_t bytes() const { return set_.bytes() + log_.events.span() * sizeof(BreakEvent); }
 
   // Takes a new pair list, carrying history over the pairs it shares with the current one;
   // bonded pairs beyond the list's cut-off are kept in it. Returns how many were.
@@ -79,12 +81,14 @@ class BallContacts {
   void restore(const ContactArrays& arrays, int n);
 
  private:
+  bool bonds_unbreakable() const;
   void size_log();
 
   Law law_;
   Backend backend_;
-  ContactSet<Law> set_, spare_;
+  ContactSet<Law> set_;
   BreakLog log_;
+  bool log_unbreakable_ = false;  // the log was sized for bonds that cannot break
 };
 
 }  // namespace dem

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 
 #include "engine/ball_contacts.hpp"
@@ -130,11 +131,48 @@ BallContacts<Law>::BallContacts(const Law& law, Backend backend) : law_(law), ba
 }
 
 template <class Law>
+bool BallContacts<Law>::bonds_unbreakable() const {
+  if constexpr (Law::kBonds) {
+    // -Fn >= phi_n and |Fs| >= phi_s never hold for infinite strengths (composed_law.hpp).
+    const BondStrength& s = law_.bonds.strength;
+    return std::isinf(s.normal_mean) && s.normal_mean > 0 && std::isinf(s.shear_mean) &&
+           s.shear_mean > 0;
+  }
+  return true;
+}
+
+// The log needs a slot for every bond that can break before the next drain: none when no
+// bond can break, every pair of the list when contacts that form later bond too, else every
+// bonded pair. It grows, keeping undrained events, and never shrinks.
+template <class Law>
 void BallContacts<Law>::size_log() {
   if constexpr (Law::kBonds) {
-    const int want = std::max(set_.capacity, 64);
-    if (static_cast<int>(log_.events.extent(0)) < want)
-      log_.events = Kokkos::View<BreakEvent*, MemSpace>("break_events", want);
+    log_unbreakable_ = bonds_unbreakable();
+    int breakable = 0;
+    if (!log_unbreakable_) {
+      if (law_.bonds.bond_new_contacts) {
+        breakable = set_.pairs.count;
+      } else if (set_.pairs.count > 0) {
+        auto state = set_.history.b.state;
+        with_backend(backend_, [&](auto exec) {
+          Kokkos::parallel_reduce(
+              "count_bonded", Kokkos::RangePolicy<decltype(exec)>(exec, 0, set_.pairs.count),
+              KOKKOS_LAMBDA(const int k, int& sum) { sum += state(k) == kBonded; }, breakable);
+        });
+      }
+    }
+    const int want = std::max(breakable, 64);
+    if (static_cast<int>(log_.events.extent(0)) < want) {
+      Kokkos::View<BreakEvent*, MemSpace> grown("break_events", want);
+      int pending = 0;
+      if (log_.events.extent(0) > 0) Kokkos::deep_copy(pending, log_.count);
+      pending = std::min(pending, static_cast<int>(log_.events.extent(0)));
+      if (pending > 0) {
+        const auto kept = std::make_pair(0, pending);
+        Kokkos::deep_copy(Kokkos::subview(grown, kept), Kokkos::subview(log_.events, kept));
+      }
+      log_.events = grown;
+    }
     law_.bonds.log = log_;
   }
 }
@@ -162,12 +200,18 @@ int BallContacts<Law>::adopt(PairList pairs, ReverseIndex reverse, const Particl
         reverse = build_reverse_index(exec, p.n, pairs);
       }
     }
-    spare_.pairs = pairs;
-    spare_.reverse = reverse;
-    spare_.reserve(pairs.count);
-    carry_history(exec, set_, spare_, p.gid, memory);
+    // One contact set is held between rebuilds. The old one's forces are not carried, so
+    // they are released before the new set is allocated: the peak of a rebuild holds the
+    // old history and overlaps beside the new set, not two whole sets.
+    ContactSet<Law> fresh;
+    fresh.pairs = pairs;
+    fresh.reverse = reverse;
+    set_.results.force = Vec3View{};
+    set_.results.torque = Vec3View{};
+    fresh.reserve(pairs.count);
+    carry_history(exec, set_, fresh, p.gid, memory);
+    set_ = std::move(fresh);
   });
-  std::swap(set_, spare_);
   size_log();
   return kept;
 }
@@ -183,7 +227,6 @@ template <class Law>
 void BallContacts<Law>::adopt_from(const ContactCarry& from, const ParticleViews& p,
                                    const BondMemory& memory) {
   set_ = ContactSet<Law>{};
-  spare_ = ContactSet<Law>{};
   set_.pairs = from.pairs;
   set_.reverse = from.reverse;
   set_.reserve(from.pairs.count);
@@ -197,7 +240,10 @@ template <class Law>
 void BallContacts<Law>::compute_forces(const ParticleViews& p, const Box& box, double dt,
                                        double time) {
   law_.prepare(static_cast<Real>(dt));
-  if constexpr (Law::kBonds) law_.bonds.time = time;
+  if constexpr (Law::kBonds) {
+    law_.bonds.time = time;
+    if (log_unbreakable_ && !bonds_unbreakable()) size_log();  // strengths changed through law()
+  }
   with_backend(backend_, [&](auto exec) {
     compute_pair_forces(exec, law_, p, set_, box, static_cast<Real>(dt));
   });
@@ -290,6 +336,7 @@ int BallContacts<Law>::bond_touching(const ParticleViews& p, const Box& box) {
     with_backend(backend_, [&](auto exec) {
       made = ball_contacts_detail::bond_touching(exec, set_, law_.bonds.strength, p, box);
     });
+    size_log();
   }
   return made;
 }
@@ -319,6 +366,7 @@ void BallContacts<Law>::set_bond_state(const std::vector<int>& pairs, int state,
     Kokkos::deep_copy(b.state, hs);
     Kokkos::deep_copy(b.phi_n, hn);
     Kokkos::deep_copy(b.phi_s, hp);
+    size_log();
   }
 }
 
@@ -360,8 +408,7 @@ ContactArrays BallContacts<Law>::save() const {
     a.overlap = to_named("overlap", set_.results.overlap, count).real;
     // The last step's results, so that measurements of the restored state agree too.
     a.history.push_back(to_named("result/force", set_.results.force, count));
-    a.history.push_back(to_named("result/moment", set_.results.moment, count));
-    a.history.push_back(to_named("result/moment_first", set_.results.moment_first, count));
+    a.history.push_back(to_named("result/torque", set_.results.torque, count));
     set_.history.each([&](const char* name, const auto& view) {
       a.history.push_back(to_named(name, view, count));
     });
@@ -395,10 +442,8 @@ void BallContacts<Law>::restore(const ContactArrays& a, int n) {
   with_backend(backend_, [&](auto exec) { set_.reverse = build_reverse_index(exec, n, pairs); });
   NamedArray overlap{"overlap", 1, false, a.overlap, {}};
   engine_detail::from_named(overlap, set_.results.overlap, count);
-  const std::pair<const char*, Vec3View> results[] = {
-      {"result/force", set_.results.force},
-      {"result/moment", set_.results.moment},
-      {"result/moment_first", set_.results.moment_first}};
+  const std::pair<const char*, Vec3View> results[] = {{"result/force", set_.results.force},
+                                                      {"result/torque", set_.results.torque}};
   for (const auto& [name, view] : results)
     if (const NamedArray* saved = a.find(name)) engine_detail::from_named(*saved, view, count);
   set_.history.each([&](const char* name, const auto& view) {

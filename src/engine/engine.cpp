@@ -403,6 +403,10 @@ int Engine::pair_count() const {
   return std::visit([](const auto& c) { return c.set().pairs.count; }, contacts_);
 }
 
+std::size_t Engine::contact_bytes() const {
+  return std::visit([](const auto& c) { return c.bytes(); }, contacts_);
+}
+
 CriticalStep Engine::critical_timestep(bool conservative) {
   CriticalStep out;
   with_backend(settings_.backend, [&](auto exec) {

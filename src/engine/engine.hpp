@@ -193,6 +193,8 @@ class Engine {
   // Bonded pairs kept in the neighbour list beyond its cut-off at the last build.
   int bonds_beyond_cutoff() const { return bonds_beyond_cutoff_; }
   int pair_count() const;
+  // Bytes held by the ball-ball contacts (pairs, results, history, break log).
+  std::size_t contact_bytes() const;
   Backend backend() const { return settings_.backend; }
   Vec3 box_lo() const;
   Vec3 box_length() const;

@@ -117,8 +117,7 @@ std::pair<int, int> compare_pair_kernels(Engine& e, const Scene& scene,
   const PairKernel<LinearLaw> pk{law,
                                  p,
                                  generic.results.force,
-                                 generic.results.moment,
-                                 generic.results.moment_first,
+                                 generic.results.torque,
                                  generic.results.overlap,
                                  generic.history,
                                  generic.pairs.second,
@@ -142,8 +141,7 @@ std::pair<int, int> compare_pair_kernels(Engine& e, const Scene& scene,
   EXPECT_GT(touching, count / 3);
   EXPECT_GT(slipping, 0);
   EXPECT_TRUE(same_bits(fast.results.force, generic.results.force, count));
-  EXPECT_TRUE(same_bits(fast.results.moment, generic.results.moment, count));
-  EXPECT_TRUE(same_bits(fast.results.moment_first, generic.results.moment_first, count));
+  EXPECT_TRUE(same_bits(fast.results.torque, generic.results.torque, count));
   EXPECT_TRUE(same_bits(fast.history.shear, generic.history.shear, count));
   int overlap_mismatches = 0;
   for (int k = 0; k < count; ++k)

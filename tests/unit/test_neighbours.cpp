@@ -1,10 +1,12 @@
 // Binning and Verlet pairs against a brute-force search, open and periodic boxes; history
-// carry-over by pair matching.
+// carry-over by pair matching; the bytes a contact set holds; the moments each ball's gather
+// forms from the stored n x F.
 #include <gtest/gtest.h>
 
 #include <set>
 
 #include "kernels/contact/linear.hpp"
+#include "kernels/contact/pair_forces.hpp"
 #include "kernels/contact_set.hpp"
 #include "pack/rng.hpp"
 
@@ -122,6 +124,56 @@ TEST(ContactSet, HistoryCarriedOverByPairMatchingAndCapacityGrows) {
   EXPECT_EQ(fresh.history.shear(4, 1), 13.0);  // (2,3)
   fresh.reserve(cap + 1);
   EXPECT_GT(fresh.capacity, cap);
+}
+
+TEST(ContactSet, BytesCountThePairListResultsAndHistory) {
+  ContactSet<LinearLaw> s;
+  const int n = 7, count = 5;
+  s.pairs = {count, IntView("o", n + 1), IntView("f", count), IntView("s", count)};
+  s.reverse = {IntView("ro", n + 1), IntView("rp", count)};
+  s.reserve(count);
+  EXPECT_EQ(s.capacity, count);  // sized exactly: every rebuild allocates a fresh set
+  // Pair list and reverse index: 2 (n + 1) + 3 count ints; per pair: force, n x F, overlap
+  // and the linear shear force (3 + 3 + 1 + 3 reals).
+  const std::size_t ints = 2 * (n + 1) + 3 * count, reals = 10 * count;
+  EXPECT_EQ(s.bytes(), ints * sizeof(int) + reals * sizeof(Real));
+}
+
+// Two balls of different radii touching with a sliding velocity: the moments the gather
+// forms from n x F are (x_c - x_i) x (-F) on the first ball and (x_c - x_j) x F on the
+// second, with the contact point x_c = x_i + (R_i - U/2) n.
+TEST(ContactSet, GatherFormsEachBallsMomentAboutTheContactPoint) {
+  ParticleViews p;
+  p.allocate(2);
+  const double ri = 1.0e-3, rj = 0.6e-3, u = 0.05e-3;
+  const V3 n = (1.0 / std::sqrt(1.0 + 0.09 + 0.04)) * V3{1.0, 0.3, -0.2};
+  const V3 xi{2e-3, 2e-3, 2e-3}, xj = xi + (ri + rj - u) * n;
+  store3(p.x, 0, xi), store3(p.x, 1, xj);
+  p.radius(0) = ri, p.radius(1) = rj;
+  p.mass(0) = p.mass(1) = 1e-5;
+  p.v(1, 2) = 0.2, p.w(0, 0) = 3.0;  // a shear force on top of the normal one
+  ContactSet<LinearLaw> s;
+  s.pairs = {1, IntView("o", 3), IntView("f", 1), IntView("s", 1)};
+  s.pairs.first(0) = 0, s.pairs.second(0) = 1;
+  s.pairs.offset(1) = s.pairs.offset(2) = 1;
+  s.reserve(1);
+  Kokkos::DefaultExecutionSpace exec;
+  s.reverse = build_reverse_index(exec, 2, s.pairs);
+  LinearLaw law;
+  law.kn = 1e6, law.ks = 0.5e6, law.mu = 10;
+  compute_pair_forces(exec, law, p, s, Box{}, 1e-5);
+  exec.fence();
+  const V3 f = load3(s.results.force, 0);
+  ASSERT_GT(norm(f - dot(f, n) * n), 1e-3 * norm(f));  // the shear part is there
+  const PairData data{s.pairs, s.reverse, s.results};
+  const V3 xc = xi + (ri - 0.5 * u) * n;
+  const V3 want_i = cross(xc - xi, -f), want_j = cross(xc - xj, f);
+  const BallPairSum on_i = sum_pair_results(data, 0, ri), on_j = sum_pair_results(data, 1, rj);
+  EXPECT_LT(norm(on_i.m - want_i), 1e-9 * norm(want_i));
+  EXPECT_LT(norm(on_j.m - want_j), 1e-9 * norm(want_j));
+  EXPECT_GT(norm(want_i - want_j), 0.2 * norm(want_i));  // the two arms differ
+  EXPECT_EQ(norm(on_i.f + f), 0.0);
+  EXPECT_EQ(norm(on_j.f - f), 0.0);
 }
 
 }  // namespace

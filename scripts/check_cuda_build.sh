@@ -15,12 +15,13 @@
 #
 # Environment: KOKKOS_ARCH (Kokkos' architecture option, default AMPERE80) and CUDA_SM (the
 # matching nvcc architecture, derived for the common ones), JOBS (default 2). Builds run
-# under `nice -n 19`; logs go to build/cuda-check/*.log. Exit status 0 when everything built.
+# under `nice -n $NICE` (default 19); logs go to build/cuda-check/*.log. Exit status 0 when everything built.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$PWD
 CACHE="${ASPHALT_DEM_CACHE:-${HOME:-/root}/.cache/asphalt-dem}"
 JOBS="${JOBS:-2}"
+NICE="${NICE:-19}"
 KOKKOS_ARCH="${KOKKOS_ARCH:-AMPERE80}"
 LOGS="$ROOT/build/cuda-check"
 mkdir -p "$LOGS"
@@ -80,13 +81,13 @@ build_kokkos_cuda() {
   log "building Kokkos (CUDA $CUDA_SM + Serial) into $prefix; log: $LOGS/kokkos-*.log"
   local build="$CACHE/kokkos-cuda-build"
   rm -rf "$build"
-  nice -n 19 cmake -S "$copy" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  nice -n "$NICE" cmake -S "$copy" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_INSTALL_PREFIX="$prefix" -DCMAKE_CXX_COMPILER="$copy/bin/nvcc_wrapper" \
     -DCMAKE_CXX_STANDARD=17 -DKokkos_ENABLE_CUDA=ON -DKokkos_ENABLE_CUDA_LAMBDA=ON \
     -DKokkos_ENABLE_SERIAL=ON "-DKokkos_ARCH_$KOKKOS_ARCH=ON" -DBUILD_SHARED_LIBS=OFF \
     -DCMAKE_POSITION_INDEPENDENT_CODE=ON > "$LOGS/kokkos-configure.log" 2>&1 ||
     { log "Kokkos configure failed: $LOGS/kokkos-configure.log"; exit 1; }
-  nice -n 19 cmake --build "$build" -j"$JOBS" > "$LOGS/kokkos-build.log" 2>&1 ||
+  nice -n "$NICE" cmake --build "$build" -j"$JOBS" > "$LOGS/kokkos-build.log" 2>&1 ||
     { log "Kokkos build failed: $LOGS/kokkos-build.log"; exit 1; }
   cmake --install "$build" > "$LOGS/kokkos-install.log" 2>&1
   rm -rf "$build"
@@ -109,7 +110,7 @@ Kokkos_ROOT="$kokkos" cmake --preset cuda > "$LOGS/configure.log" 2>&1 ||
   { tail -n 30 "$LOGS/configure.log"; exit 1; }
 log "building build/cuda with ninja -k 0 (slow: nvcc, $JOBS jobs); log: $LOGS/build.log"
 build_rc=0
-nice -n 19 cmake --build build/cuda -j"$JOBS" -- -k 0 > "$LOGS/build.log" 2>&1 || build_rc=$?
+nice -n "$NICE" cmake --build build/cuda -j"$JOBS" -- -k 0 > "$LOGS/build.log" 2>&1 || build_rc=$?
 
 # What compiled: every translation unit of the compilation database that has its object.
 /usr/bin/python3 - "$ROOT/build/cuda" "$LOGS/build.log" << 'EOF'

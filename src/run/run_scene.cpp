@@ -471,6 +471,16 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   summary["particle_steps_per_s"] = pps;
   summary["total_wall_time_s"] = total_wall;
   summary["neighbour_builds"] = engine.neighbour_builds();
+  {  // Bytes the engine holds at the end (docs/performance.md, memory per ball).
+    JsonValue memory = JsonValue::object();
+    const double balls = static_cast<double>(engine.particles().bytes());
+    const double contacts = static_cast<double>(engine.contact_bytes());
+    memory["ball_arrays_bytes"] = balls;
+    memory["contact_bytes"] = contacts;
+    memory["bytes_per_ball"] =
+        engine.ball_count() > 0 ? (balls + contacts) / engine.ball_count() : 0.0;
+    summary["memory"] = memory;
+  }
   summary["local_damping"] = scene.motion.local_damping;
   summary["density_scale"] = scene.material.density_scale;
   summary["specimen_source"] = built.source;

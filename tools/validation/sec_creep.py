@@ -1,9 +1,12 @@
 """Report sections V1-V11: uniaxial creep (SPEC 9; strains and s of SPEC 8, Eq. 5.18, 6.2)."""
+import os
+
 import numpy as np
 
 from .core import Section, ensemble_rows, nums, rate, spearman, usable
 from .data import NAN, finite, fmt
 from .plots import pct, pct_abs, rel_time
+from .studies import CONFIGS
 from .sec_elastic import level_off
 
 CREEP_HEAD = ["member", "balls", "status", "simulated (s)", "axial strain", "radial strain", "H", "E",
@@ -217,6 +220,80 @@ def v7(ctx):
     return sec
 
 
+def scene_table(stem):
+    """A configs/experiments scene as a dict, its `extends` chain merged (base first)."""
+    import tomllib
+
+    def load(path):
+        with open(path, "rb") as f:
+            t = tomllib.load(f)
+        base = t.pop("extends", None)
+        if base is None:
+            return t
+        merged = load(os.path.join(os.path.dirname(path), base))
+        merge(merged, t)
+        return merged
+
+    def merge(a, b):
+        for k, v in b.items():
+            if isinstance(v, dict) and isinstance(a.get(k), dict):
+                merge(a[k], v)
+            else:
+                a[k] = v
+    return load(os.path.join(CONFIGS, f"{stem}.toml"))
+
+
+def kc_over_kt(scene, t):
+    """Eq. 6.3: the elastic compression stiffness over the secant stiffness of the tensile
+    Burgers element at loading time t, Ec [1/Km + t/Cm + (1 - exp(-t Kk/Ck))/Kk] (SPEC 5.4)."""
+    b = scene["contact"]["burgers"]
+    ten = b["tension"]
+    t = np.asarray(t, float)
+    return b["compression_stiffness"] * (1 / ten["km"] + t / ten["cm"]
+                                         + (1 - np.exp(-t * ten["kk"] / ten["ck"])) / ten["kk"])
+
+
+def local_slope_in_time(r):
+    """(window mid-time in the main stage, dH/d|E|) over sliding tenths of the record."""
+    t, E, H = rel_time(r.hist("time")), np.abs(r.hist("distortional_strain")), r.hist("volumetric_strain")
+    w = max(2, len(E) // 10)
+    mid, s = [], []
+    for i in range(0, len(E) - w, max(1, w // 4)):
+        dE = E[i + w] - E[i]
+        if dE > 0:
+            mid.append(0.5 * (t[i] + t[i + w]))
+            s.append((H[i + w] - H[i]) / dE)
+    return np.array(mid), np.array(s)
+
+
+def v6(ctx):
+    sec = simple("V6", "modified Burgers (Table 6.3)", "v6", b1=True)(ctx)
+    runs = [r for r in ctx.runs("V6") if r.ok and r.hist("time") is not None and len(r.hist("time")) >= 20]
+    if not runs:
+        return sec
+    r = runs[0]
+    t_mid, s_loc = local_slope_in_time(r)
+    scene = scene_table(r.name)
+    ratio = kc_over_kt(scene, t_mid)
+    film = scene.get("contact", {}).get("film", {}).get("enabled", False)
+    sec.text("Kc/Kt(t) is Eq. 6.3 from the scene's Ec and tensile Burgers set: the nominal ratio "
+             "of a contact held at constant force since loading began (the engine does not record "
+             "each contact's current tension stiffness; "
+             + ("the film factor scales each contact's set, so this is the ratio of a fresh film). "
+                if film else "the film factor is off, so every tensile contact has these parameters). ")
+             + "s is dH/d|E| over sliding tenths of the record, plotted at the window's mid-time.")
+    sec.fig(ctx.figs.series("v6_s_kckt.png", "V6: local dilation gradient against Kc/Kt(t)",
+                            {r.name: (ratio, s_loc)}, "Kc/Kt(t), Eq. 6.3 (-)",
+                            "dH/d|E| over 10 % windows (-)", hline=0), "V6 s against Kc/Kt(t)")
+    if len(t_mid):
+        pick = sorted({0, len(t_mid) // 2, len(t_mid) - 1})
+        sec.table(["window mid-time (s)", "Kc/Kt(t)", "local s"],
+                  [[fmt(t_mid[i]), fmt(ratio[i], 3), fmt(s_loc[i], 3)] for i in pick])
+        sec.text(f"Rank correlation of the local s with Kc/Kt(t) over {len(t_mid)} windows: "
+                 f"{fmt(spearman(list(ratio), list(s_loc)), 3)}.")
+    return sec
+
+
 def local_slope(_, r):
     """dH/d|E| over sliding windows of a tenth of the record (SPEC 8, Eq. 6.2)."""
     E, H = np.abs(r.hist("distortional_strain")), r.hist("volumetric_strain")
@@ -249,8 +326,5 @@ ENSEMBLE_METRICS = [("axial", lambda r: r.res("axial_strain")), ("radial", lambd
                     ("coordination", lambda r: r.coordination)]
 
 SECTIONS = [simple("V1", "Burgers creep (Table 6.1)", "v1", b1=True), v2, v3, v4, v5,
-            simple("V6", "modified Burgers (Table 6.3)", "v6", b1=True,
-                   note="Missing: s against Kc/Kt(t), the ratio of the elastic compression to the "
-                        "relaxing tension stiffness over time (the engine does not record the contacts' "
-                        "current tension stiffness); H against |E| is shown."), v7, v8, v9,
+            v6, v7, v8, v9,
             simple("V10", "film geometry factor", "v10"), v11]

@@ -105,7 +105,9 @@ struct ComposedLaw {
           release(h, k);
           return V3{0, 0, 0};
         }
-        if (norm(fs) >= h.b.phi_s(k)) {
+        // |Fs| >= phi_s without the square root: phi_s <= 0 breaks at the first load.
+        const Real phi_s = h.b.phi_s(k);
+        if (phi_s <= 0 || norm2(fs) >= phi_s * phi_s) {
           h.b.state(k) = kBroken;
           record_break(bonds, g.gi, g.gj, g.point.x, g.point.y, g.point.z, kShearBreak);
         }

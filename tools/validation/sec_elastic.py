@@ -206,11 +206,34 @@ def e4(ctx):
     sec.verdict("K4", bool(more) and min(more) > 0,
                 f"s(b, Ks = Kt) - s(a, Ks = Kc) at Kc/Kt > 1: {nums(more)} (rule: > 0 at every ratio)",
                 need=more + s["a"] + s["b"])
+    why_a_catches_up(sec, ratios, s)
     rho = spearman(ratios, s["c"])
     sec.verdict("K4", usable(rho) and rho >= 0.9,
                 f"(c) s against Kc/Ks (shear stiffness falling): rank correlation {fmt(rho)} (rule: >= 0.9)",
                 need=s["c"])
     return sec
+
+
+def decade_gain(ratios, s, i):
+    """Gain of s per decade of the ratio from point i - 1 to point i."""
+    return (s[i] - s[i - 1]) / math.log10(ratios[i] / ratios[i - 1])
+
+
+def why_a_catches_up(sec, ratios, s):
+    """Where (b) is not above (a): the numbers that say whether (b) has levelled off (K3)
+    while (a), with the stiffer shear springs, still gains."""
+    fail = [i for i, k in enumerate(ratios) if k > 1 and i > 0 and usable(s["a"][i], s["b"][i])
+            and usable(s["a"][i - 1], s["b"][i - 1]) and s["b"][i] <= s["a"][i]]
+    for i in fail:
+        ga, gb = decade_gain(ratios, s["a"], i), decade_gain(ratios, s["b"], i)
+        below = all(s["b"][j] > s["a"][j] for j in range(i) if ratios[j] > 1)
+        sec.text(f"Where (b) is not above (a), at Kc/Kt = {fmt(ratios[i])}: s(a) = {fmt(s['a'][i])}, "
+                 f"s(b) = {fmt(s['b'][i])}. From Kc/Kt = {fmt(ratios[i - 1])} to {fmt(ratios[i])} (b) "
+                 f"gains {fmt(gb)} per decade of the ratio and (a) {fmt(ga)}"
+                 + (": (b), whose soft shear springs let the balls roll past each other early, has "
+                    "levelled off (K3) while (a) still rises, so (a) reaches (b)'s plateau"
+                    + ("; at every lower ratio above 1 the lower shear stiffness gives the larger s."
+                       if below else ".") if ga > 2 * abs(gb) else "."))
 
 
 def level_off(sec, label, ratios, s):

@@ -240,7 +240,8 @@ def scene_table(stem):
                 merge(a[k], v)
             else:
                 a[k] = v
-    return load(os.path.join(CONFIGS, f"{stem}.toml"))
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    return load(os.path.join(root, CONFIGS, f"{stem}.toml"))
 
 
 def kc_over_kt(scene, t):

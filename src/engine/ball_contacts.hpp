@@ -88,7 +88,8 @@ class BallContacts {
   Backend backend_;
   ContactSet<Law> set_;
   BreakLog log_;
-  bool log_unbreakable_ = false;  // the log was sized for bonds that cannot break
+  bool log_unbreakable_ = false;   // the log was sized for bonds that cannot break
+  bool log_new_contacts_ = false;  // ... for contacts that bond when they form
 };
 
 }  // namespace dem

@@ -148,6 +148,7 @@ template <class Law>
 void BallContacts<Law>::size_log() {
   if constexpr (Law::kBonds) {
     log_unbreakable_ = bonds_unbreakable();
+    log_new_contacts_ = law_.bonds.bond_new_contacts != 0;
     int breakable = 0;
     if (!log_unbreakable_) {
       if (law_.bonds.bond_new_contacts) {
@@ -242,7 +243,10 @@ void BallContacts<Law>::compute_forces(const ParticleViews& p, const Box& box, d
   law_.prepare(static_cast<Real>(dt));
   if constexpr (Law::kBonds) {
     law_.bonds.time = time;
-    if (log_unbreakable_ && !bonds_unbreakable()) size_log();  // strengths changed through law()
+    // Strengths or bond_new_contacts changed through law() since the log was sized.
+    if ((log_unbreakable_ && !bonds_unbreakable()) ||
+        (!log_new_contacts_ && law_.bonds.bond_new_contacts))
+      size_log();
   }
   with_backend(backend_, [&](auto exec) {
     compute_pair_forces(exec, law_, p, set_, box, static_cast<Real>(dt));

@@ -76,6 +76,7 @@ def session_lines(sessions):
     out = []
     for i, s in enumerate(sessions, 1):
         stop = f"; {s['stopped']}" if s.get("stopped") not in (None, "complete") else ""
+        stop += f" ({s['note']})" if s.get("note") else ""
         out.append(f"  - session {i}: {s.get('started', '-')} to {s.get('ended', '-')}, {hours(s.get('wall_s'))}, "
                    f"{s.get('jobs_run', 0)} jobs ({s.get('parallel', 2)} at a time), engine `{s.get('engine_version', 'unknown')}`{stop}: "
                    f"`{s.get('command', '-')}`")

@@ -65,6 +65,16 @@ def build_jobs(tier, only, dem, out):
     return jobs
 
 
+def without(jobs, skip):
+    """jobs less those named in skip (ids as the store manifest names them) and the runs
+    whose specimen preparation is skipped; ValueError for an id not in jobs."""
+    unknown = sorted(set(skip) - set(jobs))
+    if unknown:
+        raise ValueError(f"no job {', '.join(unknown)} in this selection; job ids are "
+                         "prepare:SPECIMEN and run:EXPERIMENT/MEMBER, as in the store manifest")
+    return {j: job for j, job in jobs.items() if j not in skip and job["needs"] not in skip}
+
+
 def estimate(jobs, n_jobs):
     """Per-experiment and total core-seconds, and the wall time of n_jobs lanes filled
     longest first, from the study's full-size estimates (studies.py est_s)."""

@@ -10,7 +10,7 @@ Usage: selftest.py WORK_DIR   (the e2e test Validation.ReportFromSyntheticRuns r
    "not run yet", the top counts the jobs done.
 3. The runner with a fake `dem` (V1: a specimen and a run): jobs go into a store, a second
    session skips them, a fresh run folder prepares the specimen again for a run still to do,
-   --max-hours 0 starts nothing.
+   --max-hours 0 starts nothing, --skip of a specimen drops the runs that need it.
 Exit status 0 when all holds, 1 with the failed checks printed.
 """
 import json
@@ -95,6 +95,13 @@ def check_runner(work):
     session = lambda hours=None: runner.run_jobs(jobs, out, st, dem, 2, False, hours,  # noqa: E731
                                                  dict(tier="smoke", command="selftest"), lambda msg: None)
     fails = []
+    if list(runner.without(jobs, ["prepare:v1_burgers_creep"])):
+        fails.append("--skip of the V1 specimen kept the run that needs it")
+    try:
+        runner.without(jobs, ["run:V1/none"])
+        fails.append("--skip of an unknown job was accepted")
+    except ValueError:
+        pass
     m = session()
     if sorted(m["jobs"]) != sorted(jobs) or any(e["rc"] != 0 for e in m["jobs"].values()):
         fails.append(f"session 1 stored {m['jobs']}")

@@ -2,7 +2,8 @@
 """perf/validate: runs the SPEC 9 validation study and writes its report.
 
 Usage: perf/validate [--tier full|quick|smoke] [--out DIR] [--store DIR] [--jobs N]
-                     [--only E1,V2,...] [--max-hours H] [--report-only] [--plan]
+                     [--only E1,V2,...] [--skip JOB,...] [--max-hours H] [--report-only]
+                     [--plan]
                      [--retry-failed] [--dem PATH]
 
 Runs OUT/specimens/* (`dem prepare`) and OUT/<experiment>/<member>/ (`dem run --specimen`)
@@ -43,6 +44,10 @@ def main(argv):
                    help="start no job after H hours of wall time (running ones finish)")
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--only", default="", help="comma-separated experiment ids")
+    p.add_argument("--skip", default="",
+                   help="comma-separated job ids (as the store manifest names them, e.g. "
+                        "prepare:e1_n12000) left for a later session; a skipped preparation "
+                        "skips the runs that need it")
     p.add_argument("--report-only", action="store_true")
     p.add_argument("--plan", action="store_true", help="print the jobs' estimated time, run nothing")
     p.add_argument("--retry-failed", action="store_true")
@@ -56,6 +61,10 @@ def main(argv):
     store_dir = args.store or store.default_dir(args.tier)
     dem = os.path.abspath(args.dem)
     jobs = runner.build_jobs(args.tier, only, dem, out)
+    try:
+        jobs = runner.without(jobs, [s.strip() for s in args.skip.split(",") if s.strip()])
+    except ValueError as e:
+        p.error(f"--skip: {e}")
     if args.plan:
         plan(jobs, args.jobs, {j for j, e in store.current(store.load(store_dir), jobs, out).items()
                                if store.done(e, jobs[j])})

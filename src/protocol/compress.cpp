@@ -46,6 +46,10 @@ std::vector<ServoTarget> servo_targets(const Scene& scene) {
 
 namespace {
 
+// The load of a servo-controlled creep test is on once every servo wall's stress is this
+// close (relative) to its target at a history record.
+constexpr double kLoadOnError = 0.05;
+
 // Platens closer than one ball diameter hold no specimen between them any more: a collapsed
 // specimen (or one squeezed out past the platen rims) whose strains would be meaningless from
 // here on. This stop is always on, whatever the scene's failure settings.
@@ -118,16 +122,23 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
               "numerical instability at step {} (t = {:.6g} s): {}; lower timestep.safety (the "
               "timestep is {:.6g} s) or check the contact law's stiffness and viscosities",
               engine.step_count(), engine.time(), *blown, engine.timestep()));
-    st.recent_time.push_back(engine.time());
-    st.recent_strain.push_back(strain);
+    // The failure stops judge the specimen's creep, so their window opens at the first record
+    // with the load on (every servo wall within kLoadOnError of its target): before it the
+    // strain rate is the loading ramp's, set by the servo's speed (a specimen that collapses
+    // on the ramp meets the platen stop below).
+    st.load_on = st.load_on || servo.all_within(engine, kLoadOnError);
+    if (st.load_on) {
+      st.recent_time.push_back(engine.time());
+      st.recent_strain.push_back(strain);
+    }
     if (st.recent_time.size() > static_cast<std::size_t>(run.failure_window) + 1) {
       st.recent_time.erase(st.recent_time.begin());
       st.recent_strain.erase(st.recent_strain.begin());
     }
     // The absolute limit judges the rate over the records so far (up to the window), so a
-    // specimen that collapses at once stops at once; the ratio needs the whole window.
+    // specimen that runs away as the load goes on stops at once; the ratio needs the window.
     const bool spanned = st.recent_time.size() == static_cast<std::size_t>(run.failure_window) + 1;
-    const double dt = engine.time() - st.recent_time.front();
+    const double dt = st.recent_time.empty() ? 0.0 : engine.time() - st.recent_time.front();
     if (gauge.available() && dt > 0) {
       const double rate = std::abs(strain - st.recent_strain.front()) / dt;
       if (run.max_strain_rate > 0 && rate > run.max_strain_rate)

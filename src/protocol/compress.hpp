@@ -39,8 +39,10 @@ struct MainStageState {
   std::int64_t start_step = 0;    // engine step and time at the stage start
   double start_time = 0;          // s
   double length0 = 0;             // m, axial gauge length at the start
-  // Failure criterion: time and strain of the last run.failure_window + 1 records, the
-  // slowest strain rate over that span so far (1/s).
+  // Failure criterion: time and strain of the last run.failure_window + 1 records since the
+  // load is on (from the first record with every servo wall within 5 % of its target, or from
+  // the start without servo walls), the slowest strain rate over that span so far (1/s).
+  bool load_on = false;
   std::vector<double> recent_time, recent_strain;
   double slowest = 0;
   std::string failure;

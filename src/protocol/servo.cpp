@@ -48,4 +48,15 @@ void WallServo::update(Engine& engine, std::int64_t steps) {
   }
 }
 
+bool WallServo::all_within(Engine& engine, double tolerance) const {
+  if (targets_.empty()) return true;
+  const std::vector<WallLoad> loads = engine.wall_loads();
+  for (std::size_t q = 0; q < targets_.size(); ++q) {
+    const ServoTarget& t = targets_[q];
+    if (!engine.walls()[index_[q]].active || !(t.stress > 0)) continue;
+    if (std::abs(loads[index_[q]].stress - t.stress) > tolerance * t.stress) return false;
+  }
+  return true;
+}
+
 }  // namespace dem

@@ -30,6 +30,9 @@ class WallServo {
   // Largest |sigma_measured - sigma_required| / sigma_required over the targets at the
   // last update (absolute, in Pa, where the target is 0).
   double relative_error() const { return error_; }
+  // Every active wall with a target stress > 0 carries it within `tolerance` (relative)
+  // now; true without such walls.
+  bool all_within(Engine& engine, double tolerance) const;
   bool empty() const { return targets_.empty(); }
   const std::vector<ServoTarget>& targets() const { return targets_; }
   void set_stress(const std::string& wall, double stress);

@@ -149,7 +149,7 @@ void write_checkpoint(const std::string& path, const RunCheckpoint& c) {
   f.write("stage/work_coordinate", "m", s.work.coordinate);
   f.write_int("stage/ints", "1",
               std::vector<std::int64_t>{s.done, s.recorded_at, s.start_step, s.guard_records,
-                                        s.timestep.limiting_ball});
+                                        s.timestep.limiting_ball, s.load_on ? 1 : 0});
   f.write("stage/guard_recent", "J", s.guard_recent);
   f.set_attribute("stage_failure", s.failure);
   f.set_attribute("stage_timestep_method", s.timestep.method);
@@ -265,7 +265,11 @@ RunCheckpoint read_checkpoint(const std::string& path) {
 
   MainStageState& s = c.stage;
   const auto sr = fixed_reals("stage/reals", 10);
-  const auto si = fixed_ints("stage/ints", 5);
+  // Checkpoints written before the load_on flag hold 5 values; their stages judged the
+  // failure rate from the first record, as load_on = 1 does from here on.
+  auto si = integer("stage/ints");
+  if (si.size() == 5) si.push_back(1);
+  sized(si, "stage/ints", 6);
   s.start_time = sr[0];
   s.length0 = sr[1];
   s.recent_time = real("stage/recent_time");
@@ -285,6 +289,7 @@ RunCheckpoint read_checkpoint(const std::string& path) {
   s.start_step = si[2];
   s.guard_records = static_cast<int>(si[3]);
   s.timestep.limiting_ball = static_cast<int>(si[4]);
+  s.load_on = si[5] != 0;
   s.guard_recent = real("stage/guard_recent");
   s.failure = attr("stage_failure");
   s.timestep.method = attr("stage_timestep_method");

@@ -182,6 +182,40 @@ TEST(Specimen, StrainRateFailureEndsTheRunCleanly) {
   EXPECT_EQ(json_number(read_text_file(out / "full" / "summary.json"), "n_steps"), 1000);
 }
 
+// With a servo-loaded platen the failure window opens once the load is on (every servo
+// target reached once): v1_smoke's loading ramp, faster than 0.05 1/s over its first record,
+// is no failure at that limit, while a limit below the creep rate after loading still stops
+// the run, once the platen stress has reached its target.
+TEST(Specimen, StrainRateFailureJudgesTheCreepNotTheServoLoadingRamp) {
+  const fs::path out = test_dir() / "ramp";
+  const std::string scene = (configs_dir() / "smoke" / "v1_smoke.toml").string();
+  const auto run = [&](const std::string& dir, const std::string& limit) {
+    const DemResult r = run_dem({"run", scene, "--out", (out / dir).string(), "--threads", "1",
+                                 "--set", "run.max_strain_rate=" + limit});
+    EXPECT_EQ(r.status, 0) << r.describe();
+    return read_text_file(out / dir / "summary.json");
+  };
+  const std::string above = run("above", "0.05");
+  EXPECT_EQ(json_string(above, "stop_reason").rfind("run.time", 0), 0u)
+      << json_string(above, "stop_reason");
+  const std::string h5 = (out / "above" / "history.h5").string();
+  const std::vector<double> t = HistoryWriter::read_column(h5, "time");
+  const std::vector<double> e = HistoryWriter::read_column(h5, "axial_strain");
+  ASSERT_GT(t.size(), 2u);
+  EXPECT_GT(std::abs(e[1] - e[0]) / (t[1] - t[0]), 0.05);  // what the first-record rule judged
+
+  const std::string below = run("below", "0.002");
+  expect_failure_stop(below, "failure: axial strain rate");
+  const std::string h5b = (out / "below" / "history.h5").string();
+  const std::vector<double> stress = HistoryWriter::read_column(h5b, "walls/top/stress");
+  const double target = 4.0e5;  // v1_smoke wall "top" servo_stress
+  const auto on = std::find_if(stress.begin(), stress.end(),
+                               [&](double s) { return std::abs(s - target) <= 0.05 * target; });
+  // the window opens at the first record with the load on, so the stop is a later record
+  EXPECT_LT(on - stress.begin() + 1, static_cast<std::ptrdiff_t>(stress.size()));
+  EXPECT_GT(on - stress.begin(), 2);  // the ramp took some records (else this tests nothing)
+}
+
 // Platens closer than one ball diameter end any run as a failure, with no failure settings.
 // The scene's top platen is renamed "cap" and held, and a new "top" platen of almost no
 // stiffness (1 mN/m) descends at 5 m/s through the balls, as if the specimen had flowed out

@@ -33,17 +33,22 @@ def e1(ctx):
                             "balls", "modulus (GPa)", logx=True), "E1 moduli against size")
     sec.fig(ctx.figs.series("e1_poisson.png", "E1: Poisson's ratio against specimen size",
                             {"nu": (N, nu)}, "balls", "nu (-)", logx=True), "E1 nu against size")
-    big = [i for i in range(len(N)) if usable(E[i], nu[i])][-3:]
+    # "Several thousand": the three largest specimens of at least 3000 balls with moduli.
+    big = [i for i in range(len(N)) if usable(E[i], nu[i]) and N[i] >= 3000][-3:]
     if len(big) == 3:
         e_spread = (max(E[i] for i in big) - min(E[i] for i in big)) / np.mean([E[i] for i in big])
         nu_spread = max(nu[i] for i in big) - min(nu[i] for i in big)
-        holds = e_spread <= 0.10 and nu_spread <= 0.02 and N[big[0]] >= 3000
-        sec.verdict("P3", holds,
-                    f"over the three largest specimens ({nums([N[i] for i in big])} balls; the rule "
-                    f"needs >= 3000) E spreads by {100 * e_spread:.1f} % (rule: <= 10 %) and nu by "
-                    f"{nu_spread:.3f} (rule: <= 0.02); E from the smallest: {nums(E)} GPa")
+        sec.verdict("P3", e_spread <= 0.10 and nu_spread <= 0.02,
+                    f"over the three largest specimens ({nums([N[i] for i in big])} balls) E spreads "
+                    f"by {100 * e_spread:.1f} % (rule: <= 10 %) and nu by {nu_spread:.3f} (rule: "
+                    f"<= 0.02); E from the smallest: {nums(E)} GPa")
     else:
-        sec.verdict("P3", None, "needs three sizes with moduli")
+        done, total = ctx.progress("E1")
+        sec.verdict("P3", False if done == total else None,
+                    f"three sizes of at least 3000 balls with moduli are needed, "
+                    f"{len(big)} {'are' if len(big) != 1 else 'is'} there"
+                    + (f" ({nums([N[i] for i in big])} balls)" if big else "")
+                    + ("" if done == total else f"; E1 has {done} of its {total} jobs"))
     return sec
 
 

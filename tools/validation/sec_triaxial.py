@@ -109,6 +109,14 @@ def f1(ctx):
         mus = [mu for bb, mu, _ in pts if bb == b]
         s = [r.s for bb, _, r in pts if bb == b]
         ok = [r.status_text() for bb, _, r in pts if bb == b and r.summary and "failure" in r.get("stop_reason", default="")]
+        set_runs = [r for bb, _, r in pts if bb == b and r.summary]
+        if set_runs and len(ok) == len(set_runs):
+            t = [r.get("simulated_time_s") for r in set_runs]
+            e33 = [r.res("axial_strain") for r in set_runs]
+            sec.text(f"{b} % removed: every member ended at a failure stop (runaway creep, or the platens "
+                     f"closer than one ball), after {fmt(min(t))}-{fmt(max(t))} s of creep with the axial strain "
+                     f"at {nums(e33)}: s there is measured over the runaway, not a creep dilation to rank "
+                     "against friction.")
         rho = spearman(mus, s)
         sec.verdict("R2", usable(rho) and rho > 0,
                     f"{b} % removed: s = {nums(s)} at mu = {nums(mus)}: rank correlation {fmt(rho)} (rule: > 0)"

@@ -39,6 +39,16 @@ int mark_missing_bonds(const Exec& exec, const ContactSet<Law>& set, const PairL
   return kept;
 }
 
+// How many of the first `count` pairs are bonded.
+template <class Exec, class StateView>
+int count_bonded(const Exec& exec, const StateView& state, int count) {
+  int bonded = 0;
+  Kokkos::parallel_reduce(
+      "count_bonded", Kokkos::RangePolicy<Exec>(exec, 0, count),
+      KOKKOS_LAMBDA(const int k, int& sum) { sum += state(k) == kBonded; }, bonded);
+  return bonded;
+}
+
 // Bond state of pair k = (i, j) handed over from another law: carried when that law had
 // bonds, else from `memory`; nothing for laws without bonds. (A function, not an
 // `if constexpr` in the kernel: device lambdas cannot first-capture variables inside one.)
@@ -154,11 +164,9 @@ void BallContacts<Law>::size_log() {
       if (law_.bonds.bond_new_contacts) {
         breakable = set_.pairs.count;
       } else if (set_.pairs.count > 0) {
-        auto state = set_.history.b.state;
         with_backend(backend_, [&](auto exec) {
-          Kokkos::parallel_reduce(
-              "count_bonded", Kokkos::RangePolicy<decltype(exec)>(exec, 0, set_.pairs.count),
-              KOKKOS_LAMBDA(const int k, int& sum) { sum += state(k) == kBonded; }, breakable);
+          breakable =
+              ball_contacts_detail::count_bonded(exec, set_.history.b.state, set_.pairs.count);
         });
       }
     }

@@ -118,6 +118,15 @@ def f1(ctx):
                      f"at {nums(e33)}: s there is measured over the runaway, not a creep dilation to rank "
                      "against friction.")
         rho = spearman(mus, s)
+        if set_runs and not ok and usable(rho) and rho <= 0:
+            e33 = [r.res("axial_strain") for r in set_runs]
+            z = [r.coordination for r in set_runs]
+            sec.text(f"{b} % removed: every member reached its end time; s falls as mu rises, with the "
+                     f"axial strain at {nums(e33)} and the sphere coordination at {nums(z)} for mu = "
+                     f"{nums(mus)}. With less friction the contacts whose bonds were removed resist less "
+                     "shear, which lowers the specimen's effective shear stiffness, and in this model a "
+                     "lower shear stiffness gives the larger s (K4, E3 and E4 (c) above); that reading "
+                     "is not tested by a separate run here.")
         sec.verdict("R2", usable(rho) and rho > 0,
                     f"{b} % removed: s = {nums(s)} at mu = {nums(mus)}: rank correlation {fmt(rho)} (rule: > 0)"
                     + (f"; {len(ok)} of them stopped at failure, s includes the failure" if ok else ""),

@@ -126,9 +126,10 @@ def write(store_dir, out, jobs, tier, md_path, img_dir):
     manifest = store.load(store_dir)
     md_dir = os.path.dirname(os.path.abspath(md_path))
     ctx = Ctx(store_dir, manifest, store.current(manifest, jobs, out), jobs, Figures(img_dir, md_dir))
-    sections = [fn(ctx) for fn in SECTIONS]
-    for sec in sections:
-        ctx.done[sec.id] = sec
+    sections = []
+    for fn in SECTIONS:  # in order, each visible to the later ones (F2 compares with T1)
+        sections.append(fn(ctx))
+        ctx.done[sections[-1].id] = sections[-1]
     lines = header(ctx, tier, store_dir)
     lines += ["## SPEC 10 behaviours", "", "| behaviour | experiment | verdict | decided by |", "|---|---|---|---|"]
     for key, text in BEHAVIOURS.items():

@@ -71,7 +71,7 @@ def f2(ctx):
     gain = [s - t for _, s, t in pairs if usable(s) and t is not None and usable(t)]
     sec.verdict("R1", bool(gain) and min(gain) > 0,
                 f"mean s of F2 minus mean s of T1 (every bond, mu 0.5) at each eta: {nums(gain)} "
-                f"(rule: > 0 at every eta; F2 also differs in size)", need=gain + list(sec.s_by_eta.values()))
+                f"(rule: > 0 at every eta; F2 also differs in size)", need=gain)
     return sec
 
 

@@ -81,6 +81,27 @@ TEST(Determinism, BondedBurgersSmokeIsBitIdenticalAcrossBackendsAndThreads) {
   EXPECT_GT(broken.size(), 10u) << "the smoke scene should break bonds";
 }
 
+// SPEC 7 preparation (radius reduction, enlargement rounds, bonding, lateral wall removal)
+// gives the same specimen on 1 and 2 threads: perf/validate relies on it to run a study's
+// last long preparations with --threads 2 next to one-thread jobs in the store. A looser
+// equilibrium ratio than the E1 smoke scene's keeps it short (about 300 enlargement rounds).
+TEST(Determinism, PreparedSpecimenIsBitIdenticalAcrossThreads) {
+  DEM_REQUIRE_OPENMP();
+  const fs::path dir = test_dir();
+  const std::string scene = (configs_dir() / "smoke" / "e1_smoke.toml").string();
+  std::vector<fs::path> specimens;
+  for (const char* threads : {"1", "2"}) {
+    const fs::path out = dir / (std::string("threads") + threads);
+    const DemResult r = run_dem({"prepare", scene, "--out", out.string(), "--threads", threads,
+                                 "--set", "prepare.equilibrium_ratio=1e-2"});
+    ASSERT_EQ(r.status, 0) << r.describe();
+    const std::string prep = member(read_text_file(out / "summary.json"), "preparation");
+    EXPECT_GT(json_number(prep, "enlarge_rounds"), 10) << "the test should exercise step 6";
+    specimens.push_back(out / "specimen.h5");
+  }
+  expect_same_datasets(specimens[0], specimens[1], "prepare on 1 vs 2 threads");
+}
+
 // Control for the comparisons above: another packing seed gives another history, so a
 // comparison that always passes (empty or constant datasets) would be caught here.
 TEST(Determinism, AnotherSeedGivesAnotherHistory) {

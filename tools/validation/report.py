@@ -78,7 +78,8 @@ def session_lines(sessions):
         stop = f"; {s['stopped']}" if s.get("stopped") not in (None, "complete") else ""
         stop += f" ({s['note']})" if s.get("note") else ""
         out.append(f"  - session {i}: {s.get('started', '-')} to {s.get('ended', '-')}, {hours(s.get('wall_s'))}, "
-                   f"{s.get('jobs_run', 0)} jobs ({s.get('parallel', 2)} at a time), engine `{s.get('engine_version', 'unknown')}`{stop}: "
+                   f"{s.get('jobs_run', 0)} jobs ({s.get('parallel', 2)} at a time"
+                   + (f", {s['threads']} threads each" if s.get("threads", 1) != 1 else "") + "), engine `{s.get('engine_version', 'unknown')}`{stop}: "
                    f"`{s.get('command', '-')}`")
     return out
 
@@ -101,7 +102,7 @@ def header(ctx, tier, store_dir):
              f"{len(jobs) - n_done - n_failed} not run yet)"
              + (": **the study is partial**; experiments without stored jobs read \"not run yet\"." if partial else "."),
              f"- Total wall time: {hours(m.get('total_wall_s', 0))}, the sum over {len(sessions)} session(s) on "
-             "two cores, one-thread jobs (`OMP_WAIT_POLICY=passive`), two at a time unless stated:"]
+             "two cores, one-thread jobs (`OMP_WAIT_POLICY=passive`), two at a time, unless stated:"]
     lines += session_lines(sessions) or ["  - no session yet"]
     lines += [f"- Specimen preparation may be repeated across sessions: specimens (`specimen.h5`) are not "
               f"stored, so a session whose runs need a specimen an earlier session prepared prepares it again. "

@@ -1,8 +1,10 @@
 """Job graph and two-core scheduler of perf/validate.
 
 Jobs: one `dem prepare` per specimen (OUT/specimens/KEY/), one `dem run` per member
-(OUT/<experiment>/<member>/), each with --threads 1 and OMP_WAIT_POLICY=passive, `jobs` at a
-time. A job that ends goes into the committed store (store.py) at once; a job the store holds
+(OUT/<experiment>/<member>/), each with --threads T (1 unless told) and OMP_WAIT_POLICY=passive,
+`jobs` at a time. The thread count is not part of a job's identity in the store: results are
+bit-identical for any count (ARCHITECTURE.md, determinism), so T > 1 serves the last long jobs
+of a study when fewer than `jobs` remain. A job that ends goes into the committed store (store.py) at once; a job the store holds
 with the same command is done and skipped (one that failed is rerun only with retry_failed),
 so successive sessions continue the study. A stored specimen whose specimen.h5 is not in OUT
 (a new session) is prepared again when runs that need it remain. Runs whose specimen is
@@ -33,7 +35,7 @@ def engine_version(dem):
         return "unknown"
 
 
-def build_jobs(tier, only, dem, out):
+def build_jobs(tier, only, dem, out, threads=1):
     """Ordered dict id -> job for the selected experiments (with the specimens they need)."""
     jobs = {}
     for exp in studies.EXPERIMENTS:
@@ -41,7 +43,7 @@ def build_jobs(tier, only, dem, out):
             continue
         for mem in studies.selected_members(exp, tier):
             sets = studies.member_sets(exp, mem, tier)
-            cmd = [dem, "run", f"{studies.CONFIGS}/{mem.scene}.toml", "--threads", "1",
+            cmd = [dem, "run", f"{studies.CONFIGS}/{mem.scene}.toml", "--threads", str(threads),
                    "--out", os.path.join(out, exp.id, mem.name)]
             need = None
             if mem.specimen:
@@ -49,10 +51,10 @@ def build_jobs(tier, only, dem, out):
                 need = f"prepare:{sp.key}"
                 if need not in jobs:
                     jobs[need] = dict(kind="prepare", experiment=exp.id, specimen=sp.key,
-                                      scene=sp.scene, est_s=sp.est_s, needs=None,
+                                      scene=sp.scene, est_s=sp.est_s, needs=None, threads=threads,
                                       out=os.path.join(out, "specimens", sp.key),
                                       cmd=[dem, "prepare", f"{studies.CONFIGS}/{sp.scene}.toml",
-                                           "--threads", "1", "--out",
+                                           "--threads", str(threads), "--out",
                                            os.path.join(out, "specimens", sp.key)]
                                       + [a for s in studies.specimen_sets(sp, tier)
                                          for a in ("--set", s)])
@@ -60,7 +62,7 @@ def build_jobs(tier, only, dem, out):
             cmd += [a for s in sets for a in ("--set", s)]
             jobs[f"run:{exp.id}/{mem.name}"] = dict(
                 kind="run", experiment=exp.id, member=mem.name, scene=mem.scene, seed=mem.seed,
-                specimen=mem.specimen, est_s=mem.est_s, needs=need,
+                specimen=mem.specimen, est_s=mem.est_s, needs=need, threads=threads,
                 out=os.path.join(out, exp.id, mem.name), cmd=cmd)
     return jobs
 
@@ -113,7 +115,8 @@ def run_jobs(jobs, out, store_dir, dem, n_jobs, retry_failed, max_hours, info, s
         f"failed before (--retry-failed reruns them), {len(todo)} to run ({n_jobs} at a time"
         + (f", none started after {max_hours} h" if max_hours is not None else "") + ")")
     session = dict(started=now(), command=info.get("command"), engine_version=version,
-                   max_hours=max_hours, parallel=n_jobs, jobs_run=0, wall_s=0.0)
+                   max_hours=max_hours, parallel=n_jobs, jobs_run=0, wall_s=0.0,
+                   threads=max((job["threads"] for job in jobs.values()), default=1))
     manifest["sessions"].append(session)
     env = dict(os.environ, OMP_WAIT_POLICY="passive", OMP_NUM_THREADS="1", OMP_PROC_BIND="false")
 
@@ -139,7 +142,8 @@ def run_jobs(jobs, out, store_dir, dem, n_jobs, retry_failed, max_hours, info, s
                 shutil.rmtree(jobs[j]["out"], ignore_errors=True)
                 os.makedirs(os.path.dirname(jobs[j]["out"]), exist_ok=True)
                 log = open(os.path.join(out, "logs", j.replace(":", "_").replace("/", "_") + ".log"), "w")
-                proc = subprocess.Popen(jobs[j]["cmd"], stdout=log, stderr=subprocess.STDOUT, env=env)
+                proc = subprocess.Popen(jobs[j]["cmd"], stdout=log, stderr=subprocess.STDOUT,
+                                        env=dict(env, OMP_NUM_THREADS=str(jobs[j]["threads"])))
                 running[j] = (proc, time.monotonic(), log)
                 say(f"start {j}")
             time.sleep(0.5)
@@ -153,7 +157,7 @@ def run_jobs(jobs, out, store_dir, dem, n_jobs, retry_failed, max_hours, info, s
                 entry = dict(cmd=store.portable(jobs[j]["cmd"], out), rc=rc, wall_s=round(wall, 2),
                              ended=now(), engine_version=version, session=len(manifest["sessions"]))
                 prev = manifest["jobs"].get(j)
-                if prev and prev.get("cmd") == entry["cmd"] and store.done(prev, jobs[j]):
+                if prev and store.same_work(prev.get("cmd"), entry["cmd"]) and store.done(prev, jobs[j]):
                     # a specimen prepared again: its earlier preparations' wall times
                     entry["earlier_wall_s"] = prev.get("earlier_wall_s", []) + [prev.get("wall_s")]
                 store.put(store_dir, jobs[j], out, log.name, rc)

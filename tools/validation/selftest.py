@@ -110,6 +110,9 @@ def check_runner(work):
         fails.append(f"stored history: {len(rows)} rows (3000 downsampled to {store.MAX_ROWS} expected)")
     if len(session()["sessions"]) != 1:
         fails.append("session 2 ran jobs the store holds")
+    two = runner.build_jobs("smoke", ["V1"], dem, out, threads=2)   # bit-identical results
+    if sorted(store.current(m, two, out)) != sorted(jobs) or "--threads 2" not in store.portable(two[sorted(two)[0]]["cmd"], out):
+        fails.append("jobs with --threads 2 did not find the one-thread jobs the store holds")
     shutil.rmtree(out)   # a fresh clone: no specimen.h5; one run still to do
     m["jobs"].pop("run:V1/v1_burgers_creep")
     store.save(st, m)

@@ -12,6 +12,7 @@ wall time, engine version and session; the report is written from the store alon
 import gzip
 import json
 import os
+import re
 import shlex
 import shutil
 
@@ -59,11 +60,18 @@ def save(store, manifest):
     os.replace(path + ".tmp", path)
 
 
+def same_work(a, b):
+    """Two portable commands that compute the same results: equal but for --threads N, as
+    results are bit-identical for any thread count (ARCHITECTURE.md, determinism)."""
+    drop = lambda c: re.sub(r" --threads \d+", "", c) if c else c  # noqa: E731
+    return a is not None and drop(a) == drop(b)
+
+
 def current(manifest, jobs, out):
     """Store entries of `jobs` made by the command the study gives them now."""
     got = manifest.get("jobs", {})
     return {j: got[j] for j, job in jobs.items()
-            if j in got and got[j].get("cmd") == portable(job["cmd"], out)}
+            if j in got and same_work(got[j].get("cmd"), portable(job["cmd"], out))}
 
 
 def done(entry, job):

@@ -1,13 +1,13 @@
 #!/usr/bin/env python3
 """perf/validate: runs the SPEC 9 validation study and writes its report.
 
-Usage: perf/validate [--tier full|quick|smoke] [--out DIR] [--store DIR] [--jobs N]
+Usage: perf/validate [--tier full|quick|smoke] [--out DIR] [--store DIR] [--jobs N] [--threads T]
                      [--only E1,V2,...] [--skip JOB,...] [--max-hours H] [--report-only]
                      [--plan]
                      [--retry-failed] [--dem PATH]
 
 Runs OUT/specimens/* (`dem prepare`) and OUT/<experiment>/<member>/ (`dem run --specimen`)
-N at a time with one thread each, skipping what the committed store holds (runner.py,
+N at a time with T threads each (default 1; the store does not tell thread counts apart), skipping what the committed store holds (runner.py,
 store.py), then writes the report from the store: docs/validation.md + docs/img/validation/
 for the full tier, OUT/validation.md + OUT/img/ otherwise. Defaults: OUT
 runs/validation-<tier>, store validation/store/<tier>.
@@ -43,6 +43,9 @@ def main(argv):
     p.add_argument("--max-hours", type=float, default=None,
                    help="start no job after H hours of wall time (running ones finish)")
     p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--threads", type=int, default=1,
+                   help="threads per job (results are bit-identical for any count, so jobs the "
+                        "store holds stay done): e.g. --jobs 1 --threads 2 for a study's last long job")
     p.add_argument("--only", default="", help="comma-separated experiment ids")
     p.add_argument("--skip", default="",
                    help="comma-separated job ids (as the store manifest names them, e.g. "
@@ -53,6 +56,8 @@ def main(argv):
     p.add_argument("--retry-failed", action="store_true")
     p.add_argument("--dem", default=os.environ.get("DEM", "build/openmp/bin/dem"))
     args = p.parse_args(argv)
+    if args.jobs < 1 or args.threads < 1:
+        p.error(f"--jobs and --threads must be at least 1 (got {args.jobs} and {args.threads})")
     only = [s.strip().upper() for s in args.only.split(",") if s.strip()]
     unknown = [e for e in only if e not in studies.BY_ID]
     if unknown:
@@ -60,7 +65,7 @@ def main(argv):
     out = os.path.normpath(args.out or f"runs/validation-{args.tier}")
     store_dir = args.store or store.default_dir(args.tier)
     dem = os.path.abspath(args.dem)
-    jobs = runner.build_jobs(args.tier, only, dem, out)
+    jobs = runner.build_jobs(args.tier, only, dem, out, args.threads)
     try:
         jobs = runner.without(jobs, [s.strip() for s in args.skip.split(",") if s.strip()])
     except ValueError as e:

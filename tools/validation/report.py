@@ -77,10 +77,10 @@ def session_lines(sessions):
     for i, s in enumerate(sessions, 1):
         stop = f"; {s['stopped']}" if s.get("stopped") not in (None, "complete") else ""
         stop += f" ({s['note']})" if s.get("note") else ""
+        threads = f", {s['threads']} threads each" if s.get("threads", 1) != 1 else ""
         out.append(f"  - session {i}: {s.get('started', '-')} to {s.get('ended', '-')}, {hours(s.get('wall_s'))}, "
-                   f"{s.get('jobs_run', 0)} jobs ({s.get('parallel', 2)} at a time"
-                   + (f", {s['threads']} threads each" if s.get("threads", 1) != 1 else "") + "), engine `{s.get('engine_version', 'unknown')}`{stop}: "
-                   f"`{s.get('command', '-')}`")
+                   f"{s.get('jobs_run', 0)} jobs ({s.get('parallel', 2)} at a time{threads}), "
+                   f"engine `{s.get('engine_version', 'unknown')}`{stop}: `{s.get('command', '-')}`")
     return out
 
 

@@ -131,6 +131,9 @@ def check_report(text, out, partial):
               if not os.path.isfile(os.path.join(out, img))]
     # A decided verdict names its numbers: an empty list before the rule (": (rule") means it
     # was judged on nothing (F2's R1 before T1's section was visible to it).
+    # Braces are left from an f-string that lost its f (the session lines once printed
+    # `{s.get('engine_version', 'unknown')}`); the report has none of its own.
+    fails += [f"unformatted: {line[:120]}" for line in text.splitlines() if "{" in line or "}" in line]
     fails += [f"decided on no numbers: {line[:120]}" for line in text.splitlines()
               if ("**holds**" in line or "**does not hold**" in line) and re.search(r":\s+\(rule", line)]
     if not partial:
@@ -150,7 +153,8 @@ def main(argv):
                 "sessions": [{"started": "start 1", "ended": "end 1", "wall_s": 1.0, "jobs_run": 60,
                               "command": "perf/validate --tier smoke --max-hours 1", "engine_version": "selftest"},
                              {"started": "start 2", "ended": "end 2", "wall_s": 2.0, "jobs_run": 62,
-                              "command": "perf/validate --tier smoke", "engine_version": "selftest"}]}
+                              "command": "perf/validate --tier smoke --jobs 1 --threads 2", "engine_version": "selftest",
+                              "parallel": 1, "threads": 2}]}
     for j, job in jobs.items():
         rng = np.random.default_rng(zlib.crc32(j.encode()))
         fake_run(store.job_dir(st, job, os.path.join(out, "runs")), rng)   # specimens too: their ball count
@@ -164,6 +168,8 @@ def main(argv):
     fails = check_report(text, out, False)
     if "Not run yet" in text or "| not run yet |" in text or f"Jobs done: {len(jobs)} of {len(jobs)}" not in text:
         fails.append("the complete store reads as partial")
+    if "62 jobs (1 at a time, 2 threads each), engine `selftest`" not in text:
+        fails.append("session 2's line does not give its jobs and threads")
     n_fig = len(re.findall(r"!\[", text))
     n_verdicts = text.count("**holds**") + text.count("**does not hold**")
     # Part 2: E3, V7 and C1 not run, one T1 member and its specimen not run.

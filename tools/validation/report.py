@@ -67,6 +67,16 @@ def wall_of(ctx, exp_id):
     return sum(e.get("wall_s") or 0 for j, e in ctx.entries.items() if ctx.jobs[j]["experiment"] == exp_id)
 
 
+def cores_of(ctx, exp_id):
+    """How the experiment's stored jobs used the cores: "one thread each", or which jobs ran on
+    more threads (--threads T in their stored command)."""
+    multi = sorted((j, int(m.group(1))) for j, e in ctx.entries.items() if ctx.jobs[j]["experiment"] == exp_id
+                   for m in [re.search(r" --threads (\d+)", e.get("cmd") or "")] if m and m.group(1) != "1")
+    if not multi:
+        return "one thread each"
+    return "one thread each, except " + ", ".join(f"`{j}` on {t} threads" for j, t in multi)
+
+
 def progress(ctx, sec):
     done, n = (sum(x) for x in zip(*[ctx.progress(e) for e in NEEDS.get(sec.id, (sec.id,))]))
     return done, n
@@ -157,7 +167,7 @@ def write(store_dir, out, jobs, tier, md_path, img_dir):
             continue
         if sec.id not in NEEDS:
             lines += [f"Wall time: {wall_of(ctx, sec.id):.0f} s, the sum of its stored jobs' wall times "
-                      f"(one core each); {done} of {n} jobs done.", ""]
+                      f"({cores_of(ctx, sec.id)}); {done} of {n} jobs done.", ""]
         lines += sec.markdown()
     os.makedirs(md_dir, exist_ok=True)
     text = "\n".join(lines) + "\n"

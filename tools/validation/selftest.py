@@ -161,6 +161,8 @@ def main(argv):
         manifest["jobs"][j] = dict(cmd=store.portable(job["cmd"], os.path.join(out, "runs")), rc=0,
                                    wall_s=1.0, engine_version="selftest", session=2)
     manifest["jobs"]["prepare:v1_burgers_creep"]["earlier_wall_s"] = [1.0]
+    v1 = manifest["jobs"]["run:V1/v1_burgers_creep"]   # a job run on two threads (--threads 2)
+    v1["cmd"] = v1["cmd"].replace("--threads 1", "--threads 2")
     store.save(st, manifest)
     md = os.path.join(out, "validation.md")
     report.write(st, os.path.join(out, "runs"), jobs, "smoke", md, os.path.join(out, "img"))
@@ -168,6 +170,8 @@ def main(argv):
     fails = check_report(text, out, False)
     if "Not run yet" in text or "| not run yet |" in text or f"Jobs done: {len(jobs)} of {len(jobs)}" not in text:
         fails.append("the complete store reads as partial")
+    if "except `run:V1/v1_burgers_creep` on 2 threads" not in text:
+        fails.append("V1's wall time does not say that its run used 2 threads")
     if "62 jobs (1 at a time, 2 threads each), engine `selftest`" not in text:
         fails.append("session 2's line does not give its jobs and threads")
     n_fig = len(re.findall(r"!\[", text))

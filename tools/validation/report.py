@@ -71,7 +71,7 @@ def cores_of(ctx, exp_id):
     """How the experiment's stored jobs used the cores: "one thread each", or which jobs ran on
     more threads (--threads T in their stored command)."""
     multi = sorted((j, int(m.group(1))) for j, e in ctx.entries.items() if ctx.jobs[j]["experiment"] == exp_id
-                   for m in [re.search(r" --threads (\d+)", e.get("cmd") or "")] if m and m.group(1) != "1")
+                   for m in [store.THREADS.search(e.get("cmd") or "")] if m and m.group(1) != "1")
     if not multi:
         return "one thread each"
     return "one thread each, except " + ", ".join(f"`{j}` on {t} threads" for j, t in multi)

@@ -1,12 +1,12 @@
 """Job graph and two-core scheduler of perf/validate.
 
 Jobs: one `dem prepare` per specimen (OUT/specimens/KEY/), one `dem run` per member
-(OUT/<experiment>/<member>/), each with --threads T (1 unless told) and OMP_WAIT_POLICY=passive,
-`jobs` at a time. The thread count is not part of a job's identity in the store: results are
-bit-identical for any count (ARCHITECTURE.md, determinism), so T > 1 serves the last long jobs
-of a study when fewer than `jobs` remain. A job that ends goes into the committed store (store.py) at once; a job the store holds
-with the same command is done and skipped (one that failed is rerun only with retry_failed),
-so successive sessions continue the study. A stored specimen whose specimen.h5 is not in OUT
+(OUT/<experiment>/<member>/), each with --threads T (1 unless told) and
+OMP_WAIT_POLICY=passive, `jobs` at a time. The thread count is not part of a job's identity in
+the store: results are bit-identical for any count (ARCHITECTURE.md, determinism), so T > 1
+serves the last long jobs of a study. A job that ends goes into the committed store
+(store.py) at once; a job the store holds with the same command is done and skipped (one
+that failed is rerun only with retry_failed), so successive sessions continue the study. A stored specimen whose specimen.h5 is not in OUT
 (a new session) is prepared again when runs that need it remain. Runs whose specimen is
 ready start first (longest first), then new specimens, so a session that stops leaves few
 prepared specimens unused. max_hours: no job starts after that much wall time, running ones

@@ -129,11 +129,11 @@ def check_report(text, out, partial):
     fails = [f"no section {e.id}" for e in studies.EXPERIMENTS if f"## {e.id}:" not in text]
     fails += [f"missing figure {img}" for img in re.findall(r"!\[[^]]*\]\(([^)]+)\)", text)
               if not os.path.isfile(os.path.join(out, img))]
-    # A decided verdict names its numbers: an empty list before the rule (": (rule") means it
-    # was judged on nothing (F2's R1 before T1's section was visible to it).
     # Braces are left from an f-string that lost its f (the session lines once printed
     # `{s.get('engine_version', 'unknown')}`); the report has none of its own.
     fails += [f"unformatted: {line[:120]}" for line in text.splitlines() if "{" in line or "}" in line]
+    # A decided verdict names its numbers: an empty list before the rule (": (rule") means it
+    # was judged on nothing (F2's R1 before T1's section was visible to it).
     fails += [f"decided on no numbers: {line[:120]}" for line in text.splitlines()
               if ("**holds**" in line or "**does not hold**" in line) and re.search(r":\s+\(rule", line)]
     if not partial:

@@ -60,11 +60,13 @@ def save(store, manifest):
     os.replace(path + ".tmp", path)
 
 
+THREADS = re.compile(r" --threads (\d+)")   # in a portable command
+
+
 def same_work(a, b):
     """Two portable commands that compute the same results: equal but for --threads N, as
     results are bit-identical for any thread count (ARCHITECTURE.md, determinism)."""
-    drop = lambda c: re.sub(r" --threads \d+", "", c) if c else c  # noqa: E731
-    return a is not None and drop(a) == drop(b)
+    return a is not None and THREADS.sub("", a) == THREADS.sub("", b)
 
 
 def current(manifest, jobs, out):

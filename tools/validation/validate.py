@@ -7,8 +7,8 @@ Usage: perf/validate [--tier full|quick|smoke] [--out DIR] [--store DIR] [--jobs
                      [--retry-failed] [--dem PATH]
 
 Runs OUT/specimens/* (`dem prepare`) and OUT/<experiment>/<member>/ (`dem run --specimen`)
-N at a time with T threads each (default 1; the store does not tell thread counts apart), skipping what the committed store holds (runner.py,
-store.py), then writes the report from the store: docs/validation.md + docs/img/validation/
+N at a time with T threads each (default 1; the store does not tell thread counts apart),
+skipping what the committed store holds (runner.py, store.py), then writes the report from the store: docs/validation.md + docs/img/validation/
 for the full tier, OUT/validation.md + OUT/img/ otherwise. Defaults: OUT
 runs/validation-<tier>, store validation/store/<tier>.
 """

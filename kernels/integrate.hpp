@@ -48,7 +48,7 @@ template <class Exec, class WallLaw>
 double integrate(const Exec& exec, const ParticleViews& p, const PairData& set,
                  const WallSet& walls, const WallLaws<WallLaw>& laws,
                  const WallContactState<WallLaw>& wall_state, const Box& box,
-                 const MotionParams& mp, bool has_clumps) {
+                 const MotionParams& mp, [[maybe_unused]] bool has_clumps) {
   const int nwalls = walls.count;
   double max_disp2 = 0;
   auto step = KOKKOS_LAMBDA(const int b, double& disp2) {
@@ -103,7 +103,7 @@ double integrate(const Exec& exec, const ParticleViews& p, const PairData& set,
     const double d2 = norm2(box.delta(load3(p.x_ref, b), xn));
     if (d2 > disp2) disp2 = d2;
   };
-#ifdef DEM_HAVE_LINEAR_AVX512
+#ifdef DEM_HAVE_AVX512
   if (nwalls == 0 && !has_clumps) return integrate_avx512(exec, p, set, box, mp, step);
 #endif
   Kokkos::parallel_reduce("integrate", Kokkos::RangePolicy<Exec>(exec, 0, p.n), step,

@@ -7,10 +7,15 @@
 // balls take the generic code.
 #pragma once
 
-#include "kernels/contact/linear_avx512.hpp"
+#include "kernels/simd_avx512.hpp"
 
-#ifdef DEM_HAVE_LINEAR_AVX512
+#ifdef DEM_HAVE_AVX512
 
+#include "kernels/box.hpp"
+#include "kernels/contact_set.hpp"
+#include "kernels/particles.hpp"
+
+DEM_AVX512_WARNINGS_OFF
 namespace dem {
 
 // `step(b, disp2)` is the generic per-ball kernel (used for the tail); mp: MotionParams.
@@ -110,5 +115,6 @@ double integrate_avx512(const Exec& exec, const ParticleViews& p, const PairData
 }
 
 }  // namespace dem
+DEM_AVX512_WARNINGS_ON
 
 #endif

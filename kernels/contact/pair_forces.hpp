@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "kernels/box.hpp"
+#include "kernels/contact/burgers_avx512.hpp"
 #include "kernels/contact/geometry.hpp"
 #include "kernels/contact/linear_avx512.hpp"
 #include "kernels/contact_set.hpp"
@@ -77,14 +78,20 @@ void compute_pair_forces(const Exec& exec, const Law& law, const ParticleViews& 
                            dt,
                            law.uses_mass()};
   if (set.pairs.count == 0) return;
-#ifdef DEM_HAVE_LINEAR_AVX512
+#ifdef DEM_HAVE_AVX512
+  auto first_ball = set.pairs.first;
+  const auto generic_pair = [=](int k) {
+    const int i = first_ball(k);
+    pk(i, k, load3(p.x, i), load3(p.v, i), load3(p.w, i), p.radius(i), p.mass(i));
+  };
   if constexpr (std::is_same_v<Law, LinearLaw>) {
-    auto first = set.pairs.first;
-    linear_pair_forces_avx512(exec, law, p, set, box, dt, [=](int k) {
-      const int i = first(k);
-      pk(i, k, load3(p.x, i), load3(p.v, i), load3(p.w, i), p.radius(i), p.mass(i));
-    });
+    linear_pair_forces_avx512(exec, law, p, set, box, dt, generic_pair);
     return;
+  } else if constexpr (IsBurgersLaw<Law>::value) {
+    if (burgers_avx512_applies(law)) {
+      burgers_pair_forces_avx512(exec, law, p, set, box, dt, generic_pair);
+      return;
+    }
   }
 #endif
   // One work item per pair, not per ball: the half list gives balls unequal pair counts

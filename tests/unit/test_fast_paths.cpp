@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
+#include <string>
 
 #include "kernels/binning.hpp"
 #include "kernels/contact/pair_forces.hpp"
@@ -54,17 +56,21 @@ bool same_bits(const View& a, const View& b, int rows) {
   return true;
 }
 
-// Runs both pair kernels on the settled pack with its balls in the order `order`; returns the
-// number of 8-pair blocks whose first balls span at most five balls (vector loads in the
-// fast path) and of wider ones (gathers).
-std::pair<int, int> compare_pair_kernels(Engine& e, const Scene& scene,
-                                         const std::vector<int>& order) {
+// The settled pack with its balls in the order `order`, random velocities and spins, and
+// the half pair list of every pair within 10 % of a diameter.
+struct PairScene {
+  ParticleViews p;
+  Box box;
+  PairList pairs;
+  ReverseIndex reverse;
+};
+PairScene pair_scene(Engine& e, const Scene& scene, const std::vector<int>& order, Rng& rng) {
+  PairScene ps;
   const auto x = e.positions();
   const auto r = e.radii();
   const auto mass = e.masses();
-  ParticleViews p;
+  ParticleViews& p = ps.p;
   p.allocate(e.ball_count());
-  Rng rng(9);
   for (int i = 0; i < p.n; ++i) {
     p.gid(i) = i;
     p.radius(i) = r[order[i]];
@@ -75,21 +81,53 @@ std::pair<int, int> compare_pair_kernels(Engine& e, const Scene& scene,
       p.w(i, a) = rng.uniform(-5, 5);
     }
   }
-  Box box;
   CellGrid grid;
   const double skin = 0.1 * 2 * scene.material.radius, cut = 2 * scene.material.radius + skin;
   for (int a = 0; a < 3; ++a) {
-    box.periodic[a] = grid.periodic[a] = 1;
-    box.lo[a] = grid.lo[a] = e.box_lo()[a];
-    box.len[a] = e.box_length()[a];
-    grid.n[a] = static_cast<int>(box.len[a] / cut);
-    grid.cell[a] = box.len[a] / grid.n[a];
+    ps.box.periodic[a] = grid.periodic[a] = 1;
+    ps.box.lo[a] = grid.lo[a] = e.box_lo()[a];
+    ps.box.len[a] = e.box_length()[a];
+    grid.n[a] = static_cast<int>(ps.box.len[a] / cut);
+    grid.cell[a] = ps.box.len[a] / grid.n[a];
   }
   Kokkos::DefaultExecutionSpace exec;
+  ps.pairs = build_pair_list(exec, p, ps.box, grid, bin_particles(exec, p, grid), skin);
+  ps.reverse = build_reverse_index(exec, p.n, ps.pairs);
+  return ps;
+}
+
+// The generic kernel, pair by pair.
+template <class Law>
+void generic_pair_forces(const Law& law, const ParticleViews& p, const ContactSet<Law>& set,
+                         const Box& box, Real dt) {
+  const PairKernel<Law> pk{law,
+                           p,
+                           set.results.force,
+                           set.results.torque,
+                           set.results.overlap,
+                           set.history,
+                           set.pairs.second,
+                           box,
+                           dt,
+                           law.uses_mass()};
+  for (int i = 0; i < p.n; ++i)
+    for (int k = set.pairs.offset(i); k < set.pairs.offset(i + 1); ++k)
+      pk(i, k, load3(p.x, i), load3(p.v, i), load3(p.w, i), p.radius(i), p.mass(i));
+}
+
+// Runs both pair kernels on the settled pack with its balls in the order `order`; returns the
+// number of 8-pair blocks whose first balls span at most five balls (vector loads in the
+// fast path) and of wider ones (gathers).
+std::pair<int, int> compare_pair_kernels(Engine& e, const Scene& scene,
+                                         const std::vector<int>& order) {
+  Rng rng(9);
+  const PairScene ps = pair_scene(e, scene, order, rng);
+  const ParticleViews& p = ps.p;
+  const Box& box = ps.box;
+  Kokkos::DefaultExecutionSpace exec;
   ContactSet<LinearLaw> fast, generic;
-  fast.pairs = generic.pairs =
-      build_pair_list(exec, p, box, grid, bin_particles(exec, p, grid), skin);
-  fast.reverse = generic.reverse = build_reverse_index(exec, p.n, fast.pairs);
+  fast.pairs = generic.pairs = ps.pairs;
+  fast.reverse = generic.reverse = ps.reverse;
   const int count = fast.pairs.count;
   fast.reserve(count);
   generic.reserve(count);
@@ -114,19 +152,7 @@ std::pair<int, int> compare_pair_kernels(Engine& e, const Scene& scene,
   const Real dt = 1e-7;
   compute_pair_forces(exec, law, p, fast, box, dt);
   exec.fence();
-  const PairKernel<LinearLaw> pk{law,
-                                 p,
-                                 generic.results.force,
-                                 generic.results.torque,
-                                 generic.results.overlap,
-                                 generic.history,
-                                 generic.pairs.second,
-                                 box,
-                                 dt,
-                                 law.uses_mass()};
-  for (int i = 0; i < p.n; ++i)
-    for (int k = generic.pairs.offset(i); k < generic.pairs.offset(i + 1); ++k)
-      pk(i, k, load3(p.x, i), load3(p.v, i), load3(p.w, i), p.radius(i), p.mass(i));
+  generic_pair_forces(law, p, generic, box, dt);
   int touching = 0, slipping = 0;  // slip: tangential force at the Coulomb limit
   for (int k = 0; k < count; ++k) {
     if (!(generic.results.overlap(k) > 0)) continue;
@@ -162,6 +188,150 @@ TEST(FastPaths, LinearPairKernelIsBitIdenticalToTheGenericKernel) {
   for (std::size_t i = order.size() - 1; i > 0; --i)
     std::swap(order[i], order[static_cast<std::size_t>(rng.uniform(0.0, i + 1.0))]);
   EXPECT_GT(compare_pair_kernels(e, scene, order).second, 0);
+}
+
+// Each element's parameters of the 1,000-ball bench scene (configs/bench/burgers_bonded_1k.toml).
+template <bool E, bool F, bool B>
+BurgersLaw<E, F, B> bench_burgers_law(bool breakable, int capacity, Real dt) {
+  BurgersLaw<E, F, B> law;
+  law.normal.compression = {1e6, 1e7, 1e6, 5e6};
+  law.normal.ec = 1e6;
+  law.normal.tension = {1e6, 1e7, 1e6, 5e6};
+  law.shear.params = {1e5, 1e6, 1e5, 5e5};
+  law.mu = 0.5;
+  law.bonds.removed_friction = 0.3;
+  law.bonds.bond_new_contacts = breakable;
+  law.bonds.strength = {2.0, 0.5, 2.0, 0.5, 7};
+  law.bonds.log = {Kokkos::View<BreakEvent*, MemSpace>("breaks", capacity),
+                   Kokkos::View<int, MemSpace>("break_count")};
+  law.prepare(dt);
+  return law;
+}
+
+// History drawn from `seed` (the same for both sets). Breakable: finite strengths, one bond
+// in about 400 weak enough to break this step, and untouched unbonded pairs that bond.
+template <bool E, bool F, bool B>
+void draw_burgers_history(const ContactSet<BurgersLaw<E, F, B>>& set, const ParticleViews& p,
+                          const Box& box, bool breakable, std::uint64_t seed) {
+  Rng rng(seed);
+  const auto& h = set.history;
+  const Real inf = std::numeric_limits<Real>::infinity();
+  for (int k = 0; k < set.pairs.count; ++k) {
+    const int i = set.pairs.first(k), j = set.pairs.second(k);
+    const Real u = p.radius(i) + p.radius(j) - norm(box.delta(load3(p.x, i), load3(p.x, j)));
+    h.n.u_prev(k) = k % 8 == 3 ? -u : u * rng.uniform(0.5, 1.5);  // 1 in 8 changes side
+    h.n.f(k) = rng.uniform(-1, 1);
+    h.n.uk(k) = rng.uniform(-1e-6, 1e-6);
+    if constexpr (F) {
+      // A = 0 (forms now), A = -1 (shut: reopens once T > 0), T about 0 (shuts or reopens).
+      const int kind = k % 9;
+      h.n.film.aspect_ratio(k) = kind == 0 ? 0.0 : kind == 1 ? -1.0 : rng.uniform(4, 16);
+      h.n.film.half_thickness(k) =
+          kind == 1 || kind == 2 ? rng.uniform(-1e-6, 1e-6) : rng.uniform(2e-5, 8e-5);
+    }
+    for (int c = 0; c < 3; ++c) {
+      h.s.f(k, c) = k % 5 == 0 ? 0.0 : rng.uniform(-1.5, 1.5);
+      h.s.uk(k, c) = k % 5 == 0 ? 0.0 : rng.uniform(-1e-6, 1e-6);
+    }
+    if constexpr (B) {
+      const double draw = rng.uniform(0, 1);
+      int state = draw < 0.6 ? kBonded : draw < 0.75 ? kUnbonded : draw < 0.9 ? kBroken : kRemoved;
+      if (breakable && state == kUnbonded && rng.uniform(0, 1) < 0.9) state = kBroken;
+      const bool weak = breakable && rng.uniform(0, 1) < 0.0025;
+      h.b.state(k) = state;
+      h.b.phi_n(k) = weak ? 0.01 : breakable ? 100 : inf;
+      h.b.phi_s(k) = weak ? 0.0 : breakable ? 100 : inf;
+    }
+  }
+}
+
+// Every array of a history, in order, as bytes.
+template <class History>
+std::vector<std::pair<std::string, std::vector<char>>> history_bytes(const History& h) {
+  std::vector<std::pair<std::string, std::vector<char>>> out;
+  h.each([&](const char* name, const auto& v) {
+    const char* begin = reinterpret_cast<const char*>(v.data());
+    out.emplace_back(name, std::vector<char>(begin, begin + v.span() * sizeof(*v.data())));
+  });
+  return out;
+}
+
+// The fast and the generic Burgers kernel from the same state; returns the breaks logged.
+template <bool E, bool F, bool B>
+int compare_burgers_kernels(const PairScene& ps, bool breakable) {
+  using Law = BurgersLaw<E, F, B>;
+  const int count = ps.pairs.count;
+  const Real dt = 1e-7;
+  Kokkos::DefaultExecutionSpace exec;
+  const Law fast_law = bench_burgers_law<E, F, B>(breakable, count, dt);
+  const Law generic_law = bench_burgers_law<E, F, B>(breakable, count, dt);
+  ContactSet<Law> fast, generic;
+  fast.pairs = generic.pairs = ps.pairs;
+  fast.reverse = generic.reverse = ps.reverse;
+  fast.reserve(count);
+  generic.reserve(count);
+  draw_burgers_history(fast, ps.p, ps.box, breakable, 21);
+  draw_burgers_history(generic, ps.p, ps.box, breakable, 21);
+  compute_pair_forces(exec, fast_law, ps.p, fast, ps.box, dt);
+  exec.fence();
+  generic_pair_forces(generic_law, ps.p, generic, ps.box, dt);
+  EXPECT_TRUE(same_bits(fast.results.force, generic.results.force, count));
+  EXPECT_TRUE(same_bits(fast.results.torque, generic.results.torque, count));
+  EXPECT_EQ(std::memcmp(fast.results.overlap.data(), generic.results.overlap.data(),
+                        count * sizeof(Real)),
+            0);
+  const auto a = history_bytes(fast.history), b = history_bytes(generic.history);
+  EXPECT_EQ(a.size(), b.size());
+  for (std::size_t q = 0; q < a.size() && q < b.size(); ++q)
+    EXPECT_TRUE(a[q].second == b[q].second) << "history array " << a[q].first;
+  const int breaks = fast_law.bonds.log.count(), generic_breaks = generic_law.bonds.log.count();
+  EXPECT_EQ(breaks, generic_breaks);
+  // The draws reach both sides of U = 0 among the engaged pairs, and some pairs slip.
+  int tension = 0, compression = 0, slipping = 0;
+  for (int k = 0; k < count; ++k) {
+    const Real u = generic.results.overlap(k);
+    if (norm2(load3(generic.results.force, k)) == 0) continue;
+    ++(u > 0 ? compression : tension);
+    const int i = ps.pairs.first(k), j = ps.pairs.second(k);
+    const V3 d = ps.box.delta(load3(ps.p.x, i), load3(ps.p.x, j));
+    const V3 n = (1 / norm(d)) * d, f = load3(generic.results.force, k);
+    const Real fn = dot(f, n);
+    if (std::abs(norm(f - fn * n) - 0.5 * fn) < 1e-9 * norm(f)) ++slipping;
+  }
+  EXPECT_GT(compression, count / 4);
+  if (B) {
+    EXPECT_GT(tension, count / 20);
+  }
+  EXPECT_GT(slipping, 0);
+  return breaks;
+}
+
+template <bool E, bool F, bool B>
+void compare_burgers_kernels_both_ways(const PairScene& ps) {
+  SCOPED_TRACE(::testing::Message() << "BurgersLaw<" << E << ", " << F << ", " << B << ">");
+  const int unbreakable_breaks = compare_burgers_kernels<E, F, B>(ps, false);
+  EXPECT_EQ(unbreakable_breaks, 0);
+  if (B) {
+    const int breaks = compare_burgers_kernels<E, F, B>(ps, true);
+    EXPECT_GT(breaks, 0);
+  }
+}
+
+TEST(FastPaths, BurgersPairKernelIsBitIdenticalToTheGenericKernel) {
+  const Scene scene = damped_periodic_scene();
+  Engine e(engine_settings(scene, default_backend()), random_pack(pack_request(scene)), {});
+  grow_and_settle(e, scene);
+  std::vector<int> order(e.ball_count());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  Rng rng(12);
+  const PairScene ps = pair_scene(e, scene, order, rng);
+  ASSERT_GT(ps.pairs.count % 8, 0) << "the pair list should leave a tail after blocks of 8";
+  compare_burgers_kernels_both_ways<true, true, true>(ps);
+  compare_burgers_kernels_both_ways<false, true, true>(ps);
+  compare_burgers_kernels_both_ways<true, false, true>(ps);
+  compare_burgers_kernels_both_ways<false, false, true>(ps);
+  compare_burgers_kernels_both_ways<true, false, false>(ps);
+  compare_burgers_kernels_both_ways<false, false, false>(ps);
 }
 
 TEST(FastPaths, WallFreeStepIsBitIdenticalToTheGenericKernel) {

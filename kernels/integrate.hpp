@@ -51,13 +51,9 @@ double integrate(const Exec& exec, const ParticleViews& p, const PairData& set,
                  const MotionParams& mp, [[maybe_unused]] bool has_clumps) {
   const int nwalls = walls.count;
   double max_disp2 = 0;
-  auto step = KOKKOS_LAMBDA(const int b, double& disp2) {
-    const Real rb = p.radius(b);
-    const BallPairSum sums = sum_pair_results(set, b, rb);
-    V3 f = sums.f, m = sums.m;
-    const V3 xb = load3(p.x, b);
-    V3 vb = load3(p.v, b), wb = load3(p.w, b);
-    const Real mb = p.mass(b);
+  // The ball-wall contacts of ball b, subtracted from its pair sums f and m in wall order.
+  auto add_wall_contacts = KOKKOS_LAMBDA(const int b, const V3 xb, const V3 vb, const V3 wb,
+                                         const Real rb, const Real mb, V3& f, V3& m) {
     for (int w = 0; w < nwalls; ++w) {
       const WallContact c = wall_contact(walls.wall[w], xb, rb);
       if (!c.touching) {
@@ -78,6 +74,15 @@ double integrate(const Exec& exec, const ParticleViews& p, const PairData& set,
       f = f - fw;
       m = m - g.li * cross(c.n, fw);
     }
+  };
+  auto step = KOKKOS_LAMBDA(const int b, double& disp2) {
+    const Real rb = p.radius(b);
+    const BallPairSum sums = sum_pair_results(set, b, rb);
+    V3 f = sums.f, m = sums.m;
+    const V3 xb = load3(p.x, b);
+    V3 vb = load3(p.v, b), wb = load3(p.w, b);
+    const Real mb = p.mass(b);
+    add_wall_contacts(b, xb, vb, wb, rb, mb, f, m);
     if (p.body(b) >= 0) {  // clump member: gravity acts on the clump's mass
       store3(p.f, b, f);
       store3(p.m, b, m);
@@ -104,7 +109,7 @@ double integrate(const Exec& exec, const ParticleViews& p, const PairData& set,
     if (d2 > disp2) disp2 = d2;
   };
 #ifdef DEM_HAVE_AVX512
-  if (nwalls == 0 && !has_clumps) return integrate_avx512(exec, p, set, box, mp, step);
+  if (!has_clumps) return integrate_avx512(exec, p, set, box, mp, step, nwalls, add_wall_contacts);
 #endif
   Kokkos::parallel_reduce("integrate", Kokkos::RangePolicy<Exec>(exec, 0, p.n), step,
                           Kokkos::Max<double>(max_disp2));

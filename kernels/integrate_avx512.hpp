@@ -1,7 +1,8 @@
-// CPU-only fast path of kernels/integrate.hpp for scenes without walls: eight consecutive
+// CPU-only fast path of kernels/integrate.hpp for scenes without clumps: eight consecutive
 // balls per AVX-512 iteration. Each ball's pair sums are scalar loops in the generic kernel's
 // order (its own pairs, then its reverse pairs, each ascending; scalar loads of contiguous
-// rows cost less than masked gathers across eight balls), then each lane performs the
+// rows cost less than masked gathers across eight balls), followed by its wall contacts (the
+// generic kernel's own code, scalar: few balls touch a wall); then each lane performs the
 // generic kernel's floating-point operations, so the results are bit-identical to the generic
 // path (tests/unit/test_fast_paths.cpp) and independent of the thread count. The last n % 8
 // balls take the generic code.
@@ -18,10 +19,12 @@
 DEM_AVX512_WARNINGS_OFF
 namespace dem {
 
-// `step(b, disp2)` is the generic per-ball kernel (used for the tail); mp: MotionParams.
-template <class Exec, class Params, class Step>
+// `step(b, disp2)` is the generic per-ball kernel (used for the tail); mp: MotionParams;
+// `add_walls(b, x, v, w, r, m, f, moment)` subtracts ball b's wall contacts from f and moment.
+template <class Exec, class Params, class Step, class Walls>
 double integrate_avx512(const Exec& exec, const ParticleViews& p, const PairData& set,
-                        const Box& box, const Params& mp, const Step& step) {
+                        const Box& box, const Params& mp, const Step& step, int nwalls,
+                        const Walls& add_walls) {
   using namespace simd;
   const int n = p.n;
   const int blocks = n / 8;
@@ -57,9 +60,14 @@ double integrate_avx512(const Exec& exec, const ParticleViews& p, const PairData
         }
         alignas(64) double fs[24], ms[24];
         for (int l = 0; l < 8; ++l) {
-          const BallPairSum sums = sum_pair_results(set, b0 + l, p.radius(b0 + l));
-          fs[3 * l] = sums.f.x, fs[3 * l + 1] = sums.f.y, fs[3 * l + 2] = sums.f.z;
-          ms[3 * l] = sums.m.x, ms[3 * l + 1] = sums.m.y, ms[3 * l + 2] = sums.m.z;
+          const int b = b0 + l;
+          const Real rb = p.radius(b);
+          const BallPairSum sums = sum_pair_results(set, b, rb);
+          V3 f = sums.f, m = sums.m;
+          if (nwalls > 0)
+            add_walls(b, load3(p.x, b), load3(p.v, b), load3(p.w, b), rb, p.mass(b), f, m);
+          fs[3 * l] = f.x, fs[3 * l + 1] = f.y, fs[3 * l + 2] = f.z;
+          ms[3 * l] = m.x, ms[3 * l + 1] = m.y, ms[3 * l + 2] = m.z;
         }
         W3 f = load_aos(fs);
         const W3 m = load_aos(ms);

@@ -120,8 +120,9 @@ inline __m512d image(__m512d d, double half, double len) {
   return _mm512_mask_add_pd(d, lo, d, set1(len));
 }
 
-// dem::rotate_into_plane (kernels/contact/geometry.hpp) with turn = dot(spin, n) dt.
-inline W3 rotate_into_plane(W3 v, W3 n, __m512d turn) {
+// dem::rotate_into_plane (kernels/contact/geometry.hpp) with turn = dot(spin, n) dt. Forced
+// inline: GCC otherwise calls it, passing the vectors through memory.
+[[gnu::always_inline]] inline W3 rotate_into_plane(W3 v, W3 n, __m512d turn) {
   const __m512d before = dot(v, v);
   const __mmask8 had = _mm512_cmp_pd_mask(before, _mm512_setzero_pd(), _CMP_GT_OQ);
   if (!had) return v;

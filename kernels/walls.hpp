@@ -35,7 +35,7 @@ struct WallContact {
   V3 wall_velocity;
 };
 
-KOKKOS_INLINE_FUNCTION WallContact wall_contact(const WallParams& w, V3 x, Real r) {
+KOKKOS_FORCEINLINE_FUNCTION WallContact wall_contact(const WallParams& w, V3 x, Real r) {
   WallContact c{false, {0, 0, 0}, 0, {w.vel[0], w.vel[1], w.vel[2]}};
   if (!w.active) return c;
   if (w.type == kPlaten) {

@@ -1,9 +1,8 @@
 // The CPU fast paths must give bit-identical results to the generic kernels:
 // - the linear pair kernel (kernels/contact/linear_avx512.hpp) against PairKernel<LinearLaw>
 //   run pair by pair, on a dense pack with stored shear forces (some pairs slip);
-// - the per-ball step (kernels/integrate_avx512.hpp, used when a scene has no walls and no
-//   clumps): a wall far outside the pack touches no ball but routes the same scene through
-//   the generic kernel, so the two runs differ only in the code path.
+// - the per-ball step (kernels/integrate_avx512.hpp, used when a scene has no clumps) with
+//   walls, against the generic kernel.
 // On a build without the fast paths both sides take the generic code and the tests still
 // check that the generic kernels agree with themselves.
 #include <gtest/gtest.h>
@@ -14,6 +13,7 @@
 
 #include "kernels/binning.hpp"
 #include "kernels/contact/pair_forces.hpp"
+#include "kernels/integrate.hpp"
 #include "pack/rng.hpp"
 #include "protocol/pack_stage.hpp"
 #include "protocol/scene_setup.hpp"
@@ -42,10 +42,6 @@ Scene damped_periodic_scene() {
   s.pack.settle_steps = 500;
   s.timestep.safety = 0.3;
   return s;
-}
-
-bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
 }
 
 template <class View>
@@ -334,37 +330,103 @@ TEST(FastPaths, BurgersPairKernelIsBitIdenticalToTheGenericKernel) {
   compare_burgers_kernels_both_ways<false, false, false>(ps);
 }
 
-TEST(FastPaths, WallFreeStepIsBitIdenticalToTheGenericKernel) {
+// A deep copy of every per-ball array (the per-ball step writes x, v, w, f and m).
+ParticleViews copy_of(const ParticleViews& p) {
+  ParticleViews c;
+  c.allocate(p.n);
+  Kokkos::deep_copy(c.gid, p.gid);
+  Kokkos::deep_copy(c.x, p.x);
+  Kokkos::deep_copy(c.v, p.v);
+  Kokkos::deep_copy(c.w, p.w);
+  Kokkos::deep_copy(c.x_ref, p.x_ref);
+  Kokkos::deep_copy(c.radius, p.radius);
+  Kokkos::deep_copy(c.mass, p.mass);
+  Kokkos::deep_copy(c.inertia, p.inertia);
+  return c;
+}
+
+WallContactState<LinearLaw> wall_state_of(int walls, int n, Rng& rng) {
+  WallContactState<LinearLaw> ws;
+  for (int w = 0; w < walls; ++w) {
+    ws.history[w] = LinearLaw::allocate(n);
+    ws.force[w] = Vec3View("wall_force", n);
+    for (int b = 0; b < n; ++b)
+      for (int a = 0; a < 3; ++a) ws.history[w].shear(b, a) = b % 3 ? 0.0 : rng.uniform(-0.5, 0.5);
+  }
+  return ws;
+}
+
+// The per-ball step on the settled pack with pair results from the linear law, two platens
+// and a shrinking cylinder cutting through it, gravity, local damping and a deforming box: the
+// fast path (no clumps) against the generic kernel (has_clumps routes there; no ball is a
+// clump member, so it computes the same step).
+TEST(FastPaths, PerBallStepIsBitIdenticalToTheGenericKernel) {
   const Scene scene = damped_periodic_scene();
   Engine e(engine_settings(scene, default_backend()), random_pack(pack_request(scene)), {});
   grow_and_settle(e, scene);
-  ASSERT_GT(e.ball_count() % 8, 0) << "the pack should leave a tail of balls after blocks of 8";
+  std::vector<int> order(e.ball_count());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
   Rng rng(5);
-  std::vector<Vec3> v(e.ball_count()), w(e.ball_count());
-  for (std::size_t b = 0; b < v.size(); ++b)
-    for (int a = 0; a < 3; ++a) v[b][a] = rng.uniform(-0.01, 0.01), w[b][a] = rng.uniform(-5, 5);
+  PairScene ps = pair_scene(e, scene, order, rng);
+  ASSERT_GT(ps.p.n % 8, 0) << "the pack should leave a tail of balls after blocks of 8";
+  ParticleViews& p = ps.p;
+  for (int b = 0; b < p.n; ++b) {
+    p.inertia(b) = 0.4 * p.mass(b) * p.radius(b) * p.radius(b);
+    for (int a = 0; a < 3; ++a) p.x_ref(b, a) = p.x(b, a) + rng.uniform(-1e-5, 1e-5);
+  }
+  Kokkos::DefaultExecutionSpace exec;
+  ContactSet<LinearLaw> set;
+  set.pairs = ps.pairs;
+  set.reverse = ps.reverse;
+  set.reserve(set.pairs.count);
+  LinearLaw law;
+  law.kn = 1e6;
+  law.ks = 0.3e6;
+  law.mu = 0.5;
+  law.zeta_n = 0.3;
+  law.zeta_s = 0.2;
+  const Real dt = 1e-7;
+  compute_pair_forces(exec, law, p, set, ps.box, dt);
+  exec.fence();
+  const PairData pd{set.pairs, set.reverse, set.results};
 
-  auto run = [&](bool idle_wall) {
-    std::vector<WallState> walls;
-    if (idle_wall) walls.push_back(testing::platen("far", {0, 0, 1.0}, {0, 0, -1}, 1e-3, 1e6));
-    EngineSettings settings = engine_settings(scene, default_backend());
-    settings.strain_rate = {0, 0, -0.05};  // the affine remap of a deforming box
-    BallInput balls;
-    balls.x = e.positions();
-    balls.r = e.radii();
-    balls.v = v;
-    balls.w = w;
-    Engine run(settings, balls, walls);
-    run.set_timestep(0.3 * run.critical_timestep(false).t_crit);
-    run.cycle(3000);
-    EXPECT_GT(run.measure().coordination, 3.0);
-    return std::tuple{run.positions(), run.velocities(), run.angular_velocities()};
-  };
-  const auto [x_fast, v_fast, w_fast] = run(false);
-  const auto [x_generic, v_generic, w_generic] = run(true);
-  EXPECT_TRUE(same_bits(x_fast, x_generic));
-  EXPECT_TRUE(same_bits(v_fast, v_generic));
-  EXPECT_TRUE(same_bits(w_fast, w_generic));
+  WallSet walls;
+  walls.count = 3;
+  const Real z_lo = ps.box.lo[2], z_len = ps.box.len[2];
+  walls.wall[0] = {kPlaten, 1, {0, 0, z_lo + 0.3 * z_len}, {0, 0, 1}, 1.0, 0, {0, 0, 0}, 0};
+  walls.wall[1] = {kPlaten, 1, {0, 0, z_lo + 0.7 * z_len}, {0, 0, -1}, 1.0, 0, {0, 0, -0.01}, 0};
+  const Real cx = ps.box.lo[0] + 0.5 * ps.box.len[0], cy = ps.box.lo[1] + 0.5 * ps.box.len[1];
+  walls.wall[2] = {kCylinder,           1, {cx, cy, z_lo}, {0, 0, 1},
+                   0.4 * ps.box.len[0], 0, {0, 0, 0},      -0.02};
+  WallLaws<LinearLaw> laws;
+  for (int w = 0; w < walls.count; ++w) laws.l[w] = law;
+  MotionParams mp;
+  mp.dt = dt;
+  mp.gravity[2] = -9.81;
+  mp.alpha = 0.3;
+  mp.remap[2] = 1 - 1e-6;
+
+  ParticleViews pf = copy_of(p), pg = copy_of(p);
+  Rng wall_rng(6), same_rng(6);
+  const auto ws_fast = wall_state_of(walls.count, p.n, wall_rng);
+  const auto ws_generic = wall_state_of(walls.count, p.n, same_rng);
+  const double d2_fast = integrate(exec, pf, pd, walls, laws, ws_fast, ps.box, mp, false);
+  const double d2_generic = integrate(exec, pg, pd, walls, laws, ws_generic, ps.box, mp, true);
+  exec.fence();
+  EXPECT_EQ(std::memcmp(&d2_fast, &d2_generic, sizeof(double)), 0);
+  EXPECT_TRUE(same_bits(pf.x, pg.x, p.n));
+  EXPECT_TRUE(same_bits(pf.v, pg.v, p.n));
+  EXPECT_TRUE(same_bits(pf.w, pg.w, p.n));
+  EXPECT_TRUE(same_bits(pf.f, pg.f, p.n));
+  EXPECT_TRUE(same_bits(pf.m, pg.m, p.n));
+  for (int w = 0; w < walls.count; ++w) {
+    EXPECT_TRUE(same_bits(ws_fast.force[w], ws_generic.force[w], p.n)) << "wall " << w;
+    EXPECT_TRUE(same_bits(ws_fast.history[w].shear, ws_generic.history[w].shear, p.n))
+        << "wall " << w;
+    int touching = 0;
+    for (int b = 0; b < p.n; ++b) touching += norm2(load3(ws_generic.force[w], b)) > 0;
+    EXPECT_GT(touching, 10) << "wall " << w;
+  }
 }
 
 }  // namespace

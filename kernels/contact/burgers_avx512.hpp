@@ -71,13 +71,8 @@ void burgers_pair_forces_avx512(
     Real dt, const Tail& tail) {
   using namespace simd;
   const int count = set.pairs.count;
-  const int blocks = count / 8;
   const BallRows balls(p, box);
-  const int* first = set.pairs.first.data();
-  const int* second = set.pairs.second.data();
-  double* force = set.results.force.data();
-  double* torque = set.results.torque.data();
-  double* overlap = set.results.overlap.data();
+  const PairRows rows(set);
   const auto& h = set.history;
   double* nf = h.n.f.data();
   double* nuk = h.n.uk.data();
@@ -94,150 +89,141 @@ void burgers_pair_forces_avx512(
       shear(law.shear.step);
   const double ec = law.normal.ec, mu = law.mu, removed_mu = law.bonds.removed_friction;
   const FilmParams film = law.normal.film;
-  Kokkos::parallel_for(
-      "pair_forces_burgers_avx512", Kokkos::RangePolicy<Exec>(exec, 0, blocks + 1),
-      [=](const int blk) {
-        const int k0 = 8 * blk;
-        if (blk == blocks) {
-          for (int k = k0; k < count; ++k) tail(k);
-          return;
-        }
-        const __m512d zero = _mm512_setzero_pd(), one = set1(1.0);
-        const PairBlock pb = pair_block(first, second, k0, balls.n);
-        const PairSeparation sep = pair_separation(pb, balls);
-        const __m512d u = sep.u;
-        __m512i state = _mm512_setzero_si512();
-        __mmask8 bonded = 0;
-        if constexpr (B) {
-          state = _mm512_cvtepi32_epi64(
-              _mm256_loadu_si256(reinterpret_cast<const __m256i*>(bond + k0)));
-          bonded = _mm512_cmpeq_epi64_mask(state, _mm512_set1_epi64(kBonded));
-        }
-        // engaged (U > 0 or bonded) and !(dist <= 0); the rest are released.
-        const __mmask8 pos_u = cmp(u, zero, _CMP_GT_OQ);
-        const __mmask8 on = (pos_u | bonded) & cmp(sep.dist, zero, _CMP_NLE_UQ);
-        if (bond_new &&
-            (on & pos_u & _mm512_cmpeq_epi64_mask(state, _mm512_set1_epi64(kUnbonded)))) {
-          for (int k = k0; k < k0 + 8; ++k) tail(k);  // a bond forms
-          return;
-        }
-        const W3 z3 = zero3();
-        if (!on) {
-          store(overlap + k0, u);
-          store(nf + k0, zero), store(nuk + k0, zero), store(nu + k0, zero);
-          if constexpr (F) store(film_t + k0, zero), store(film_a + k0, zero);
-          store_aos(sf + 3 * k0, z3), store_aos(suk + 3 * k0, z3);
-          store_aos(force + 3 * k0, z3), store_aos(torque + 3 * k0, z3);
-          return;
-        }
-        const PairKinematics g = pair_kinematics(pb, sep, balls);
-        const W3 n = g.n;
-        const W3 vs = sub(g.vrel, mul(dot(g.vrel, n), n));
+  for_each_pair_block(exec, "pair_forces_burgers_avx512", count, tail, [=](const int k0) {
+    const __m512d zero = _mm512_setzero_pd(), one = set1(1.0);
+    const PairBlock pb = pair_block(rows.first, rows.second, k0, balls.n);
+    const PairSeparation sep = pair_separation(pb, balls);
+    const __m512d u = sep.u;
+    __m512i state = _mm512_setzero_si512();
+    __mmask8 bonded = 0;
+    if constexpr (B) {
+      state =
+          _mm512_cvtepi32_epi64(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(bond + k0)));
+      bonded = _mm512_cmpeq_epi64_mask(state, _mm512_set1_epi64(kBonded));
+    }
+    // engaged (U > 0 or bonded) and !(dist <= 0); the rest are released.
+    const __mmask8 pos_u = cmp(u, zero, _CMP_GT_OQ);
+    const __mmask8 on = (pos_u | bonded) & cmp(sep.dist, zero, _CMP_NLE_UQ);
+    if (bond_new && (on & pos_u & _mm512_cmpeq_epi64_mask(state, _mm512_set1_epi64(kUnbonded)))) {
+      for (int k = k0; k < k0 + 8; ++k) tail(k);  // a bond forms
+      return;
+    }
+    const W3 z3 = zero3();
+    if (!on) {
+      store(rows.overlap + k0, u);
+      store(nf + k0, zero), store(nuk + k0, zero), store(nu + k0, zero);
+      if constexpr (F) store(film_t + k0, zero), store(film_a + k0, zero);
+      store_aos(sf + 3 * k0, z3), store_aos(suk + 3 * k0, z3);
+      store_aos(rows.force + 3 * k0, z3), store_aos(rows.torque + 3 * k0, z3);
+      return;
+    }
+    const PairKinematics g = pair_kinematics(pb, sep, balls);
+    const W3 n = g.n;
+    const W3 vs = sub(g.vrel, mul(dot(g.vrel, n), n));
 
-        // BurgersNormal::update.
-        const __m512d u0 = load(nu + k0);
-        __m512d film_t_new = zero, film_a_new = zero, scale = one;
-        if constexpr (F) {
-          // film_advance with dU = -(U - U0); a film not formed yet (A = 0) forms.
-          const __m512d a = load(film_a + k0), t = load(film_t + k0);
-          const __m512d du_film = _mm512_xor_pd(sub(u, u0), set1(-0.0));
-          const __m512d t_new = add(t, mul(set1(0.5), du_film));
-          const __mmask8 fresh = cmp(a, zero, _CMP_EQ_OQ);
-          const __mmask8 shut = cmp(t_new, zero, _CMP_LE_OQ);
-          const __mmask8 open = cmp(a, zero, _CMP_GT_OQ);
-          const __m512d a_open = mul(a, three_halves(div(t, t_new)));
-          const __m512d a_reopen =
-              mul(set1(film.aspect_ratio), three_halves(div(set1(film.half_thickness), t_new)));
-          film_a_new = blend(open, a_reopen, a_open);
-          film_a_new = blend(shut, film_a_new, set1(-1.0));
-          film_a_new = blend(fresh, film_a_new, set1(film.aspect_ratio));
-          film_t_new = blend(fresh, t_new, set1(film.half_thickness));
-          // tension_scale: A <= 0 ? 1 : film_scale(A), stiffening (A/A0)^2 + 1 for n = 1.
-          const __m512d r = div(film_a_new, set1(film.a0));
-          const __m512d film_factor = div(add(mul(r, r), one), set1(film.initial_factor));
-          scale = blend(cmp(film_a_new, zero, _CMP_LE_OQ), film_factor, one);
-        }
-        const __m512d f_old = load(nf + k0), uk_old = load(nuk + k0);
-        // Compression (U > 0): the element starts relaxed when the contact enters this side.
-        __m512d f_c = blend(cmp(u0, zero, _CMP_LE_OQ), f_old, zero);
-        __m512d uk_c = blend(cmp(u0, zero, _CMP_LE_OQ), uk_old, zero);
-        __m512d fn_c;
-        if constexpr (E) {
-          fn_c = mul(set1(ec), u);
-          f_c = uk_c = zero;
-        } else {
-          const __m512d du = sub(u, blend(cmp(u0, zero, _CMP_GT_OQ), zero, u0));
-          advance(compression, du, f_c, uk_c);
-          fn_c = f_c;
-        }
-        // Tension (U <= 0): the tensile set scaled by the film factor (scaled_step).
-        __m512d f_t = blend(cmp(u0, zero, _CMP_GT_OQ), f_old, zero);
-        __m512d uk_t = blend(cmp(u0, zero, _CMP_GT_OQ), uk_old, zero);
-        {
-          const __m512d du = sub(u, blend(cmp(u0, zero, _CMP_LT_OQ), zero, u0));
-          WideStep s = tension;
-          if constexpr (F) {
-            const __m512d inv = div(one, scale);
-            s.inv_c = mul(s.inv_c, scale);
-            s.d = mul(s.d, inv);
-            s.h_over_a = mul(s.h_over_a, inv);
-          }
-          advance(s, du, f_t, uk_t);
-        }
-        __m512d fn = blend(pos_u, f_t, fn_c);
-        __m512d f_n = blend(pos_u, f_t, f_c), uk_n = blend(pos_u, uk_t, uk_c);
+    // BurgersNormal::update.
+    const __m512d u0 = load(nu + k0);
+    __m512d film_t_new = zero, film_a_new = zero, scale = one;
+    if constexpr (F) {
+      // film_advance with dU = -(U - U0); a film not formed yet (A = 0) forms.
+      const __m512d a = load(film_a + k0), t = load(film_t + k0);
+      const __m512d du_film = _mm512_xor_pd(sub(u, u0), set1(-0.0));
+      const __m512d t_new = add(t, mul(set1(0.5), du_film));
+      const __mmask8 fresh = cmp(a, zero, _CMP_EQ_OQ);
+      const __mmask8 shut = cmp(t_new, zero, _CMP_LE_OQ);
+      const __mmask8 open = cmp(a, zero, _CMP_GT_OQ);
+      const __m512d a_open = mul(a, three_halves(div(t, t_new)));
+      const __m512d a_reopen =
+          mul(set1(film.aspect_ratio), three_halves(div(set1(film.half_thickness), t_new)));
+      film_a_new = blend(open, a_reopen, a_open);
+      film_a_new = blend(shut, film_a_new, set1(-1.0));
+      film_a_new = blend(fresh, film_a_new, set1(film.aspect_ratio));
+      film_t_new = blend(fresh, t_new, set1(film.half_thickness));
+      // tension_scale: A <= 0 ? 1 : film_scale(A), stiffening (A/A0)^2 + 1 for n = 1.
+      const __m512d r = div(film_a_new, set1(film.a0));
+      const __m512d film_factor = div(add(mul(r, r), one), set1(film.initial_factor));
+      scale = blend(cmp(film_a_new, zero, _CMP_LE_OQ), film_factor, one);
+    }
+    const __m512d f_old = load(nf + k0), uk_old = load(nuk + k0);
+    // Compression (U > 0): the element starts relaxed when the contact enters this side.
+    __m512d f_c = blend(cmp(u0, zero, _CMP_LE_OQ), f_old, zero);
+    __m512d uk_c = blend(cmp(u0, zero, _CMP_LE_OQ), uk_old, zero);
+    __m512d fn_c;
+    if constexpr (E) {
+      fn_c = mul(set1(ec), u);
+      f_c = uk_c = zero;
+    } else {
+      const __m512d du = sub(u, blend(cmp(u0, zero, _CMP_GT_OQ), zero, u0));
+      advance(compression, du, f_c, uk_c);
+      fn_c = f_c;
+    }
+    // Tension (U <= 0): the tensile set scaled by the film factor (scaled_step).
+    __m512d f_t = blend(cmp(u0, zero, _CMP_GT_OQ), f_old, zero);
+    __m512d uk_t = blend(cmp(u0, zero, _CMP_GT_OQ), uk_old, zero);
+    {
+      const __m512d du = sub(u, blend(cmp(u0, zero, _CMP_LT_OQ), zero, u0));
+      WideStep s = tension;
+      if constexpr (F) {
+        const __m512d inv = div(one, scale);
+        s.inv_c = mul(s.inv_c, scale);
+        s.d = mul(s.d, inv);
+        s.h_over_a = mul(s.h_over_a, inv);
+      }
+      advance(s, du, f_t, uk_t);
+    }
+    __m512d fn = blend(pos_u, f_t, fn_c);
+    __m512d f_n = blend(pos_u, f_t, f_c), uk_n = blend(pos_u, uk_t, uk_c);
 
-        // BurgersShear::update: the element sees -u_s, du = -dt vs.
-        const __m512d turn = mul(dot(g.spin, n), set1(dt));
-        W3 fs = rotate_into_plane(load_aos(sf + 3 * k0), n, turn);
-        W3 uks = rotate_into_plane(load_aos(suk + 3 * k0), n, turn);
-        const W3 du_s = mul(set1(-dt), vs);
-        advance(shear, du_s.x, fs.x, uks.x);
-        advance(shear, du_s.y, fs.y, uks.y);
-        advance(shear, du_s.z, fs.z, uks.z);
+    // BurgersShear::update: the element sees -u_s, du = -dt vs.
+    const __m512d turn = mul(dot(g.spin, n), set1(dt));
+    W3 fs = rotate_into_plane(load_aos(sf + 3 * k0), n, turn);
+    W3 uks = rotate_into_plane(load_aos(suk + 3 * k0), n, turn);
+    const W3 du_s = mul(set1(-dt), vs);
+    advance(shear, du_s.x, fs.x, uks.x);
+    advance(shear, du_s.y, fs.y, uks.y);
+    advance(shear, du_s.z, fs.z, uks.z);
 
-        if constexpr (B) {
-          // A bonded lane that breaks hands the block to the generic code.
-          const __m512d pn = load(phi_n + k0), ps = load(phi_s + k0);
-          const __mmask8 tensile =
-              cmp(fn, zero, _CMP_LT_OQ) & cmp(_mm512_xor_pd(fn, set1(-0.0)), pn, _CMP_GE_OQ);
-          const __mmask8 sheared =
-              cmp(ps, zero, _CMP_LE_OQ) | cmp(dot(fs, fs), mul(ps, ps), _CMP_GE_OQ);
-          if (on & bonded & (tensile | sheared)) {
-            for (int k = k0; k < k0 + 8; ++k) tail(k);
-            return;
-          }
-        }
-        // Unbonded: no tension (the element relaxes), then Coulomb slip at friction * fn.
-        const __mmask8 loose = on & static_cast<__mmask8>(~bonded);
-        const __mmask8 pull = loose & cmp(fn, zero, _CMP_LT_OQ);
-        f_n = blend(pull, f_n, zero);
-        uk_n = blend(pull, uk_n, zero);
-        fn = blend(pull, fn, zero);
-        __m512d friction = set1(mu);
-        if constexpr (B)
-          friction =
-              _mm512_mask_blend_pd(_mm512_cmpeq_epi64_mask(state, _mm512_set1_epi64(kRemoved)),
-                                   friction, set1(removed_mu));
-        const __m512d limit = mul(friction, fn);
-        const __m512d ft2 = dot(fs, fs);
-        const __mmask8 slip = loose & cmp(ft2, mul(limit, limit), _CMP_GT_OQ);
-        if (slip) fs = blend(slip, fs, mul(div(limit, _mm512_sqrt_pd(ft2)), fs));
+    if constexpr (B) {
+      // A bonded lane that breaks hands the block to the generic code.
+      const __m512d pn = load(phi_n + k0), ps = load(phi_s + k0);
+      const __mmask8 tensile =
+          cmp(fn, zero, _CMP_LT_OQ) & cmp(_mm512_xor_pd(fn, set1(-0.0)), pn, _CMP_GE_OQ);
+      const __mmask8 sheared =
+          cmp(ps, zero, _CMP_LE_OQ) | cmp(dot(fs, fs), mul(ps, ps), _CMP_GE_OQ);
+      if (on & bonded & (tensile | sheared)) {
+        for (int k = k0; k < k0 + 8; ++k) tail(k);
+        return;
+      }
+    }
+    // Unbonded: no tension (the element relaxes), then Coulomb slip at friction * fn.
+    const __mmask8 loose = on & static_cast<__mmask8>(~bonded);
+    const __mmask8 pull = loose & cmp(fn, zero, _CMP_LT_OQ);
+    f_n = blend(pull, f_n, zero);
+    uk_n = blend(pull, uk_n, zero);
+    fn = blend(pull, fn, zero);
+    __m512d friction = set1(mu);
+    if constexpr (B)
+      friction = _mm512_mask_blend_pd(_mm512_cmpeq_epi64_mask(state, _mm512_set1_epi64(kRemoved)),
+                                      friction, set1(removed_mu));
+    const __m512d limit = mul(friction, fn);
+    const __m512d ft2 = dot(fs, fs);
+    const __mmask8 slip = loose & cmp(ft2, mul(limit, limit), _CMP_GT_OQ);
+    if (slip) fs = blend(slip, fs, mul(div(limit, _mm512_sqrt_pd(ft2)), fs));
 
-        const W3 f = add(mul(fn, n), fs);
-        store(overlap + k0, u);
-        store(nu + k0, blend(on, zero, u));
-        if constexpr (F) {
-          store(film_t + k0, blend(on, zero, film_t_new));
-          store(film_a + k0, blend(on, zero, film_a_new));
-        }
-        store(nf + k0, blend(on, zero, f_n));
-        store(nuk + k0, blend(on, zero, uk_n));
-        store_aos(sf + 3 * k0, blend(on, z3, fs));
-        store_aos(suk + 3 * k0, blend(on, z3, uks));
-        store_aos(force + 3 * k0, blend(on, z3, f));
-        store_aos(torque + 3 * k0, blend(on, z3, cross(n, f)));
-      });
+    const W3 f = add(mul(fn, n), fs);
+    store(rows.overlap + k0, u);
+    store(nu + k0, blend(on, zero, u));
+    if constexpr (F) {
+      store(film_t + k0, blend(on, zero, film_t_new));
+      store(film_a + k0, blend(on, zero, film_a_new));
+    }
+    store(nf + k0, blend(on, zero, f_n));
+    store(nuk + k0, blend(on, zero, uk_n));
+    store_aos(sf + 3 * k0, blend(on, z3, fs));
+    store_aos(suk + 3 * k0, blend(on, z3, uks));
+    store_aos(rows.force + 3 * k0, blend(on, z3, f));
+    store_aos(rows.torque + 3 * k0, blend(on, z3, cross(n, f)));
+  });
 }
 
 }  // namespace dem

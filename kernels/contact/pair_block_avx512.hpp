@@ -36,6 +36,19 @@ struct BallRows {
   }
 };
 
+// Raw arrays of a contact set's pair list and per-pair results.
+struct PairRows {
+  const int *first, *second;
+  double *force, *torque, *overlap;
+  template <class Set>
+  explicit PairRows(const Set& set)
+      : first(set.pairs.first.data()),
+        second(set.pairs.second.data()),
+        force(set.results.force.data()),
+        torque(set.results.torque.data()),
+        overlap(set.results.overlap.data()) {}
+};
+
 // Pairs k0 .. k0 + 7: ball indices (and 3 x index) and the first balls' row access.
 struct PairBlock {
   __m256i vi, vj, i3, j3;
@@ -88,6 +101,22 @@ inline PairKinematics pair_kinematics(const PairBlock& b, const PairSeparation& 
   g.vrel = sub(sub(vvj, vvi), cross(add(mul(g.li, wi), mul(g.lj, wj)), g.n));
   g.spin = mul(set1(0.5), add(wi, wj));
   return g;
+}
+
+// Blocks of eight pairs: body(k0) for each whole block, tail(k) (the generic per-pair code)
+// for the last count % 8 pairs.
+template <class Exec, class Tail, class Body>
+void for_each_pair_block(const Exec& exec, const char* name, int count, const Tail& tail,
+                         const Body& body) {
+  const int blocks = count / 8;
+  Kokkos::parallel_for(name, Kokkos::RangePolicy<Exec>(exec, 0, blocks + 1), [=](const int blk) {
+    const int k0 = 8 * blk;
+    if (blk == blocks) {
+      for (int k = k0; k < count; ++k) tail(k);
+      return;
+    }
+    body(k0);
+  });
 }
 
 }  // namespace dem::simd

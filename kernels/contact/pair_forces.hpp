@@ -64,19 +64,25 @@ struct PairKernel {
   }
 };
 
+template <class Law>
+PairKernel<Law> make_pair_kernel(const Law& law, const ParticleViews& p, const ContactSet<Law>& set,
+                                 const Box& box, Real dt) {
+  return {law,
+          p,
+          set.results.force,
+          set.results.torque,
+          set.results.overlap,
+          set.history,
+          set.pairs.second,
+          box,
+          dt,
+          law.uses_mass()};
+}
+
 template <class Exec, class Law>
 void compute_pair_forces(const Exec& exec, const Law& law, const ParticleViews& p,
                          const ContactSet<Law>& set, const Box& box, Real dt) {
-  const PairKernel<Law> pk{law,
-                           p,
-                           set.results.force,
-                           set.results.torque,
-                           set.results.overlap,
-                           set.history,
-                           set.pairs.second,
-                           box,
-                           dt,
-                           law.uses_mass()};
+  const PairKernel<Law> pk = make_pair_kernel(law, p, set, box, dt);
   if (set.pairs.count == 0) return;
 #ifdef DEM_HAVE_AVX512
   auto first_ball = set.pairs.first;

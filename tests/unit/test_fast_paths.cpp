@@ -52,6 +52,17 @@ bool same_bits(const View& a, const View& b, int rows) {
   return true;
 }
 
+// The scene's law, with its dashpots.
+LinearLaw damped_linear_law() {
+  LinearLaw law;
+  law.kn = 1e6;
+  law.ks = 0.3e6;
+  law.mu = 0.5;
+  law.zeta_n = 0.3;
+  law.zeta_s = 0.2;
+  return law;
+}
+
 // The settled pack with its balls in the order `order`, random velocities and spins, and
 // the half pair list of every pair within 10 % of a diameter.
 struct PairScene {
@@ -96,16 +107,7 @@ PairScene pair_scene(Engine& e, const Scene& scene, const std::vector<int>& orde
 template <class Law>
 void generic_pair_forces(const Law& law, const ParticleViews& p, const ContactSet<Law>& set,
                          const Box& box, Real dt) {
-  const PairKernel<Law> pk{law,
-                           p,
-                           set.results.force,
-                           set.results.torque,
-                           set.results.overlap,
-                           set.history,
-                           set.pairs.second,
-                           box,
-                           dt,
-                           law.uses_mass()};
+  const PairKernel<Law> pk = make_pair_kernel(law, p, set, box, dt);
   for (int i = 0; i < p.n; ++i)
     for (int k = set.pairs.offset(i); k < set.pairs.offset(i + 1); ++k)
       pk(i, k, load3(p.x, i), load3(p.v, i), load3(p.w, i), p.radius(i), p.mass(i));
@@ -139,12 +141,7 @@ std::pair<int, int> compare_pair_kernels(Engine& e, const Scene& scene,
   for (int k0 = 0; k0 + 8 <= count; k0 += 8)
     ++(fast.pairs.first(k0 + 7) - fast.pairs.first(k0) <= 4 ? near : wide);
 
-  LinearLaw law;
-  law.kn = 1e6;
-  law.ks = 0.3e6;
-  law.mu = 0.5;
-  law.zeta_n = 0.3;
-  law.zeta_s = 0.2;
+  const LinearLaw law = damped_linear_law();
   const Real dt = 1e-7;
   compute_pair_forces(exec, law, p, fast, box, dt);
   exec.fence();
@@ -379,12 +376,7 @@ TEST(FastPaths, PerBallStepIsBitIdenticalToTheGenericKernel) {
   set.pairs = ps.pairs;
   set.reverse = ps.reverse;
   set.reserve(set.pairs.count);
-  LinearLaw law;
-  law.kn = 1e6;
-  law.ks = 0.3e6;
-  law.mu = 0.5;
-  law.zeta_n = 0.3;
-  law.zeta_s = 0.2;
+  const LinearLaw law = damped_linear_law();
   const Real dt = 1e-7;
   compute_pair_forces(exec, law, p, set, ps.box, dt);
   exec.fence();

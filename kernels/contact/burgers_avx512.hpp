@@ -33,7 +33,12 @@ bool burgers_avx512_applies(const ComposedLaw<BurgersNormal<E, F>, BurgersShear,
 
 namespace simd {
 
-inline __mmask8 cmp(__m512d a, __m512d b, int pred) { return _mm512_cmp_pd_mask(a, b, pred); }
+// The predicate is a template argument: the instruction takes it as an immediate, which an
+// unoptimised build cannot fold from a function argument.
+template <int Pred>
+inline __mmask8 cmp(__m512d a, __m512d b) {
+  return _mm512_cmp_pd_mask(a, b, Pred);
+}
 inline __m512d blend(__mmask8 m, __m512d a, __m512d b) { return _mm512_mask_blend_pd(m, a, b); }
 inline __m512d div(__m512d a, __m512d b) { return _mm512_div_pd(a, b); }
 inline __m512d load(const double* p) { return _mm512_loadu_pd(p); }
@@ -102,8 +107,8 @@ void burgers_pair_forces_avx512(
       bonded = _mm512_cmpeq_epi64_mask(state, _mm512_set1_epi64(kBonded));
     }
     // engaged (U > 0 or bonded) and !(dist <= 0); the rest are released.
-    const __mmask8 pos_u = cmp(u, zero, _CMP_GT_OQ);
-    const __mmask8 on = (pos_u | bonded) & cmp(sep.dist, zero, _CMP_NLE_UQ);
+    const __mmask8 pos_u = cmp<_CMP_GT_OQ>(u, zero);
+    const __mmask8 on = (pos_u | bonded) & cmp<_CMP_NLE_UQ>(sep.dist, zero);
     if (bond_new && (on & pos_u & _mm512_cmpeq_epi64_mask(state, _mm512_set1_epi64(kUnbonded)))) {
       for (int k = k0; k < k0 + 8; ++k) tail(k);  // a bond forms
       return;
@@ -129,9 +134,9 @@ void burgers_pair_forces_avx512(
       const __m512d a = load(film_a + k0), t = load(film_t + k0);
       const __m512d du_film = _mm512_xor_pd(sub(u, u0), set1(-0.0));
       const __m512d t_new = add(t, mul(set1(0.5), du_film));
-      const __mmask8 fresh = cmp(a, zero, _CMP_EQ_OQ);
-      const __mmask8 shut = cmp(t_new, zero, _CMP_LE_OQ);
-      const __mmask8 open = cmp(a, zero, _CMP_GT_OQ);
+      const __mmask8 fresh = cmp<_CMP_EQ_OQ>(a, zero);
+      const __mmask8 shut = cmp<_CMP_LE_OQ>(t_new, zero);
+      const __mmask8 open = cmp<_CMP_GT_OQ>(a, zero);
       const __m512d a_open = mul(a, three_halves(div(t, t_new)));
       const __m512d a_reopen =
           mul(set1(film.aspect_ratio), three_halves(div(set1(film.half_thickness), t_new)));
@@ -142,26 +147,26 @@ void burgers_pair_forces_avx512(
       // tension_scale: A <= 0 ? 1 : film_scale(A), stiffening (A/A0)^2 + 1 for n = 1.
       const __m512d r = div(film_a_new, set1(film.a0));
       const __m512d film_factor = div(add(mul(r, r), one), set1(film.initial_factor));
-      scale = blend(cmp(film_a_new, zero, _CMP_LE_OQ), film_factor, one);
+      scale = blend(cmp<_CMP_LE_OQ>(film_a_new, zero), film_factor, one);
     }
     const __m512d f_old = load(nf + k0), uk_old = load(nuk + k0);
     // Compression (U > 0): the element starts relaxed when the contact enters this side.
-    __m512d f_c = blend(cmp(u0, zero, _CMP_LE_OQ), f_old, zero);
-    __m512d uk_c = blend(cmp(u0, zero, _CMP_LE_OQ), uk_old, zero);
+    __m512d f_c = blend(cmp<_CMP_LE_OQ>(u0, zero), f_old, zero);
+    __m512d uk_c = blend(cmp<_CMP_LE_OQ>(u0, zero), uk_old, zero);
     __m512d fn_c;
     if constexpr (E) {
       fn_c = mul(set1(ec), u);
       f_c = uk_c = zero;
     } else {
-      const __m512d du = sub(u, blend(cmp(u0, zero, _CMP_GT_OQ), zero, u0));
+      const __m512d du = sub(u, blend(cmp<_CMP_GT_OQ>(u0, zero), zero, u0));
       advance(compression, du, f_c, uk_c);
       fn_c = f_c;
     }
     // Tension (U <= 0): the tensile set scaled by the film factor (scaled_step).
-    __m512d f_t = blend(cmp(u0, zero, _CMP_GT_OQ), f_old, zero);
-    __m512d uk_t = blend(cmp(u0, zero, _CMP_GT_OQ), uk_old, zero);
+    __m512d f_t = blend(cmp<_CMP_GT_OQ>(u0, zero), f_old, zero);
+    __m512d uk_t = blend(cmp<_CMP_GT_OQ>(u0, zero), uk_old, zero);
     {
-      const __m512d du = sub(u, blend(cmp(u0, zero, _CMP_LT_OQ), zero, u0));
+      const __m512d du = sub(u, blend(cmp<_CMP_LT_OQ>(u0, zero), zero, u0));
       WideStep s = tension;
       if constexpr (F) {
         const __m512d inv = div(one, scale);
@@ -187,9 +192,9 @@ void burgers_pair_forces_avx512(
       // A bonded lane that breaks hands the block to the generic code.
       const __m512d pn = load(phi_n + k0), ps = load(phi_s + k0);
       const __mmask8 tensile =
-          cmp(fn, zero, _CMP_LT_OQ) & cmp(_mm512_xor_pd(fn, set1(-0.0)), pn, _CMP_GE_OQ);
+          cmp<_CMP_LT_OQ>(fn, zero) & cmp<_CMP_GE_OQ>(_mm512_xor_pd(fn, set1(-0.0)), pn);
       const __mmask8 sheared =
-          cmp(ps, zero, _CMP_LE_OQ) | cmp(dot(fs, fs), mul(ps, ps), _CMP_GE_OQ);
+          cmp<_CMP_LE_OQ>(ps, zero) | cmp<_CMP_GE_OQ>(dot(fs, fs), mul(ps, ps));
       if (on & bonded & (tensile | sheared)) {
         for (int k = k0; k < k0 + 8; ++k) tail(k);
         return;
@@ -197,7 +202,7 @@ void burgers_pair_forces_avx512(
     }
     // Unbonded: no tension (the element relaxes), then Coulomb slip at friction * fn.
     const __mmask8 loose = on & static_cast<__mmask8>(~bonded);
-    const __mmask8 pull = loose & cmp(fn, zero, _CMP_LT_OQ);
+    const __mmask8 pull = loose & cmp<_CMP_LT_OQ>(fn, zero);
     f_n = blend(pull, f_n, zero);
     uk_n = blend(pull, uk_n, zero);
     fn = blend(pull, fn, zero);
@@ -207,7 +212,7 @@ void burgers_pair_forces_avx512(
                                       friction, set1(removed_mu));
     const __m512d limit = mul(friction, fn);
     const __m512d ft2 = dot(fs, fs);
-    const __mmask8 slip = loose & cmp(ft2, mul(limit, limit), _CMP_GT_OQ);
+    const __mmask8 slip = loose & cmp<_CMP_GT_OQ>(ft2, mul(limit, limit));
     if (slip) fs = blend(slip, fs, mul(div(limit, _mm512_sqrt_pd(ft2)), fs));
 
     const W3 f = add(mul(fn, n), fs);

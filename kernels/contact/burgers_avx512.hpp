@@ -13,7 +13,6 @@
 #include "kernels/contact/pair_block_avx512.hpp"
 
 #ifdef DEM_HAVE_AVX512
-#define DEM_HAVE_BURGERS_AVX512 1
 
 #include "kernels/contact/composed_law.hpp"
 #include "kernels/contact_set.hpp"

@@ -9,7 +9,6 @@
 #include "kernels/contact/pair_block_avx512.hpp"
 
 #ifdef DEM_HAVE_AVX512
-#define DEM_HAVE_LINEAR_AVX512 1
 
 #include "kernels/contact/linear.hpp"
 #include "kernels/contact_set.hpp"

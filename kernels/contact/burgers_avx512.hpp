@@ -149,21 +149,23 @@ void burgers_pair_forces_avx512(
       scale = blend(cmp<_CMP_LE_OQ>(film_a_new, zero), film_factor, one);
     }
     const __m512d f_old = load(nf + k0), uk_old = load(nuk + k0);
+    // U0 <= 0 and U0 > 0 (not complements: a NaN is neither, as in the generic code).
+    const __mmask8 u0_le = cmp<_CMP_LE_OQ>(u0, zero), u0_gt = cmp<_CMP_GT_OQ>(u0, zero);
     // Compression (U > 0): the element starts relaxed when the contact enters this side.
-    __m512d f_c = blend(cmp<_CMP_LE_OQ>(u0, zero), f_old, zero);
-    __m512d uk_c = blend(cmp<_CMP_LE_OQ>(u0, zero), uk_old, zero);
+    __m512d f_c = blend(u0_le, f_old, zero);
+    __m512d uk_c = blend(u0_le, uk_old, zero);
     __m512d fn_c;
     if constexpr (E) {
       fn_c = mul(set1(ec), u);
       f_c = uk_c = zero;
     } else {
-      const __m512d du = sub(u, blend(cmp<_CMP_GT_OQ>(u0, zero), zero, u0));
+      const __m512d du = sub(u, blend(u0_gt, zero, u0));
       advance(compression, du, f_c, uk_c);
       fn_c = f_c;
     }
     // Tension (U <= 0): the tensile set scaled by the film factor (scaled_step).
-    __m512d f_t = blend(cmp<_CMP_GT_OQ>(u0, zero), f_old, zero);
-    __m512d uk_t = blend(cmp<_CMP_GT_OQ>(u0, zero), uk_old, zero);
+    __m512d f_t = blend(u0_gt, f_old, zero);
+    __m512d uk_t = blend(u0_gt, uk_old, zero);
     {
       const __m512d du = sub(u, blend(cmp<_CMP_LT_OQ>(u0, zero), zero, u0));
       WideStep s = tension;
@@ -186,14 +188,14 @@ void burgers_pair_forces_avx512(
     advance(shear, du_s.x, fs.x, uks.x);
     advance(shear, du_s.y, fs.y, uks.y);
     advance(shear, du_s.z, fs.z, uks.z);
+    const __m512d ft2 = dot(fs, fs);  // |Fs|^2, for the bond's shear check and the slip
 
     if constexpr (B) {
       // A bonded lane that breaks hands the block to the generic code.
       const __m512d pn = load(phi_n + k0), ps = load(phi_s + k0);
       const __mmask8 tensile =
           cmp<_CMP_LT_OQ>(fn, zero) & cmp<_CMP_GE_OQ>(_mm512_xor_pd(fn, set1(-0.0)), pn);
-      const __mmask8 sheared =
-          cmp<_CMP_LE_OQ>(ps, zero) | cmp<_CMP_GE_OQ>(dot(fs, fs), mul(ps, ps));
+      const __mmask8 sheared = cmp<_CMP_LE_OQ>(ps, zero) | cmp<_CMP_GE_OQ>(ft2, mul(ps, ps));
       if (on & bonded & (tensile | sheared)) {
         for (int k = k0; k < k0 + 8; ++k) tail(k);
         return;
@@ -210,7 +212,6 @@ void burgers_pair_forces_avx512(
       friction = _mm512_mask_blend_pd(_mm512_cmpeq_epi64_mask(state, _mm512_set1_epi64(kRemoved)),
                                       friction, set1(removed_mu));
     const __m512d limit = mul(friction, fn);
-    const __m512d ft2 = dot(fs, fs);
     const __mmask8 slip = loose & cmp<_CMP_GT_OQ>(ft2, mul(limit, limit));
     if (slip) fs = blend(slip, fs, mul(div(limit, _mm512_sqrt_pd(ft2)), fs));
 

@@ -14,6 +14,9 @@ if(benchmark_FOUND)
   target_include_directories(dem_bench_kernels PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(dem_bench_kernels PRIVATE
                              DEM_BENCH_SCENE="${CMAKE_SOURCE_DIR}/configs/bench/periodic_1k.toml")
+  # dem_bench_streams: memory bandwidth against the number of arrays read at once.
+  add_executable(dem_bench_streams bench_streams.cpp)
+  target_link_libraries(dem_bench_streams PRIVATE dem_flags benchmark::benchmark)
 else()
-  message(STATUS "Google Benchmark not found: dem_bench_kernels is not built")
+  message(STATUS "Google Benchmark not found: dem_bench_kernels and dem_bench_streams are not built")
 endif()

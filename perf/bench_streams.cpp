@@ -10,6 +10,7 @@
 //                            bytes_per_second = the bandwidth it gets.
 #include <benchmark/benchmark.h>
 
+#include <cstddef>
 #include <cstdlib>
 #include <memory>
 #include <vector>
@@ -31,7 +32,9 @@ void BM_ConcurrentStreams(benchmark::State& state) {
     // Page-aligned plus a per-array offset of whole cache lines, so that element i of the K
     // arrays does not fall in one cache set.
     const long pad = 8 * (k % 64);
-    auto* p = static_cast<double*>(std::aligned_alloc(4096, (n + 512) * sizeof(double)));
+    // aligned_alloc needs a size that is a multiple of the alignment.
+    const std::size_t bytes = ((n + 512) * sizeof(double) + 4095) / 4096 * 4096;
+    auto* p = static_cast<double*>(std::aligned_alloc(4096, bytes));
     if (!p) {
       state.SkipWithError("allocation failed");
       return;

@@ -18,10 +18,8 @@ declare -A EXTRA=([A]="${ENV_A:-}" [B]="${ENV_B:-}")
 ROUNDS="${3:-3}" SIZES="${4:-10k 1m}" SCENES="${5:-linear burgers_bonded}"
 THREADS="${THREADS:-1 2}"
 PACKS="${PACKS:-$HERE/results/scaling/work}"
-declare -A SCENE=([linear]="$ROOT/configs/bench/periodic_1k.toml"
-  [burgers_bonded]="$ROOT/configs/bench/burgers_bonded_1k.toml")
-declare -A STEPS=([1k]=20000 [10k]=2000 [100k]=200 [1m]=20)
-declare -A WARMUP=([1k]=2000 [10k]=200 [100k]=20 [1m]=5)
+# shellcheck source=perf/scaling_cases.sh
+source "$HERE/scaling_cases.sh"
 for side in A B; do
   [ -x "${BENCH[$side]}" ] || { echo "ab_bench: BENCH_$side '${BENCH[$side]}' is not an executable" >&2; exit 2; }
 done

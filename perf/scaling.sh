@@ -17,11 +17,8 @@ SIZES="${2:-1k 10k 100k 1m}"
 BUILD="${BUILD:-/tmp/build-scaling}"
 RESULTS="$HERE/results/scaling"
 WORK="$RESULTS/work"
-declare -A SCENE=([linear]="$ROOT/configs/bench/periodic_1k.toml"
-  [burgers_bonded]="$ROOT/configs/bench/burgers_bonded_1k.toml")
-declare -A TILE=([1k]="[1,1,1]" [10k]="[5,2,1]" [100k]="[5,5,4]" [1m]="[10,10,10]")
-declare -A STEPS=([1k]=20000 [10k]=2000 [100k]=200 [1m]=20)
-declare -A WARMUP=([1k]=2000 [10k]=200 [100k]=20 [1m]=5)
+# shellcheck source=perf/scaling_cases.sh
+source "$HERE/scaling_cases.sh"
 log() { echo "[scaling $(date +%H:%M:%S)] $*" >&2; }
 
 if [ "${SKIP_BUILD:-0}" != 1 ]; then

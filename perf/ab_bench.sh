@@ -40,13 +40,13 @@ for round in $(seq 1 "$ROUNDS"); do
     for scene in $SCENES; do
       for threads in $THREADS; do
         for side in A B; do
-          # shellcheck disable=SC2086 # EXTRA holds NAME=value words for env
-          line=$(env ${EXTRA[$side]} OMP_NUM_THREADS="$threads" "${BENCH[$side]}" \
-            --scene "${SCENE[$scene]}" --threads "$threads" \
-            --read-lammps-data "$PACKS/pack$size.data" --warmup "${WARMUP[$size]}" \
-            --steps "${STEPS[$size]}" 2>&1 | grep '^DEM_BENCH') ||
+          # The side's NAME=value words exported in a subshell, for its run only.
+          # shellcheck disable=SC2086
+          line=$( ([ -z "${EXTRA[$side]}" ] || export ${EXTRA[$side]}
+            run_case "${BENCH[$side]}" "$scene" "$size" "$threads" "$PACKS/pack$size.data") 2>&1 |
+            grep '^DEM_BENCH') ||
             { echo "ab_bench: BENCH_$side gave no DEM_BENCH line ($scene $size, threads=$threads)" >&2; exit 1; }
-          get() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" <<< " $line"; }
+          get() { field "$1" "$line"; }
           echo "$round,$side,$scene,$size,$threads,$(get N),$(get steps),$(get seconds),$(get pps)" >> "$CSV"
         done
       done

@@ -53,12 +53,10 @@ for rep in $(seq 1 "$REPS"); do
     for scene in linear burgers_bonded; do
       for threads in 1 2; do
         out="$WORK/logs/${scene}_${size}_t${threads}_$rep.log"
-        OMP_NUM_THREADS=$threads "$BUILD/bin/dem_bench" --scene "${SCENE[$scene]}" \
-          --threads "$threads" --read-lammps-data "$WORK/pack$size.data" \
-          --warmup "${WARMUP[$size]}" --steps "${STEPS[$size]}" > "$out" 2>&1 ||
-          { cat "$out"; exit 1; }
+        run_case "$BUILD/bin/dem_bench" "$scene" "$size" "$threads" "$WORK/pack$size.data" \
+          > "$out" 2>&1 || { cat "$out"; exit 1; }
         line=$(grep '^DEM_BENCH' "$out")
-        get() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" <<< " $line"; }
+        get() { field "$1" "$line"; }
         echo "$rep,$scene,$size,$threads,$(get N),$(get steps),$(get seconds),$(get pps),$(get contacts_per_ball),$(get builds),$(get peak_rss_bytes),$(get rss_bytes),$(get ball_bytes),$(get contact_bytes)" >> "$CSV"
         log "rep $rep $scene $size t$threads: pps=$(get pps) rss=$(get peak_rss_bytes)"
       done

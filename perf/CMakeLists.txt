@@ -5,6 +5,14 @@
 add_executable(dem_bench dem_bench.cpp bench_pack.cpp)
 target_link_libraries(dem_bench PRIVATE dem_core CLI11::CLI11)
 target_include_directories(dem_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# dem_bench_float: the same on the float engine, for the precision trade at every size
+# (docs/performance.md); not built by default: `cmake --build build/openmp --target
+# dem_bench_float`.
+if(TARGET dem_core_float)
+  add_executable(dem_bench_float EXCLUDE_FROM_ALL dem_bench.cpp bench_pack.cpp)
+  target_link_libraries(dem_bench_float PRIVATE dem_core_float CLI11::CLI11)
+  target_include_directories(dem_bench_float PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
 
 # dem_bench_kernels: Google Benchmark cases on prepared periodic packs.
 find_package(benchmark QUIET)

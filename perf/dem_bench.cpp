@@ -15,7 +15,9 @@
 //    (S x touching-or-bonded contacts at the end), the whole step's cost per contact;
 //    peak_rss_bytes = the process's peak resident memory (preparation included), rss_bytes =
 //    its resident memory after the timed steps, ball_bytes / contact_bytes = the bytes of
-//    the per-ball arrays / of the contact set (pairs, results, history, break log).
+//    the per-ball arrays / of the contact set (pairs, results, history, break log),
+//    precision = the Real of state and forces (dem_bench_float: float; it needs
+//    --read-lammps-data, as a float pack cannot be prepared).
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
@@ -102,12 +104,13 @@ int run(const dem::Scene& scene, int threads, std::int64_t warmup, std::int64_t 
       "DEM_BENCH N={} threads={} steps={} seconds={:.6f} pps={:.0f} contacts_per_ball={:.3f} "
       "pairs_per_ball={:.3f} builds={} warmup={} warmup_seconds={:.3f} dt={:.6g} "
       "t_crit={:.6g} backend={} model={} bonds={} ns_per_contact_update={:.3f} "
-      "peak_rss_bytes={} rss_bytes={} ball_bytes={} contact_bytes={}\n",
+      "peak_rss_bytes={} rss_bytes={} ball_bytes={} contact_bytes={} precision={}\n",
       n, concurrency, steps, seconds, pps, m.coordination,
       static_cast<double>(engine->pair_count()) / n, builds, warmup, warm_s, dt.dt, dt.t_crit,
       dem::backend_name(backend), scene.contact.model, m.bonds,
       m.contacts > 0 ? seconds * 1e9 / (static_cast<double>(steps) * m.contacts) : 0.0,
-      peak_rss_bytes(), rss_bytes(), engine->particles().bytes(), engine->contact_bytes());
+      peak_rss_bytes(), rss_bytes(), engine->particles().bytes(), engine->contact_bytes(),
+      sizeof(dem::Real) == sizeof(float) ? "float" : "double");
   return 0;
 }
 
@@ -138,6 +141,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  }
+  // A float pack cannot be prepared (docs/tradeoffs.md, Floating-point precision).
+  if (sizeof(dem::Real) == sizeof(float) && read_data.empty()) {
+    std::fprintf(stderr,
+                 "dem_bench: this build has float state and forces: --read-lammps-data FILE is "
+                 "required (a pack written by the double dem_bench with --write-lammps-data)\n");
+    return 2;
   }
   try {
     const dem::Scene scene = dem::load_scene_file(scene_path, overrides);

@@ -14,6 +14,7 @@
 #include "kernels/box.hpp"
 #include "kernels/contact_set.hpp"
 #include "kernels/integrate_avx512.hpp"
+#include "kernels/schedule.hpp"
 #include "kernels/walls.hpp"
 
 namespace dem {
@@ -50,7 +51,6 @@ double integrate(const Exec& exec, const ParticleViews& p, const PairData& set,
                  const WallContactState<WallLaw>& wall_state, const Box& box,
                  const MotionParams& mp, [[maybe_unused]] bool has_clumps) {
   const int nwalls = walls.count;
-  double max_disp2 = 0;
   // The ball-wall contacts of ball b, subtracted from its pair sums f and m in wall order.
   auto add_wall_contacts = KOKKOS_LAMBDA(const int b, const V3 xb, const V3 vb, const V3 wb,
                                          const Real rb, const Real mb, V3& f, V3& m) {
@@ -111,9 +111,7 @@ double integrate(const Exec& exec, const ParticleViews& p, const PairData& set,
 #ifdef DEM_HAVE_AVX512
   if (!has_clumps) return integrate_avx512(exec, p, set, box, mp, step, nwalls, add_wall_contacts);
 #endif
-  Kokkos::parallel_reduce("integrate", Kokkos::RangePolicy<Exec>(exec, 0, p.n), step,
-                          Kokkos::Max<double>(max_disp2));
-  return max_disp2;
+  return max_over_items(exec, "integrate", p.n, steal_work(p.n), 128, step);
 }
 
 }  // namespace dem

@@ -15,6 +15,7 @@
 #include "kernels/box.hpp"
 #include "kernels/contact_set.hpp"
 #include "kernels/particles.hpp"
+#include "kernels/schedule.hpp"
 
 DEM_AVX512_WARNINGS_OFF
 namespace dem {
@@ -49,10 +50,8 @@ double integrate_avx512(const Exec& exec, const ParticleViews& p, const PairData
     remap[a] = mp.remap[a];
     periodic[a] = box.periodic[a];
   }
-  double max_disp2 = 0;
-  Kokkos::parallel_reduce(
-      "integrate_avx512", Kokkos::RangePolicy<Exec>(exec, 0, blocks + 1),
-      [=](const int blk, double& disp2) {
+  return max_over_items(
+      exec, "integrate_avx512", blocks + 1, steal_work(n), 16, [=](const int blk, double& disp2) {
         const int b0 = 8 * blk;
         if (blk == blocks) {
           for (int b = b0; b < n; ++b) step(b, disp2);
@@ -117,9 +116,7 @@ double integrate_avx512(const Exec& exec, const ParticleViews& p, const PairData
         _mm512_store_pd(d2, dot(d, d));
         for (int l = 0; l < 8; ++l)
           if (d2[l] > disp2) disp2 = d2[l];
-      },
-      Kokkos::Max<double>(max_disp2));
-  return max_disp2;
+      });
 }
 
 }  // namespace dem

@@ -93,7 +93,7 @@ void burgers_pair_forces_avx512(
       shear(law.shear.step);
   const double ec = law.normal.ec, mu = law.mu, removed_mu = law.bonds.removed_friction;
   const FilmParams film = law.normal.film;
-  for_each_pair_block(exec, "pair_forces_burgers_avx512", count, tail, [=](const int k0) {
+  for_each_pair_block(exec, "pair_forces_burgers_avx512", count, balls.n, tail, [=](const int k0) {
     const __m512d zero = _mm512_setzero_pd(), one = set1(1.0);
     const PairBlock pb = pair_block(rows.first, rows.second, k0, balls.n);
     const PairSeparation sep = pair_separation(pb, balls);

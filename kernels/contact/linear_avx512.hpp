@@ -35,7 +35,7 @@ void linear_pair_forces_avx512(const Exec& exec, const LinearLaw& law, const Par
   const double cn = 2 * law.zeta_n * dsqrt(law.kn);
   const double cs = 2 * law.zeta_s * dsqrt(law.ks);
   const double kn = law.kn, mu = law.mu;
-  for_each_pair_block(exec, "pair_forces_linear_avx512", count, tail, [=](const int k0) {
+  for_each_pair_block(exec, "pair_forces_linear_avx512", count, balls.n, tail, [=](const int k0) {
     const PairBlock pb = pair_block(rows.first, rows.second, k0, balls.n);
     const PairSeparation sep = pair_separation(pb, balls);
     const __m512d u = sep.u;

@@ -10,6 +10,7 @@
 
 #include "kernels/box.hpp"
 #include "kernels/particles.hpp"
+#include "kernels/schedule.hpp"
 
 DEM_AVX512_WARNINGS_OFF
 namespace dem::simd {
@@ -104,12 +105,12 @@ inline PairKinematics pair_kinematics(const PairBlock& b, const PairSeparation& 
 }
 
 // Blocks of eight pairs: body(k0) for each whole block, tail(k) (the generic per-pair code)
-// for the last count % 8 pairs.
+// for the last count % 8 pairs; split over threads as kernels/schedule.hpp says for `balls`.
 template <class Exec, class Tail, class Body>
-void for_each_pair_block(const Exec& exec, const char* name, int count, const Tail& tail,
+void for_each_pair_block(const Exec& exec, const char* name, int count, int balls, const Tail& tail,
                          const Body& body) {
   const int blocks = count / 8;
-  Kokkos::parallel_for(name, Kokkos::RangePolicy<Exec>(exec, 0, blocks + 1), [=](const int blk) {
+  for_items(exec, name, blocks + 1, steal_work(balls), 32, [=](const int blk) {
     const int k0 = 8 * blk;
     if (blk == blocks) {
       for (int k = k0; k < count; ++k) tail(k);

@@ -12,6 +12,7 @@
 #include "kernels/contact/linear_avx512.hpp"
 #include "kernels/contact_set.hpp"
 #include "kernels/particles.hpp"
+#include "kernels/schedule.hpp"
 
 namespace dem {
 
@@ -105,9 +106,8 @@ void compute_pair_forces(const Exec& exec, const Law& law, const ParticleViews& 
   // evenly left one thread waiting for the other at every step. The first ball's state is
   // reloaded per pair, from cache: consecutive pairs share it.
   auto first = set.pairs.first;
-  Kokkos::parallel_for(
-      "pair_forces", Kokkos::RangePolicy<Exec>(exec, 0, set.pairs.count),
-      KOKKOS_LAMBDA(const int k) {
+  for_items(
+      exec, "pair_forces", set.pairs.count, steal_work(p.n), 256, KOKKOS_LAMBDA(const int k) {
         const int i = first(k);
         pk(i, k, load3(p.x, i), load3(p.v, i), load3(p.w, i), p.radius(i), p.mass(i));
       });

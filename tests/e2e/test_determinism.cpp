@@ -11,6 +11,7 @@
 
 #include "e2e/e2e_common.hpp"
 #include "e2e/h5_compare.hpp"
+#include "kernels/schedule.hpp"
 #include "output/history_writer.hpp"
 
 namespace dem::e2e {
@@ -34,17 +35,22 @@ const std::vector<Variant> kVariants = {
 
 void expect_same_across_variants(const std::vector<fs::path>& histories);
 
-void expect_bit_identical_across_backends(const std::string& scene, const fs::path& dir) {
+// `extra`: more arguments for every run; `balls`, when given: the ball count of the first run.
+void expect_bit_identical_across_backends(const std::string& scene, const fs::path& dir,
+                                          const std::vector<std::string>& extra = {},
+                                          int* balls = nullptr) {
   std::vector<fs::path> histories;
   for (const Variant& v : kVariants) {
     const fs::path out = dir / v.tag;
     std::vector<std::string> args{"run", scene, "--out", out.string()};
     args.insert(args.end(), v.args.begin(), v.args.end());
+    args.insert(args.end(), extra.begin(), extra.end());
     const DemResult r = run_dem(args);
     ASSERT_EQ(r.status, 0) << r.describe();
     const std::string s = read_text_file(out / "summary.json");
     EXPECT_EQ(json_string(s, "backend"), v.backend) << v.tag;
     EXPECT_EQ(json_number(s, "threads"), v.threads) << v.tag;
+    if (balls && histories.empty()) *balls = static_cast<int>(json_number(s, "n_particles"));
     histories.push_back(out);
   }
   for (const char* file : {"history.h5", "breaks.h5"}) {
@@ -68,6 +74,16 @@ TEST(Determinism, CompressSmokeIsBitIdenticalAcrossBackendsAndThreads) {
 TEST(Determinism, PeriodicSmokeIsBitIdenticalAcrossBackendsAndThreads) {
   DEM_REQUIRE_OPENMP();
   expect_bit_identical_across_backends(periodic_smoke(), test_dir());
+}
+
+// The periodic smoke's box tiled 3 x 3 x 3: enough balls for the per-step kernels to split
+// their work by stealing (kernels/schedule.hpp) instead of in static halves.
+TEST(Determinism, TiledPeriodicSmokeIsBitIdenticalAcrossBackendsAndThreads) {
+  DEM_REQUIRE_OPENMP();
+  int balls = 0;
+  expect_bit_identical_across_backends(periodic_smoke(), test_dir(), {"--set", "pack.tile=[3,3,3]"},
+                                       &balls);
+  EXPECT_GE(balls, kStealMinBalls);
 }
 
 // Bonded modified-Burgers contacts with the film factor, random strengths, removed bonds and

@@ -327,6 +327,24 @@ TEST(FastPaths, BurgersPairKernelIsBitIdenticalToTheGenericKernel) {
   compare_burgers_kernels_both_ways<false, false, false>(ps);
 }
 
+// The settled box tiled 3 x 3 x 4, at least kStealMinBalls balls: the fast kernels split it by
+// work stealing (kernels/schedule.hpp) and still give the bits of the generic kernel run
+// pair by pair on one thread.
+TEST(FastPaths, PairKernelsThatStealWorkAreBitIdenticalToTheGenericKernel) {
+  Scene scene = damped_periodic_scene();
+  scene.pack.tile = {3, 3, 4};
+  Engine e(engine_settings(scene, default_backend()), random_pack(pack_request(scene)), {});
+  grow_and_settle(e, scene);
+  ASSERT_TRUE(steal_work(e.ball_count())) << e.ball_count() << " balls";
+  std::vector<int> order(e.ball_count());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  EXPECT_GT(compare_pair_kernels(e, scene, order).first, 10);
+  Rng rng(12);
+  const PairScene ps = pair_scene(e, scene, order, rng);
+  compare_burgers_kernels_both_ways<true, true, true>(ps);
+  compare_burgers_kernels_both_ways<true, false, false>(ps);
+}
+
 // A deep copy of every per-ball array (the per-ball step writes x, v, w, f and m).
 ParticleViews copy_of(const ParticleViews& p) {
   ParticleViews c;

@@ -15,15 +15,18 @@ inline constexpr int kStealMinBalls = 4096;
 
 inline bool steal_work(int balls) { return balls >= kStealMinBalls; }
 
+// Items [0, count) in chunks of `chunk`, taken by the threads in turn.
+template <class Exec>
+auto stealing_policy(const Exec& exec, int count, int chunk) {
+  return Kokkos::RangePolicy<Exec, Kokkos::Schedule<Kokkos::Dynamic>>(exec, 0, count)
+      .set_chunk_size(chunk);
+}
+
 // f(item) for items [0, count): static halves, or chunks of `chunk` items taken in turn.
 template <class Exec, class F>
 void for_items(const Exec& exec, const char* name, int count, bool steal, int chunk, const F& f) {
   if (steal)
-    Kokkos::parallel_for(
-        name,
-        Kokkos::RangePolicy<Exec, Kokkos::Schedule<Kokkos::Dynamic>>(exec, 0, count)
-            .set_chunk_size(chunk),
-        f);
+    Kokkos::parallel_for(name, stealing_policy(exec, count, chunk), f);
   else
     Kokkos::parallel_for(name, Kokkos::RangePolicy<Exec>(exec, 0, count), f);
 }
@@ -34,11 +37,7 @@ double max_over_items(const Exec& exec, const char* name, int count, bool steal,
                       const F& f) {
   double out = 0;
   if (steal)
-    Kokkos::parallel_reduce(
-        name,
-        Kokkos::RangePolicy<Exec, Kokkos::Schedule<Kokkos::Dynamic>>(exec, 0, count)
-            .set_chunk_size(chunk),
-        f, Kokkos::Max<double>(out));
+    Kokkos::parallel_reduce(name, stealing_policy(exec, count, chunk), f, Kokkos::Max<double>(out));
   else
     Kokkos::parallel_reduce(name, Kokkos::RangePolicy<Exec>(exec, 0, count), f,
                             Kokkos::Max<double>(out));

@@ -9,6 +9,7 @@
 
 #include <cstring>
 #include <limits>
+#include <numeric>
 #include <string>
 
 #include "kernels/binning.hpp"
@@ -113,6 +114,13 @@ void generic_pair_forces(const Law& law, const ParticleViews& p, const ContactSe
       pk(i, k, load3(p.x, i), load3(p.v, i), load3(p.w, i), p.radius(i), p.mass(i));
 }
 
+// 0, 1, ..., n - 1: the balls in the engine's order.
+std::vector<int> identity_order(int n) {
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  return order;
+}
+
 // Runs both pair kernels on the settled pack with its balls in the order `order`; returns the
 // number of 8-pair blocks whose first balls span at most five balls (vector loads in the
 // fast path) and of wider ones (gathers).
@@ -174,8 +182,7 @@ TEST(FastPaths, LinearPairKernelIsBitIdenticalToTheGenericKernel) {
   const Scene scene = damped_periodic_scene();
   Engine e(engine_settings(scene, default_backend()), random_pack(pack_request(scene)), {});
   grow_and_settle(e, scene);
-  std::vector<int> order(e.ball_count());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::vector<int> order = identity_order(e.ball_count());
   EXPECT_GT(compare_pair_kernels(e, scene, order).first, 10);
   Rng rng(4);  // shuffled: the last balls own few pairs, so some blocks span many balls
   for (std::size_t i = order.size() - 1; i > 0; --i)
@@ -314,8 +321,7 @@ TEST(FastPaths, BurgersPairKernelIsBitIdenticalToTheGenericKernel) {
   const Scene scene = damped_periodic_scene();
   Engine e(engine_settings(scene, default_backend()), random_pack(pack_request(scene)), {});
   grow_and_settle(e, scene);
-  std::vector<int> order(e.ball_count());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::vector<int> order = identity_order(e.ball_count());
   Rng rng(12);
   const PairScene ps = pair_scene(e, scene, order, rng);
   ASSERT_GT(ps.pairs.count % 8, 0) << "the pair list should leave a tail after blocks of 8";
@@ -336,8 +342,7 @@ TEST(FastPaths, PairKernelsThatStealWorkAreBitIdenticalToTheGenericKernel) {
   Engine e(engine_settings(scene, default_backend()), random_pack(pack_request(scene)), {});
   grow_and_settle(e, scene);
   ASSERT_TRUE(steal_work(e.ball_count())) << e.ball_count() << " balls";
-  std::vector<int> order(e.ball_count());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::vector<int> order = identity_order(e.ball_count());
   EXPECT_GT(compare_pair_kernels(e, scene, order).first, 10);
   Rng rng(12);
   const PairScene ps = pair_scene(e, scene, order, rng);
@@ -379,8 +384,7 @@ TEST(FastPaths, PerBallStepIsBitIdenticalToTheGenericKernel) {
   const Scene scene = damped_periodic_scene();
   Engine e(engine_settings(scene, default_backend()), random_pack(pack_request(scene)), {});
   grow_and_settle(e, scene);
-  std::vector<int> order(e.ball_count());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::vector<int> order = identity_order(e.ball_count());
   Rng rng(5);
   PairScene ps = pair_scene(e, scene, order, rng);
   ASSERT_GT(ps.p.n % 8, 0) << "the pack should leave a tail of balls after blocks of 8";

@@ -54,6 +54,17 @@ KOKKOS_FORCEINLINE_FUNCTION BallPairSum sum_pair_results(const PairData& set, in
   return s;
 }
 
+// The law's history for `cap` pairs; laws with bonds hold the bond strengths per pair only
+// where `per_bond_strengths` (BallContacts: the law draws them per bond, BondStrength::per_bond,
+// or bonds carried from elsewhere keep their own).
+template <class Law>
+typename Law::History allocate_history(int cap, bool per_bond_strengths) {
+  if constexpr (Law::kBonds)
+    return Law::allocate(cap, per_bond_strengths);
+  else
+    return Law::allocate(cap);
+}
+
 template <class Law>
 struct ContactSet {
   PairList pairs;
@@ -63,13 +74,13 @@ struct ContactSet {
   int capacity = 0;
 
   // Sized exactly: every rebuild allocates a fresh set (BallContacts::adopt).
-  void reserve(int count) {
+  void reserve(int count, bool per_bond_strengths = true) {
     if (count <= capacity) return;
     const int cap = count;
     results.force = Vec3View("pair_force", cap);
     results.torque = Vec3View("pair_torque", cap);
     results.overlap = RealView("pair_overlap", cap);
-    history = Law::allocate(cap);
+    history = allocate_history<Law>(cap, per_bond_strengths);
     capacity = cap;
   }
 

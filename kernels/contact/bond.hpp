@@ -43,6 +43,10 @@ struct BondStrength {
   Real shear_mean = 0;   // N, phi_s (4 tau_c R^2)
   Real shear_sd = 0;     // N
   std::uint64_t seed = 1;
+
+  // Strengths drawn per bond (either sd > 0) are held per pair; fixed ones are not stored:
+  // every bond has the means (BondHistory::normal_strength).
+  KOKKOS_INLINE_FUNCTION bool per_bond() const { return normal_sd > 0 || shear_sd > 0; }
 };
 
 struct BondParams {
@@ -53,17 +57,35 @@ struct BondParams {
   BreakLog log;
 };
 
+// phi_n and phi_s are empty when the strengths are fixed (BondStrength::per_bond): 16 bytes
+// per pair less to hold and to read at every step (docs/performance.md, Memory per ball).
 struct BondHistory {
   IntView state;   // BondState
   RealView phi_n;  // N
   RealView phi_s;  // N
+
+  KOKKOS_INLINE_FUNCTION bool stores_strengths() const { return phi_n.extent(0) > 0; }
+  KOKKOS_INLINE_FUNCTION Real normal_strength(int k, const BondStrength& s) const {
+    return stores_strengths() ? phi_n(k) : s.normal_mean;
+  }
+  KOKKOS_INLINE_FUNCTION Real shear_strength(int k, const BondStrength& s) const {
+    return stores_strengths() ? phi_s(k) : s.shear_mean;
+  }
   template <class F>
   void each(F&& f) const {
     f("bond_state", state);
-    f("bond_phi_n", phi_n);
-    f("bond_phi_s", phi_s);
+    if (stores_strengths()) {
+      f("bond_phi_n", phi_n);
+      f("bond_phi_s", phi_s);
+    }
   }
 };
+
+// The state and strength arrays for `cap` pairs.
+inline BondHistory allocate_bonds(int cap, bool per_bond_strengths) {
+  if (!per_bond_strengths) return {IntView("bond_state", cap), {}, {}};
+  return {IntView("bond_state", cap), RealView("bond_phi_n", cap), RealView("bond_phi_s", cap)};
+}
 
 // Key of the unordered pair {gi, gj} of global ids.
 KOKKOS_INLINE_FUNCTION std::uint64_t pair_key(int gi, int gj) {
@@ -116,15 +138,29 @@ KOKKOS_INLINE_FUNCTION double pair_normal(std::uint64_t seed, int gi, int gj, in
   return dsqrt(-2.0 * dlog(u1)) * dcos(6.283185307179586 * u2);
 }
 
-// Bonds the contact: strengths drawn for the pair (no truncation: a draw <= 0 gives a bond
-// that breaks at its first load).
+// The strengths {phi_n, phi_s} of the bond between gi and gj (no truncation: a draw <= 0
+// gives a bond that breaks at its first load).
+struct BondStrengthPair {
+  Real normal = 0, shear = 0;  // N
+};
+KOKKOS_INLINE_FUNCTION BondStrengthPair draw_bond_strengths(const BondStrength& s, int gi, int gj) {
+  // The sums are double (pair_normal); a float engine rounds them once, here.
+  return {
+      static_cast<Real>(s.normal_sd > 0
+                            ? s.normal_mean + s.normal_sd * pair_normal(s.seed, gi, gj, 0)
+                            : s.normal_mean),
+      static_cast<Real>(s.shear_sd > 0 ? s.shear_mean + s.shear_sd * pair_normal(s.seed, gi, gj, 1)
+                                       : s.shear_mean)};
+}
+
+// Bonds the contact, holding its strengths where the history stores them.
 KOKKOS_INLINE_FUNCTION void make_bond(const BondStrength& s, const BondHistory& h, int k, int gi,
                                       int gj) {
   h.state(k) = kBonded;
-  h.phi_n(k) = s.normal_sd > 0 ? s.normal_mean + s.normal_sd * pair_normal(s.seed, gi, gj, 0)
-                               : s.normal_mean;
-  h.phi_s(k) =
-      s.shear_sd > 0 ? s.shear_mean + s.shear_sd * pair_normal(s.seed, gi, gj, 1) : s.shear_mean;
+  if (!h.stores_strengths()) return;
+  const BondStrengthPair drawn = draw_bond_strengths(s, gi, gj);
+  h.phi_n(k) = drawn.normal;
+  h.phi_s(k) = drawn.shear;
 }
 
 KOKKOS_INLINE_FUNCTION void record_break(const BondParams& b, int gi, int gj, Real x, Real y,

@@ -86,8 +86,12 @@ void burgers_pair_forces_avx512(
   double* sf = h.s.f.data();
   double* suk = h.s.uk.data();
   const int* bond = B ? h.b.state.data() : nullptr;
-  const double* phi_n = B ? h.b.phi_n.data() : nullptr;
-  const double* phi_s = B ? h.b.phi_s.data() : nullptr;
+  // Fixed strengths are not stored (BondHistory): the law's, broadcast.
+  const bool stored_strengths = B && h.b.stores_strengths();
+  const double* phi_n = stored_strengths ? h.b.phi_n.data() : nullptr;
+  const double* phi_s = stored_strengths ? h.b.phi_s.data() : nullptr;
+  const __m512d fixed_phi_n = set1(law.bonds.strength.normal_mean),
+                fixed_phi_s = set1(law.bonds.strength.shear_mean);
   const bool bond_new = B && law.bonds.bond_new_contacts;
   const WideStep compression(law.normal.compression_step), tension(law.normal.tension_step),
       shear(law.shear.step);
@@ -192,7 +196,8 @@ void burgers_pair_forces_avx512(
 
     if constexpr (B) {
       // A bonded lane that breaks hands the block to the generic code.
-      const __m512d pn = load(phi_n + k0), ps = load(phi_s + k0);
+      const __m512d pn = stored_strengths ? load(phi_n + k0) : fixed_phi_n;
+      const __m512d ps = stored_strengths ? load(phi_s + k0) : fixed_phi_s;
       const __mmask8 tensile =
           cmp<_CMP_LT_OQ>(fn, zero) & cmp<_CMP_GE_OQ>(_mm512_xor_pd(fn, set1(-0.0)), pn);
       const __mmask8 sheared = cmp<_CMP_LE_OQ>(ps, zero) | cmp<_CMP_GE_OQ>(ft2, mul(ps, ps));

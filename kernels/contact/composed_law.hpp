@@ -41,17 +41,17 @@ struct ComposedLaw {
     }
   };
 
-  static History allocate(int cap) {
+  // per_bond_strengths: hold phi_n and phi_s per pair (allocate_history, contact_set.hpp).
+  static History allocate(int cap, bool per_bond_strengths = true) {
     History h{Normal::allocate(cap), Shear::allocate(cap), {}};
-    if constexpr (Bonds)
-      h.b = {IntView("bond_state", cap), RealView("bond_phi_n", cap), RealView("bond_phi_s", cap)};
+    if constexpr (Bonds) h.b = allocate_bonds(cap, per_bond_strengths);
     return h;
   }
   KOKKOS_INLINE_FUNCTION static void reset(const History& h, int k) {
     release(h, k);
     if constexpr (Bonds) {
       h.b.state(k) = kUnbonded;
-      h.b.phi_n(k) = h.b.phi_s(k) = 0;
+      if (h.b.stores_strengths()) h.b.phi_n(k) = h.b.phi_s(k) = 0;
     }
   }
   // Contact lost: mechanical state cleared, the bond state (broken, removed) kept.
@@ -59,13 +59,16 @@ struct ComposedLaw {
     Normal::reset(h.n, k);
     Shear::reset(h.s, k);
   }
+  // a and b of the same layout (both hold the bond strengths, or neither).
   KOKKOS_INLINE_FUNCTION static void copy(const History& a, int i, const History& b, int j) {
     Normal::copy(a.n, i, b.n, j);
     Shear::copy(a.s, i, b.s, j);
     if constexpr (Bonds) {
       b.b.state(j) = a.b.state(i);
-      b.b.phi_n(j) = a.b.phi_n(i);
-      b.b.phi_s(j) = a.b.phi_s(i);
+      if (b.b.stores_strengths()) {
+        b.b.phi_n(j) = a.b.phi_n(i);
+        b.b.phi_s(j) = a.b.phi_s(i);
+      }
     }
   }
   void prepare(Real dt) {
@@ -99,14 +102,14 @@ struct ComposedLaw {
     V3 fs = shear.update(h.s, k, g, vs, dt);
     if constexpr (Bonds) {
       if (state == kBonded) {
-        if (fn < 0 && -fn >= h.b.phi_n(k)) {
+        if (fn < 0 && -fn >= h.b.normal_strength(k, bonds.strength)) {
           h.b.state(k) = kBroken;
           record_break(bonds, g.gi, g.gj, g.point.x, g.point.y, g.point.z, kTensileBreak);
           release(h, k);
           return V3{0, 0, 0};
         }
         // |Fs| >= phi_s without the square root: phi_s <= 0 breaks at the first load.
-        const Real phi_s = h.b.phi_s(k);
+        const Real phi_s = h.b.shear_strength(k, bonds.strength);
         if (phi_s <= 0 || norm2(fs) >= phi_s * phi_s) {
           h.b.state(k) = kBroken;
           record_break(bonds, g.gi, g.gj, g.point.x, g.point.y, g.point.z, kShearBreak);

@@ -31,7 +31,8 @@ struct ContactCarry {
   PairList pairs;
   ReverseIndex reverse;
   RealView overlap;
-  BondHistory bonds;  // empty for laws without bonds
+  BondHistory bonds;      // empty for laws without bonds
+  BondStrength strength;  // the law's: the strengths of bonds that `bonds` holds none for
 };
 
 // The largest overlap / smaller radius of a contact set and its balls (-1: nothing touches).
@@ -90,6 +91,9 @@ class BallContacts {
   BreakLog log_;
   bool log_unbreakable_ = false;   // the log was sized for bonds that cannot break
   bool log_new_contacts_ = false;  // ... for contacts that bond when they form
+  // The set holds each bond's strengths: the law draws them per bond, or bonds adopted from
+  // another law or a checkpoint have strengths other than this law's fixed ones.
+  bool per_bond_strengths_ = true;
 };
 
 }  // namespace dem

@@ -53,18 +53,18 @@ int count_bonded(const Exec& exec, const StateView& state, int count) {
 // bonds, else from `memory`; nothing for laws without bonds. (A function, not an
 // `if constexpr` in the kernel: device lambdas cannot first-capture variables inside one.)
 template <class Law>
-KOKKOS_INLINE_FUNCTION void adopt_bond_state([[maybe_unused]] const typename Law::History& hist,
-                                             [[maybe_unused]] int k,
-                                             [[maybe_unused]] bool carry_bonds,
-                                             [[maybe_unused]] const BondHistory& old_bonds,
-                                             [[maybe_unused]] const BondMemory& memory,
-                                             [[maybe_unused]] const IntView& gid,
-                                             [[maybe_unused]] int i, [[maybe_unused]] int j) {
+KOKKOS_INLINE_FUNCTION void adopt_bond_state(
+    [[maybe_unused]] const typename Law::History& hist, [[maybe_unused]] int k,
+    [[maybe_unused]] bool carry_bonds, [[maybe_unused]] const BondHistory& old_bonds,
+    [[maybe_unused]] const BondStrength& old_strength, [[maybe_unused]] const BondMemory& memory,
+    [[maybe_unused]] const IntView& gid, [[maybe_unused]] int i, [[maybe_unused]] int j) {
   if constexpr (Law::kBonds) {
     if (carry_bonds) {
       hist.b.state(k) = old_bonds.state(k);
-      hist.b.phi_n(k) = old_bonds.phi_n(k);
-      hist.b.phi_s(k) = old_bonds.phi_s(k);
+      if (hist.b.stores_strengths()) {
+        hist.b.phi_n(k) = old_bonds.normal_strength(k, old_strength);
+        hist.b.phi_s(k) = old_bonds.shear_strength(k, old_strength);
+      }
     } else {
       restore_bond_state<Law>(hist, k, memory, gid, i, j);
     }
@@ -79,6 +79,7 @@ void adopt_contacts(const Exec& exec, const ContactSet<Law>& set, const ContactC
   auto overlap = set.results.overlap;
   auto old_overlap = from.overlap;
   auto old_bonds = from.bonds;
+  const BondStrength old_strength = from.strength;
   auto first = set.pairs.first, second = set.pairs.second;
   const bool carry_bonds = Law::kBonds && old_bonds.state.extent(0) > 0;
   Kokkos::parallel_for(
@@ -86,7 +87,8 @@ void adopt_contacts(const Exec& exec, const ContactSet<Law>& set, const ContactC
       KOKKOS_LAMBDA(const int k) {
         Law::reset(hist, k);
         overlap(k) = old_overlap(k);
-        adopt_bond_state<Law>(hist, k, carry_bonds, old_bonds, memory, gid, first(k), second(k));
+        adopt_bond_state<Law>(hist, k, carry_bonds, old_bonds, old_strength, memory, gid, first(k),
+                              second(k));
       });
   exec.fence();
 }
@@ -135,6 +137,7 @@ int bond_touching(const Exec& exec, const ContactSet<Law>& set, const BondStreng
 template <class Law>
 BallContacts<Law>::BallContacts(const Law& law, Backend backend) : law_(law), backend_(backend) {
   if constexpr (Law::kBonds) {
+    per_bond_strengths_ = law_.bonds.strength.per_bond();
     log_.count = Kokkos::View<int, MemSpace>("break_count");
     size_log();
   }
@@ -217,7 +220,7 @@ int BallContacts<Law>::adopt(PairList pairs, ReverseIndex reverse, const Particl
     fresh.reverse = reverse;
     set_.results.force = Vec3View{};
     set_.results.torque = Vec3View{};
-    fresh.reserve(pairs.count);
+    fresh.reserve(pairs.count, per_bond_strengths_);
     carry_history(exec, set_, fresh, p.gid, memory);
     set_ = std::move(fresh);
   });
@@ -227,18 +230,30 @@ int BallContacts<Law>::adopt(PairList pairs, ReverseIndex reverse, const Particl
 
 template <class Law>
 ContactCarry BallContacts<Law>::carry() const {
-  ContactCarry c{set_.pairs, set_.reverse, set_.results.overlap, {}};
-  if constexpr (Law::kBonds) c.bonds = set_.history.b;
+  ContactCarry c{set_.pairs, set_.reverse, set_.results.overlap, {}, {}};
+  if constexpr (Law::kBonds) {
+    c.bonds = set_.history.b;
+    c.strength = law_.bonds.strength;
+  }
   return c;
 }
 
 template <class Law>
 void BallContacts<Law>::adopt_from(const ContactCarry& from, const ParticleViews& p,
                                    const BondMemory& memory) {
+  if constexpr (Law::kBonds) {
+    // Carried bonds keep their strengths: per pair, unless both laws fix the same ones.
+    const BondStrength& mine = law_.bonds.strength;
+    const bool same_fixed = !from.bonds.stores_strengths() &&
+                            from.strength.normal_mean == mine.normal_mean &&
+                            from.strength.shear_mean == mine.shear_mean;
+    const bool carried = from.bonds.state.extent(0) > 0;
+    per_bond_strengths_ = mine.per_bond() || (carried && !same_fixed);
+  }
   set_ = ContactSet<Law>{};
   set_.pairs = from.pairs;
   set_.reverse = from.reverse;
-  set_.reserve(from.pairs.count);
+  set_.reserve(from.pairs.count, per_bond_strengths_);
   with_backend(backend_, [&](auto exec) {
     ball_contacts_detail::adopt_contacts(exec, set_, from, p.gid, memory);
   });
@@ -366,18 +381,18 @@ void BallContacts<Law>::set_bond_state(const std::vector<int>& pairs, int state,
     auto gid = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.gid);
     for (int k : pairs) {
       hs(k) = state;
-      if (state == kBonded) {
-        const BondStrength& s = law_.bonds.strength;
-        const int gi = gid(first(k)), gj = gid(second(k));
-        hn(k) = s.normal_sd > 0 ? s.normal_mean + s.normal_sd * pair_normal(s.seed, gi, gj, 0)
-                                : s.normal_mean;
-        hp(k) = s.shear_sd > 0 ? s.shear_mean + s.shear_sd * pair_normal(s.seed, gi, gj, 1)
-                               : s.shear_mean;
+      if (state == kBonded && b.stores_strengths()) {
+        const BondStrengthPair drawn =
+            draw_bond_strengths(law_.bonds.strength, gid(first(k)), gid(second(k)));
+        hn(k) = drawn.normal;
+        hp(k) = drawn.shear;
       }
     }
     Kokkos::deep_copy(b.state, hs);
-    Kokkos::deep_copy(b.phi_n, hn);
-    Kokkos::deep_copy(b.phi_s, hp);
+    if (b.stores_strengths()) {
+      Kokkos::deep_copy(b.phi_n, hn);
+      Kokkos::deep_copy(b.phi_s, hp);
+    }
     size_log();
   }
 }
@@ -448,8 +463,12 @@ void BallContacts<Law>::restore(const ContactArrays& a, int n) {
       a.offset.empty() ? IntView("pair_offset", n + 1) : to_view(a.offset, "pair_offset");
   pairs.first = to_view(a.first, "pair_first");
   pairs.second = to_view(a.second, "pair_second");
+  // A checkpoint that holds bond strengths (drawn per bond, or carried from another law)
+  // restores them; one that holds none had this law's fixed ones.
+  if constexpr (Law::kBonds)
+    per_bond_strengths_ = law_.bonds.strength.per_bond() || a.find("bond_phi_n") != nullptr;
   set_ = ContactSet<Law>{};
-  set_.reserve(count);
+  set_.reserve(count, per_bond_strengths_);
   set_.pairs = pairs;
   with_backend(backend_, [&](auto exec) { set_.reverse = build_reverse_index(exec, n, pairs); });
   NamedArray overlap{"overlap", 1, false, a.overlap, {}};

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "support/contact_driver.hpp"
@@ -259,6 +260,54 @@ TEST(BondsEngine, TensileBreakIsRecordedAndTheBrokenPairIsFrictional) {
   EXPECT_EQ(c[0].bond, kBroken);
   EXPECT_NEAR(norm3(c[0].shear) / (0.3 * c[0].force[0]), 1.0, 1e-9);
   EXPECT_EQ(e.bond_contacts(), 0);
+}
+
+// Steps of 1e-9 m of opening from touching until a break; -1 if none in `limit` steps. Both
+// balls are first carried 0.2 mm along y (more than half the skin): the next step rebuilds
+// the neighbour list with the bond in it.
+int steps_to_tensile_break(Engine& e, int limit) {
+  const double r = 1e-3, shift = 2e-4;
+  for (int step = 1; step <= limit; ++step) {
+    e.set_positions({{0, shift, 0}, {2 * r + 1e-9 * step, shift, 0}});
+    e.set_velocities({{0, 0, 0}, {0, 0, 0}});
+    e.set_angular_velocities({{0, 0, 0}, {0, 0, 0}});
+    e.cycle(1);
+    if (!e.breaks().empty()) return step;
+  }
+  return -1;
+}
+
+// Fixed strengths are the law's and not stored per pair (16 bytes less each); a bond keeps
+// the strength it was made with when the engine changes to a law with other fixed strengths,
+// also across a neighbour rebuild.
+TEST(BondsEngine, FixedStrengthsAreNotStoredAndBondsKeepTheirsWhenTheLawChanges) {
+  const double r = 1e-3, u = 1e-6, phi_n = 0.5, kt = 5e6;
+  auto engine = [&](const BondedLinearLaw& law) {
+    EngineSettings s = plain_settings(0, 0, 0, 1e-4);
+    s.ball_law = law;
+    auto e = std::make_unique<Engine>(s, BallInput{{{0, 0, 0}, {2 * r - u, 0, 0}}, {r, r}},
+                                      std::vector<WallState>{});
+    e->set_timestep(kDt);
+    return e;
+  };
+  BondedLinearLaw drawn = linear_bonded(phi_n, 1e30, 0.3);
+  drawn.bonds.strength.normal_sd = 1e-3;
+  const auto fixed_engine = engine(linear_bonded(phi_n, 1e30, 0.3));
+  const auto drawn_engine = engine(drawn);
+  ASSERT_EQ(fixed_engine->bond_contacts(), 1);
+  ASSERT_EQ(drawn_engine->bond_contacts(), 1);
+  ASSERT_EQ(fixed_engine->pair_count(), 1);
+  EXPECT_EQ(drawn_engine->contact_bytes() - fixed_engine->contact_bytes(), 2 * sizeof(Real));
+
+  // Bonded under phi_n = 0.5 N, then handed to a law whose bonds never break.
+  fixed_engine->set_ball_law(linear_bonded(1e30, 1e30, 0.3));
+  EXPECT_EQ(fixed_engine->contact_bytes(), drawn_engine->contact_bytes());
+  EXPECT_NEAR(steps_to_tensile_break(*fixed_engine, 200), phi_n / kt / 1e-9, 1.01);
+  // The same two laws, the bond made under the second: it holds.
+  const auto strong = engine(linear_bonded(1e30, 1e30, 0.3));
+  ASSERT_EQ(strong->bond_contacts(), 1);
+  strong->set_ball_law(linear_bonded(phi_n, 1e30, 0.3));
+  EXPECT_EQ(steps_to_tensile_break(*strong, 200), -1);
 }
 
 // Strengths drawn for n pairs (gi, gj) on the device; returns {phi_n, phi_s} on the host.

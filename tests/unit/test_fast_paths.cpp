@@ -190,9 +190,16 @@ TEST(FastPaths, LinearPairKernelIsBitIdenticalToTheGenericKernel) {
   EXPECT_GT(compare_pair_kernels(e, scene, order).second, 0);
 }
 
+// The bond strengths of a comparison: infinite and fixed (the bench scene: none stored per
+// pair), drawn per bond (stored, some weak enough to break), or fixed and finite (not stored;
+// some bonds break).
+enum class Strengths { unbreakable, drawn, fixed };
+
 // Each element's parameters of the 1,000-ball bench scene (configs/bench/burgers_bonded_1k.toml).
 template <bool E, bool F, bool B>
-BurgersLaw<E, F, B> bench_burgers_law(bool breakable, int capacity, Real dt) {
+BurgersLaw<E, F, B> bench_burgers_law(Strengths strengths, int capacity, Real dt) {
+  const bool breakable = strengths != Strengths::unbreakable;
+  const Real inf = std::numeric_limits<Real>::infinity();
   BurgersLaw<E, F, B> law;
   law.normal.compression = {1e6, 1e7, 1e6, 5e6};
   law.normal.ec = 1e6;
@@ -201,7 +208,9 @@ BurgersLaw<E, F, B> bench_burgers_law(bool breakable, int capacity, Real dt) {
   law.mu = 0.5;
   law.bonds.removed_friction = 0.3;
   law.bonds.bond_new_contacts = breakable;
-  law.bonds.strength = {2.0, 0.5, 2.0, 0.5, 7};
+  law.bonds.strength = strengths == Strengths::drawn   ? BondStrength{2.0, 0.5, 2.0, 0.5, 7}
+                       : strengths == Strengths::fixed ? BondStrength{100, 0, 2.5, 0, 7}
+                                                       : BondStrength{inf, 0, inf, 0, 7};
   law.bonds.log = {Kokkos::View<BreakEvent*, MemSpace>("breaks", capacity),
                    Kokkos::View<int, MemSpace>("break_count")};
   law.prepare(dt);
@@ -239,8 +248,10 @@ void draw_burgers_history(const ContactSet<BurgersLaw<E, F, B>>& set, const Part
       if (breakable && state == kUnbonded && rng.uniform(0, 1) < 0.9) state = kBroken;
       const bool weak = breakable && rng.uniform(0, 1) < 0.0025;
       h.b.state(k) = state;
-      h.b.phi_n(k) = weak ? 0.01 : breakable ? 100 : inf;
-      h.b.phi_s(k) = weak ? 0.0 : breakable ? 100 : inf;
+      if (h.b.stores_strengths()) {
+        h.b.phi_n(k) = weak ? 0.01 : breakable ? 100 : inf;
+        h.b.phi_s(k) = weak ? 0.0 : breakable ? 100 : inf;
+      }
     }
   }
 }
@@ -258,18 +269,19 @@ std::vector<std::pair<std::string, std::vector<char>>> history_bytes(const Histo
 
 // The fast and the generic Burgers kernel from the same state; returns the breaks logged.
 template <bool E, bool F, bool B>
-int compare_burgers_kernels(const PairScene& ps, bool breakable) {
+int compare_burgers_kernels(const PairScene& ps, Strengths strengths) {
+  const bool breakable = strengths != Strengths::unbreakable;
   using Law = BurgersLaw<E, F, B>;
   const int count = ps.pairs.count;
   const Real dt = 1e-7;
   Kokkos::DefaultExecutionSpace exec;
-  const Law fast_law = bench_burgers_law<E, F, B>(breakable, count, dt);
-  const Law generic_law = bench_burgers_law<E, F, B>(breakable, count, dt);
+  const Law fast_law = bench_burgers_law<E, F, B>(strengths, count, dt);
+  const Law generic_law = bench_burgers_law<E, F, B>(strengths, count, dt);
   ContactSet<Law> fast, generic;
   fast.pairs = generic.pairs = ps.pairs;
   fast.reverse = generic.reverse = ps.reverse;
-  fast.reserve(count);
-  generic.reserve(count);
+  fast.reserve(count, strengths == Strengths::drawn);
+  generic.reserve(count, strengths == Strengths::drawn);
   draw_burgers_history(fast, ps.p, ps.box, breakable, 21);
   draw_burgers_history(generic, ps.p, ps.box, breakable, 21);
   compute_pair_forces(exec, fast_law, ps.p, fast, ps.box, dt);
@@ -309,11 +321,13 @@ int compare_burgers_kernels(const PairScene& ps, bool breakable) {
 template <bool E, bool F, bool B>
 void compare_burgers_kernels_both_ways(const PairScene& ps) {
   SCOPED_TRACE(::testing::Message() << "BurgersLaw<" << E << ", " << F << ", " << B << ">");
-  const int unbreakable_breaks = compare_burgers_kernels<E, F, B>(ps, false);
+  const int unbreakable_breaks = compare_burgers_kernels<E, F, B>(ps, Strengths::unbreakable);
   EXPECT_EQ(unbreakable_breaks, 0);
   if (B) {
-    const int breaks = compare_burgers_kernels<E, F, B>(ps, true);
-    EXPECT_GT(breaks, 0);
+    const int drawn_breaks = compare_burgers_kernels<E, F, B>(ps, Strengths::drawn);
+    EXPECT_GT(drawn_breaks, 0);
+    const int fixed_breaks = compare_burgers_kernels<E, F, B>(ps, Strengths::fixed);
+    EXPECT_GT(fixed_breaks, 0);
   }
 }
 

@@ -52,7 +52,13 @@ TEST(LawSelection, UnusedFeaturesAllocateNothing) {
   EXPECT_EQ(plain.n.f.extent(0), 100u);
   const auto bonded = BurgersLaw<true, false, true>::allocate(100);
   EXPECT_EQ(bonded.b.state.extent(0), 100u);
+  EXPECT_EQ(bonded.b.phi_n.extent(0), 100u);
   EXPECT_EQ(bonded.n.film.aspect_ratio.extent(0), 0u);
+  // Fixed bond strengths are the law's, not stored per pair.
+  const auto fixed = BurgersLaw<true, false, true>::allocate(100, false);
+  EXPECT_EQ(fixed.b.state.extent(0), 100u);
+  EXPECT_EQ(fixed.b.phi_n.extent(0), 0u);
+  EXPECT_EQ(fixed.b.phi_s.extent(0), 0u);
   const auto film = BurgersLaw<true, true, true>::allocate(100);
   EXPECT_EQ(film.n.film.aspect_ratio.extent(0), 100u);
   // The bonded linear law keeps the linear shear force and no Burgers state.

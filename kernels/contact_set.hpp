@@ -54,8 +54,18 @@ KOKKOS_FORCEINLINE_FUNCTION BallPairSum sum_pair_results(const PairData& set, in
   return s;
 }
 
+// Whether `law` draws its bond strengths per bond (BondStrength::per_bond); false for laws
+// without bonds.
+template <class Law>
+bool draws_bond_strengths(const Law& law) {
+  if constexpr (Law::kBonds)
+    return law.bonds.strength.per_bond();
+  else
+    return false;
+}
+
 // The law's history for `cap` pairs; laws with bonds hold the bond strengths per pair only
-// where `per_bond_strengths` (BallContacts: the law draws them per bond, BondStrength::per_bond,
+// where `per_bond_strengths` (BallContacts: the law draws them per bond, draws_bond_strengths,
 // or bonds carried from elsewhere keep their own).
 template <class Law>
 typename Law::History allocate_history(int cap, bool per_bond_strengths) {

@@ -93,7 +93,7 @@ class BallContacts {
   bool log_new_contacts_ = false;  // ... for contacts that bond when they form
   // The set holds each bond's strengths: the law draws them per bond, or bonds adopted from
   // another law or a checkpoint have strengths other than this law's fixed ones.
-  bool per_bond_strengths_ = true;
+  bool per_bond_strengths_ = false;
 };
 
 }  // namespace dem

@@ -135,9 +135,9 @@ int bond_touching(const Exec& exec, const ContactSet<Law>& set, const BondStreng
 }  // namespace ball_contacts_detail
 
 template <class Law>
-BallContacts<Law>::BallContacts(const Law& law, Backend backend) : law_(law), backend_(backend) {
+BallContacts<Law>::BallContacts(const Law& law, Backend backend)
+    : law_(law), backend_(backend), per_bond_strengths_(draws_bond_strengths(law)) {
   if constexpr (Law::kBonds) {
-    per_bond_strengths_ = law_.bonds.strength.per_bond();
     log_.count = Kokkos::View<int, MemSpace>("break_count");
     size_log();
   }
@@ -248,7 +248,7 @@ void BallContacts<Law>::adopt_from(const ContactCarry& from, const ParticleViews
                             from.strength.normal_mean == mine.normal_mean &&
                             from.strength.shear_mean == mine.shear_mean;
     const bool carried = from.bonds.state.extent(0) > 0;
-    per_bond_strengths_ = mine.per_bond() || (carried && !same_fixed);
+    per_bond_strengths_ = draws_bond_strengths(law_) || (carried && !same_fixed);
   }
   set_ = ContactSet<Law>{};
   set_.pairs = from.pairs;
@@ -466,7 +466,7 @@ void BallContacts<Law>::restore(const ContactArrays& a, int n) {
   // A checkpoint that holds bond strengths (drawn per bond, or carried from another law)
   // restores them; one that holds none had this law's fixed ones.
   if constexpr (Law::kBonds)
-    per_bond_strengths_ = law_.bonds.strength.per_bond() || a.find("bond_phi_n") != nullptr;
+    per_bond_strengths_ = draws_bond_strengths(law_) || a.find("bond_phi_n") != nullptr;
   set_ = ContactSet<Law>{};
   set_.reserve(count, per_bond_strengths_);
   set_.pairs = pairs;

@@ -55,15 +55,6 @@ inline V3 host_vec(const Vec3View& v) {
   return V3{h(0, 0), h(0, 1), h(0, 2)};
 }
 
-// Bond strengths held per pair where the engine holds them (BallContacts): drawn per bond.
-template <class Law>
-bool drawn_strengths(const Law& law) {
-  if constexpr (Law::kBonds)
-    return law.bonds.strength.per_bond();
-  else
-    return false;
-}
-
 // One contact (index 0 of a history of capacity 1) of `Law`.
 template <class Law>
 class ContactDriver {
@@ -73,7 +64,7 @@ class ContactDriver {
   ContactDriver(const Law& law, double dt)
       : law_(law),
         dt_(static_cast<Real>(dt)),
-        h_(allocate_history<Law>(1, drawn_strengths(law))),
+        h_(allocate_history<Law>(1, draws_bond_strengths(law))),
         out_("driver_out") {
     if constexpr (Law::kBonds) {
       law_.bonds.log.events = Kokkos::View<BreakEvent*, MemSpace>("driver_breaks", 16);

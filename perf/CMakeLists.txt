@@ -25,6 +25,12 @@ if(benchmark_FOUND)
   # dem_bench_streams: memory bandwidth against the number of arrays read at once.
   add_executable(dem_bench_streams bench_streams.cpp)
   target_link_libraries(dem_bench_streams PRIVATE dem_flags benchmark::benchmark)
+  # dem_bench_sync: the cost of two threads sharing a pack (cache lines changing cores, the
+  # fork and join of a kernel).
+  add_executable(dem_bench_sync bench_sync.cpp)
+  target_link_libraries(dem_bench_sync PRIVATE dem_core benchmark::benchmark)
+  target_include_directories(dem_bench_sync PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 else()
-  message(STATUS "Google Benchmark not found: dem_bench_kernels and dem_bench_streams are not built")
+  message(STATUS "Google Benchmark not found: dem_bench_kernels, dem_bench_streams and "
+                 "dem_bench_sync are not built")
 endif()

@@ -64,65 +64,21 @@ bool on_two_cores(benchmark::State& state, Partner partner, Body body) {
   return pinned;
 }
 
-void BM_LineRoundTrip(benchmark::State& state) {
-  constexpr long kTrips = 20000;
-  Line ball;
+// Passes a turn back and forth between the two cores through one cache line: the side whose
+// turn it is runs work(stamp), then hands the turn over. Returns the seconds per turn.
+template <class Work>
+double seconds_per_turn(benchmark::State& state, long turns_per_iteration, const Work& work) {
+  Line turn;  // odd: the partner's turn; even: the main thread's
   std::atomic<bool> stop{false};
-  long trips = 0;
+  long turns = 0;
   double seconds = 0;
-  on_two_cores(
-      state,
-      [&] {
-        // Answers each odd value with the next even one until told to stop.
-        long expect = 1;
-        while (!stop.load(std::memory_order_relaxed)) {
-          if (ball.value.load(std::memory_order_acquire) == expect) {
-            ball.value.store(expect + 1, std::memory_order_release);
-            expect += 2;
-          }
-        }
-      },
-      [&] {
-        long v = 0;
-        for (auto _ : state) {
-          const auto t0 = std::chrono::steady_clock::now();
-          for (long k = 0; k < kTrips; ++k) {
-            ball.value.store(v + 1, std::memory_order_release);
-            while (ball.value.load(std::memory_order_acquire) != v + 2) {
-            }
-            v += 2;
-          }
-          seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          trips += kTrips;
-        }
-        stop = true;
-      });
-  state.counters["round_trip_ns"] = trips > 0 ? 1e9 * seconds / static_cast<double>(trips) : 0;
-}
-BENCHMARK(BM_LineRoundTrip)->Unit(benchmark::kMillisecond)->UseRealTime();
-
-void BM_LinesHandedOver(benchmark::State& state) {
-  const long lines = state.range(0);
-  constexpr long kHandovers = 200;  // per benchmark iteration, each way
-  std::vector<Line> data(static_cast<std::size_t>(lines));
-  Line turn;  // odd: the partner reads then writes; even: the main thread does
-  std::atomic<bool> stop{false};
-  long handovers = 0;
-  double seconds = 0;
-  // Reads every line (they were written by the other core), then writes them for it.
-  auto read_then_write = [&](long stamp) {
-    long sum = 0;
-    for (long k = 0; k < lines; ++k) sum += data[k].value.load(std::memory_order_relaxed);
-    for (long k = 0; k < lines; ++k)
-      data[k].value.store(stamp + sum % 2, std::memory_order_relaxed);
-  };
   on_two_cores(
       state,
       [&] {
         long expect = 1;
         while (!stop.load(std::memory_order_relaxed)) {
           if (turn.value.load(std::memory_order_acquire) == expect) {
-            read_then_write(expect);
+            work(expect);
             turn.value.store(expect + 1, std::memory_order_release);
             expect += 2;
           }
@@ -132,19 +88,37 @@ void BM_LinesHandedOver(benchmark::State& state) {
         long v = 0;
         for (auto _ : state) {
           const auto t0 = std::chrono::steady_clock::now();
-          for (long k = 0; k < kHandovers; ++k) {
-            read_then_write(v);
+          for (long k = 0; k < turns_per_iteration; ++k) {
+            work(v);
             turn.value.store(v + 1, std::memory_order_release);
             while (turn.value.load(std::memory_order_acquire) != v + 2) {
             }
             v += 2;
           }
           seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          handovers += 2 * kHandovers;
+          turns += 2 * turns_per_iteration;
         }
         stop = true;
       });
-  const double per = handovers > 0 ? 1e9 * seconds / static_cast<double>(handovers) : 0;
+  return turns > 0 ? seconds / static_cast<double>(turns) : 0;
+}
+
+void BM_LineRoundTrip(benchmark::State& state) {
+  state.counters["round_trip_ns"] = 2e9 * seconds_per_turn(state, 10000, [](long) {});
+}
+BENCHMARK(BM_LineRoundTrip)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_LinesHandedOver(benchmark::State& state) {
+  const long lines = state.range(0);
+  std::vector<Line> data(static_cast<std::size_t>(lines));
+  // Reads every line (the other core wrote them), then writes them for it.
+  auto read_then_write = [&](long stamp) {
+    long sum = 0;
+    for (long k = 0; k < lines; ++k) sum += data[k].value.load(std::memory_order_relaxed);
+    for (long k = 0; k < lines; ++k)
+      data[k].value.store(stamp + sum % 2, std::memory_order_relaxed);
+  };
+  const double per = 1e9 * seconds_per_turn(state, 200, read_then_write);
   state.counters["ns_per_handover"] = per;
   state.counters["ns_per_line"] = per / static_cast<double>(lines);
 }

@@ -1,6 +1,6 @@
 // dem_bench_sync: what two threads pay to work on one pack, the floor under the 2-thread step
-// of a small specimen (docs/performance.md, "The 1,000-ball bonded Burgers scene, and the
-// second core"). Each step of the engine is two parallel dispatches (the pair kernel, then the
+// of a small specimen (docs/performance.md, "2026-12-21, 12:00-13:35 UTC: another CPU under
+// the VM"). Each step of the engine is two parallel dispatches (the pair kernel, then the
 // per-ball step with its maximum), and between them the cache lines that one core wrote and
 // the other reads change cores: the interface balls' states and the pair results of the pairs
 // that cross between the threads' halves.
@@ -48,20 +48,22 @@ struct alignas(64) Line {
   char pad[64 - sizeof(std::atomic<long>)];
 };
 
-// Runs `partner` on the second core while `body` runs on the first; false (with the error set)
+// Runs `partner` on the second core while `body` runs on the first; sets the benchmark's error
 // when either core cannot be used.
 template <class Partner, class Body>
-bool on_two_cores(benchmark::State& state, Partner partner, Body body) {
+void on_two_cores(benchmark::State& state, Partner partner, Body body) {
   std::atomic<bool> pinned{true};
   std::thread t([&] {
     if (!pin_to(g_cores[1])) pinned = false;
     partner();
   });
+  cpu_set_t before;  // restored afterwards: the Kokkos cases run on the threads as Kokkos set them
+  const bool saved = pthread_getaffinity_np(pthread_self(), sizeof before, &before) == 0;
   if (!pin_to(g_cores[0])) pinned = false;
   body();
   t.join();
+  if (saved) pthread_setaffinity_np(pthread_self(), sizeof before, &before);
   if (!pinned) state.SkipWithError("cannot pin to the cores given by --cores");
-  return pinned;
 }
 
 // Passes a turn back and forth between the two cores through one cache line: the side whose

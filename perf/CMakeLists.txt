@@ -29,7 +29,6 @@ if(benchmark_FOUND)
   # fork and join of a kernel).
   add_executable(dem_bench_sync bench_sync.cpp)
   target_link_libraries(dem_bench_sync PRIVATE dem_core benchmark::benchmark)
-  target_include_directories(dem_bench_sync PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 else()
   message(STATUS "Google Benchmark not found: dem_bench_kernels, dem_bench_streams and "
                  "dem_bench_sync are not built")

@@ -43,10 +43,10 @@ bool pin_to(int cpu) {
   return pthread_setaffinity_np(pthread_self(), sizeof set, &set) == 0;
 }
 
-struct alignas(64) Line {
+struct alignas(64) Line {  // one cache line each
   std::atomic<long> value{0};
-  char pad[64 - sizeof(std::atomic<long>)];
 };
+static_assert(sizeof(Line) == 64);
 
 // Runs `partner` on the second core while `body` runs on the first; sets the benchmark's error
 // when either core cannot be used.

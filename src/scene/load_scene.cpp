@@ -43,6 +43,12 @@ using scene_detail::with_override_note;
 
 // ------------------------------------------------------------------------------- sections
 
+// Bounds of counts held in an int; a larger value is refused, not cut down.
+constexpr std::int64_t kMaxReleaseStages = 1000;
+constexpr std::int64_t kMaxPrepareRounds = 1 << 20;
+// Far above the 4 contacts per ball that step 6 of the preparation asks for (SPEC 7).
+constexpr std::int64_t kMaxMinContacts = 64;
+
 const toml::table* section(const std::string& file, const toml::table& root, const char* name) {
   const toml::node* n = root.get(name);
   if (!n) return nullptr;  // a missing table keeps all its defaults
@@ -298,8 +304,8 @@ ClumpSettings read_clumps(const std::string& file, const toml::table& root) {
   r.number("compaction_stress", s.compaction_stress, kPositive);
   r.number("release_stress", s.release_stress, kPositive);
   std::int64_t stages = s.release_stages;
-  r.integer("release_stages", stages, 1);
-  s.release_stages = static_cast<int>(std::min<std::int64_t>(stages, 1000));
+  r.integer("release_stages", stages, 1, kMaxReleaseStages);
+  s.release_stages = static_cast<int>(stages);
   r.integer("max_stage_steps", s.max_stage_steps, 1);
   r.number("height_to_diameter", s.height_to_diameter, kNonNegative);
   r.name("top_wall", s.top_wall);
@@ -319,12 +325,12 @@ PrepareSettings read_prepare(const std::string& file, const toml::table& root) {
   r.integer("max_settle_steps", s.max_settle_steps, 1);
   std::int64_t reductions = s.max_reductions, contacts = s.min_contacts,
                rounds = s.max_enlarge_rounds;
-  r.integer("max_reductions", reductions, 0);
-  r.integer("min_contacts", contacts, 0);
-  r.integer("max_enlarge_rounds", rounds, 0);
-  s.max_reductions = static_cast<int>(std::min<std::int64_t>(reductions, 1 << 20));
-  s.min_contacts = static_cast<int>(std::min<std::int64_t>(contacts, 64));
-  s.max_enlarge_rounds = static_cast<int>(std::min<std::int64_t>(rounds, 1 << 20));
+  r.integer("max_reductions", reductions, 0, kMaxPrepareRounds);
+  r.integer("min_contacts", contacts, 0, kMaxMinContacts);
+  r.integer("max_enlarge_rounds", rounds, 0, kMaxPrepareRounds);
+  s.max_reductions = static_cast<int>(reductions);
+  s.min_contacts = static_cast<int>(contacts);
+  s.max_enlarge_rounds = static_cast<int>(rounds);
   r.number("enlarge_factor", s.enlarge_factor, {1.0, 2.0, true, false});
   r.number("max_loose_fraction", s.max_loose_fraction, {0.0, 1.0, false, false});
   r.choice("finish", s.finish, {"remove-lateral", "isotropic-servo", "none"});

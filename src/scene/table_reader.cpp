@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <limits>
 #include <utility>
 
 #include "scene/scene_error.hpp"
@@ -91,13 +92,19 @@ void TableReader::optional_number(const char* key, std::optional<double>& out, R
 }
 
 void TableReader::integer(const char* key, std::int64_t& out, std::int64_t min) {
-  const std::string expected = fmt::format("an integer >= {}", min);
+  integer(key, out, min, std::numeric_limits<std::int64_t>::max());
+}
+
+void TableReader::integer(const char* key, std::int64_t& out, std::int64_t min, std::int64_t max) {
+  const std::string expected = max == std::numeric_limits<std::int64_t>::max()
+                                   ? fmt::format("an integer >= {}", min)
+                                   : fmt::format("an integer in [{}, {}]", min, max);
   const toml::node* n = find(key);
   if (n) {
     if (!n->is_integer()) fail(key, expected, describe(*n));
     out = n->as_integer()->get();
   }
-  if (out < min) fail(key, expected, fmt::format("{}", out) + unset_note(n));
+  if (out < min || out > max) fail(key, expected, fmt::format("{}", out) + unset_note(n));
 }
 
 void TableReader::seed(const char* key, std::uint64_t& out) {

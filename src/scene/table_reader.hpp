@@ -66,6 +66,8 @@ class TableReader {
 
   // A real is never accepted for a count: 2.5 steps is a mistake, not a rounding question.
   void integer(const char* key, std::int64_t& out, std::int64_t min);
+  // The same within [min, max]: for counts held in an int, or bounded by what they size.
+  void integer(const char* key, std::int64_t& out, std::int64_t min, std::int64_t max);
 
   // TOML integers are signed 64-bit, so seeds are limited to [0, 2^63).
   void seed(const char* key, std::uint64_t& out);

@@ -546,6 +546,29 @@ TEST(SceneErrors, Ranges) {
   expect_scene_error(kMinimal, "run", {"run.steps=0"});                      // no stop criterion
 }
 
+// Counts with an upper bound are refused above it with the whole range, never cut down to it.
+TEST(SceneErrors, BoundedCountsAreRefusedNotClamped) {
+  expect_scene_error(kMinimal, "clumps.release_stages", {"clumps.release_stages=1001"});
+  expect_scene_error(kMinimal, "prepare.min_contacts", {"prepare.min_contacts=65"});
+  expect_scene_error(kMinimal, "prepare.max_reductions", {"prepare.max_reductions=1048577"});
+  expect_scene_error(kMinimal, "prepare.max_enlarge_rounds",
+                     {"prepare.max_enlarge_rounds=1048577"});
+  expect_scene_error(kMinimal, "prepare.min_contacts", {"prepare.min_contacts=-1"});
+  try {
+    load_scene_text(kMinimal, "test.toml", {"clumps.release_stages=5000"});
+    ADD_FAILURE() << "release_stages = 5000 was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("an integer in [1, 1000]"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("5000"), std::string::npos) << e.what();
+  }
+  const Scene top = load_scene_text(
+      kMinimal, "test.toml",
+      {"clumps.release_stages=1000", "prepare.min_contacts=64", "prepare.max_reductions=1048576"});
+  EXPECT_EQ(top.clumps.release_stages, 1000);
+  EXPECT_EQ(top.prepare.min_contacts, 64);
+  EXPECT_EQ(top.prepare.max_reductions, 1048576);
+}
+
 TEST(SceneErrors, CrossChecks) {
   expect_scene_error(kMinimal, "wall[1].name", {"wall[1].name=\"bottom\""});
   expect_scene_error(kMinimal, "wall[0].name", {"wall[0].name=\"\""});

@@ -31,6 +31,8 @@ class SnapshotWriter {
   SnapshotWriter(const std::string& run_dir, int kept);
   void write(const Engine& engine);
   int count() const { return static_cast<int>(entries_.size()); }
+  // Engine step of the latest snapshot (-1 before the first).
+  std::int64_t last_step() const { return entries_.empty() ? -1 : entries_.back().step; }
 
  private:
   struct Entry {

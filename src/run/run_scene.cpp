@@ -359,17 +359,26 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   auto seconds_since = [](std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   };
+  // How far the history and the snapshots have got: a checkpoint's resumed run keeps these
+  // and rewrites what follows.
+  struct OutputMarks {
+    std::int64_t history_rows = 0, snapshots = 0, next_snapshot = 0;
+  };
+  auto marks_now = [&] {
+    return OutputMarks{history.rows(), snapshots ? snapshots->count() : 0, next_snapshot};
+  };
   // Checkpoints: after flushing the histories, so the rows they count are on disk.
-  auto write_checkpoint_now = [&](const Engine& e, const MainStageState& st) {
+  auto write_checkpoint_now = [&](const Engine& e, const MainStageState& st,
+                                  const OutputMarks& marks) {
     history.flush();
     if (breaks) breaks->flush();
     RunCheckpoint c = start;
     c.engine = e.checkpoint();
     c.stage = st;
-    c.history_rows = history.rows();
+    c.history_rows = marks.history_rows;
     c.break_rows = breaks ? breaks->written() : 0;
-    c.snapshots = snapshots ? snapshots->count() : 0;
-    c.next_snapshot = next_snapshot;
+    c.snapshots = marks.snapshots;
+    c.next_snapshot = marks.next_snapshot;
     c.main_wall_s = wall_before + seconds_since(t1);
     c.total_wall_s = total_before + seconds_since(t0);
     write_checkpoint(checkpoint_path, c);
@@ -385,18 +394,19 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   auto last_checkpoint = std::chrono::steady_clock::now();
   const StageHook hook = [&](const Engine& e, const MainStageState& st) {
     if (const int signal = stop_request().load()) {
-      write_checkpoint_now(e, st);
+      write_checkpoint_now(e, st, marks_now());
       throw RunInterrupted{signal};
     }
     const bool by_steps = st.done >= next_checkpoint_step;
     const bool by_time = opt.checkpoint_every_seconds > 0 &&
                          seconds_since(last_checkpoint) >= opt.checkpoint_every_seconds;
     if (!by_steps && !by_time) return;
-    write_checkpoint_now(e, st);
+    write_checkpoint_now(e, st, marks_now());
     while (next_checkpoint_step <= st.done) next_checkpoint_step += opt.checkpoint_every_steps;
     last_checkpoint = std::chrono::steady_clock::now();
   };
   std::int64_t main_steps = 0;
+  OutputMarks before_last_record;
   // From here a stop signal waits for the next hook call (a checkpoint); a signal that
   // arrived during packing or preparation has already ended the process.
   stop_deferred().store(true);
@@ -407,6 +417,7 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
     main = run_main_stage(
         engine, scene,
         [&](Engine& e, const Measurements& m, double strain) {
+          before_last_record = marks_now();
           std::optional<SampleReading> reading;
           if (gauges) {
             reading = gauges->read(e, strain);
@@ -436,17 +447,22 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
     main_steps = engine.step_count() - step_start;
   }
   const bool interrupted = outcome.exit_code > 128;
+  // What an extension keeps (the end checkpoint below): the outputs before the record of an
+  // off-schedule last step, and never the end snapshot, which the longer run does not take.
+  const OutputMarks kept_by_extension =
+      main.last_record_off_schedule ? before_last_record : marks_now();
   if (breaks) {
     breaks->append(engine);
     breaks->flush();
   }
-  // (A resumed run that had nothing left to do has its final snapshot already.)
-  if (snapshots && !interrupted && main_steps > (resumed ? resumed->stage.done : 0))
+  // (Not twice at one step: the last record may have taken one.)
+  if (snapshots && !interrupted && snapshots->last_step() != engine.step_count())
     snapshots->write(engine);
   history.flush();
   // A finished run with checkpoints ends with one, so it can be extended (--resume with a
-  // later run.steps / run.time).
-  if (checkpointing && outcome.exit_code == 0) write_checkpoint_now(engine, main.state);
+  // later run.steps / run.time) to what one longer run records, fits and snapshots.
+  if (checkpointing && outcome.exit_code == 0)
+    write_checkpoint_now(engine, main.resume_state, kept_by_extension);
   const double main_wall = wall_before + seconds_since(t1);
   const double total_wall = total_before + seconds_since(t0);
 

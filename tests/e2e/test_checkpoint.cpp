@@ -29,15 +29,18 @@ std::vector<std::string> run_args(const fs::path& out, std::int64_t steps) {
 // The checkpoint datasets that hold wall times, not state.
 const std::vector<std::string> kWallTimes = {"run/reals"};
 
-TEST(Checkpoint, RunOfNStepsResumedForNMoreIsTheRunOfTwoN) {
-  const fs::path dir = test_dir();
-  const std::int64_t n = 1500;  // a multiple of history_every (50): no extra record at N
+// A run of 2n steps against one of n steps extended to 2n with --resume (snapshots every
+// 1000 steps): the same history, break log, final state, snapshot series and results.
+void expect_extension_is_the_run_in_one_go(const fs::path& dir, std::int64_t n) {
+  const std::vector<std::string> snapshots = {"--set", "run.snapshot_every=1000"};
   std::vector<std::string> whole = run_args(dir / "whole", 2 * n);
   whole.insert(whole.end(), {"--checkpoint-every", std::to_string(2 * n)});
+  whole.insert(whole.end(), snapshots.begin(), snapshots.end());
   const DemResult a = run_dem(whole);
   ASSERT_EQ(a.status, 0) << a.describe();
   std::vector<std::string> half = run_args(dir / "halves", n);
   half.insert(half.end(), {"--checkpoint-every", std::to_string(n)});
+  half.insert(half.end(), snapshots.begin(), snapshots.end());
   const DemResult b = run_dem(half);
   ASSERT_EQ(b.status, 0) << b.describe();
   EXPECT_EQ(json_number(read_text_file(dir / "halves" / "summary.json"), "n_steps"), n);
@@ -53,6 +56,21 @@ TEST(Checkpoint, RunOfNStepsResumedForNMoreIsTheRunOfTwoN) {
   expect_same_datasets(dir / "whole" / "breaks.h5", dir / "halves" / "breaks.h5", "breaks");
   expect_same_datasets(dir / "whole" / "checkpoint.h5", dir / "halves" / "checkpoint.h5",
                        "final state", kWallTimes);
+  EXPECT_EQ(read_text_file(dir / "whole" / "snapshots.xdmf"),
+            read_text_file(dir / "halves" / "snapshots.xdmf"));
+  // (`results` is the summary's last member: the text from it on.)
+  EXPECT_EQ(member(read_text_file(dir / "whole" / "summary.json"), "results"),
+            member(s, "results"));
+}
+
+TEST(Checkpoint, RunOfNStepsResumedForNMoreIsTheRunOfTwoN) {
+  expect_extension_is_the_run_in_one_go(test_dir(), 1500);  // N on the history schedule (50)
+}
+
+// N = 1525 is off the schedule: the first run's record at its last step is not one the run
+// in one go takes, and the extension must not keep it (nor its end snapshot).
+TEST(Checkpoint, RunEndingOffTheHistoryScheduleExtendsToTheRunInOneGo) {
+  expect_extension_is_the_run_in_one_go(test_dir(), 1525);
 }
 
 // Waits until the child has printed its first main-stage progress line (after 2 s of

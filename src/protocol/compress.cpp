@@ -210,9 +210,8 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
     }
     if (done % run.history_every == 0) measure_and_record();
   }
-  report.last_record_off_schedule = st.recorded_at != done;
   report.resume_state = st;
-  if (report.last_record_off_schedule) measure_and_record();
+  if (report.last_record_off_schedule()) measure_and_record();
   report.timestep = st.timestep;
   report.steps = engine.step_count() - st.start_step;
   report.simulated_time = engine.time() - st.start_time;

@@ -64,10 +64,11 @@ struct MainStageReport {
   MainStageState state;    // at the end
   // The state an extension of the run goes on from (`dem run --resume` with a later
   // run.steps or run.time): `state` before the record of the last step where that step is
-  // off the run.history_every schedule (`last_record_off_schedule`), so that the extended
-  // run records what the run done in one go records; `state` otherwise.
+  // off the run.history_every schedule, so that the extended run records what the run done
+  // in one go records; `state` otherwise.
   MainStageState resume_state;
-  bool last_record_off_schedule = false;
+  // Whether the last step's record is off the schedule (resume_state precedes it).
+  bool last_record_off_schedule() const { return resume_state.recorded_at != resume_state.done; }
   std::vector<std::string> guard_warnings;  // run.guard = "warn": the checks that tripped
 };
 
@@ -84,9 +85,9 @@ using Recorder = std::function<void(Engine&, const Measurements&, double axial_s
 using StageHook = std::function<void(const Engine&, const MainStageState&)>;
 
 // `record` is called at step 0 of the stage and every run.history_every steps, and at the
-// last step (report.last_record_off_schedule where that is not on the schedule). Throws UnstableRun
-// when the numerics fail. With `resume` the stage goes on from that state (the engine restored from
-// the same checkpoint) instead of starting.
+// last step (report.last_record_off_schedule() where that is not on the schedule). Throws
+// UnstableRun when the numerics fail. With `resume` the stage goes on from that state (the engine
+// restored from the same checkpoint) instead of starting.
 MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorder& record,
                                const MainStageState* resume = nullptr, const StageHook& hook = {});
 

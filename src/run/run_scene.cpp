@@ -450,7 +450,7 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   // What an extension keeps (the end checkpoint below): the outputs before the record of an
   // off-schedule last step, and never the end snapshot, which the longer run does not take.
   const OutputMarks kept_by_extension =
-      main.last_record_off_schedule ? before_last_record : marks_now();
+      main.last_record_off_schedule() ? before_last_record : marks_now();
   if (breaks) {
     breaks->append(engine);
     breaks->flush();

@@ -61,4 +61,9 @@ double RadialGauges::strain(const std::vector<Vec3>& x, const std::vector<int>* 
   return used > 0 ? sum / static_cast<double>(used) : 0.0;
 }
 
+int RadialGauges::in_contact(const std::vector<int>& contacts) const {
+  return static_cast<int>(
+      std::count_if(balls_.begin(), balls_.end(), [&](int b) { return contacts.at(b) > 0; }));
+}
+
 }  // namespace dem

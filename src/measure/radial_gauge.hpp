@@ -49,6 +49,10 @@ class RadialGauges {
   // the specimen (popped out of a bond-free surface, round a platen rim) no longer measures
   // it, and one such ball 100 mm away would dominate the mean.
   double strain(const std::vector<Vec3>& x, const std::vector<int>* contacts = nullptr) const;
+  // Gauges with at least one contact (per ball, as Engine::contact_counts): when it reaches 0
+  // the radial strain reads 0 and no longer measures the sample (SPEC 11: such rows are not
+  // comparable with the study).
+  int in_contact(const std::vector<int>& contacts) const;
 
  private:
   double distance(const Vec3& p) const;  // radial distance from the axis

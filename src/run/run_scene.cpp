@@ -44,6 +44,7 @@ namespace {
 // Declares the history columns for the engine's walls and box.
 void declare_sample_columns(HistoryWriter& h) {
   h.add_column("radial_strain", "1");
+  h.add_int_column("radial_gauges_in_contact", "1");
   h.add_column("volumetric_strain", "1");
   h.add_column("distortional_strain", "1");
   for (const char* s : {"spheres/lower/", "spheres/upper/"}) {
@@ -55,6 +56,7 @@ void declare_sample_columns(HistoryWriter& h) {
 
 void write_sample_columns(HistoryWriter& h, const SampleReading& r) {
   h.set("radial_strain", r.radial_strain);
+  h.set_int("radial_gauges_in_contact", r.gauges_in_contact);
   h.set("volumetric_strain", r.volumetric_strain);
   h.set("distortional_strain", r.distortional_strain);
   for (const auto& [prefix, m] :

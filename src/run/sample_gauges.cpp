@@ -37,6 +37,8 @@ SampleReading SampleGauges::read(const Engine& engine, double axial_strain) cons
   SampleReading out;
   const std::vector<int> counts = engine.contact_counts(contacts);
   out.radial_strain = gauges_.strain(x, &counts);
+  out.gauges = static_cast<int>(gauges_.balls().size());
+  out.gauges_in_contact = gauges_.in_contact(counts);
   out.volumetric_strain = volumetric_strain(out.radial_strain, axial_strain);
   out.distortional_strain = distortional_strain(out.radial_strain, axial_strain);
   out.lower = spheres_[0].measure(x, r, contacts);

@@ -14,6 +14,7 @@ namespace dem {
 
 struct SampleReading {
   double radial_strain = 0, volumetric_strain = 0, distortional_strain = 0;
+  int gauges = 0, gauges_in_contact = 0;  // radial gauge balls, and those with a contact
   SphereMeasurement lower, upper;
 };
 

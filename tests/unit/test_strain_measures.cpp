@@ -102,6 +102,23 @@ TEST(RadialGauges, GaugesThatLostAllTheirContactsAreLeftOut) {
   EXPECT_NEAR(g.strain(y0, &contacts), 1e-3, 1e-12);
 }
 
+// The count of gauges in contact flags the rows where the radial strain no longer measures
+// the sample (SPEC 11): every gauge out of contact reads e11 = 0.
+TEST(RadialGauges, CountsTheGaugesStillInContact) {
+  const Sample s = random_sample(3000, 7);
+  const RadialGauges g(s.x, s.r, s.cyl);
+  const int n = static_cast<int>(g.balls().size());
+  ASSERT_GT(n, 2);
+  std::vector<int> contacts(s.x.size(), 2);
+  EXPECT_EQ(g.in_contact(contacts), n);
+  contacts[g.balls()[0]] = 0;
+  contacts[g.balls()[1]] = 0;
+  EXPECT_EQ(g.in_contact(contacts), n - 2);
+  for (int b : g.balls()) contacts[b] = 0;
+  EXPECT_EQ(g.in_contact(contacts), 0);
+  EXPECT_EQ(g.strain(affine(s, 1e-3, -2e-3), &contacts), 0.0);
+}
+
 TEST(RadialGauges, BandFollowsGaugeThickness) {
   const Sample s = random_sample(3000, 11);
   GaugeOptions thin;

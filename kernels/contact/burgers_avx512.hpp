@@ -27,7 +27,8 @@ struct IsBurgersLaw<ComposedLaw<BurgersNormal<E, F>, BurgersShear, B>> : std::tr
 
 template <bool E, bool F, bool B>
 bool burgers_avx512_applies(const ComposedLaw<BurgersNormal<E, F>, BurgersShear, B>& law) {
-  return !F || law.normal.film.creep_exponent == 1;
+  // The frictional shear of unbonded contacts (bonds.unbonded_shear) has no fast path.
+  return (!F || law.normal.film.creep_exponent == 1) && law.shear.frictional_ks <= 0;
 }
 
 namespace simd {

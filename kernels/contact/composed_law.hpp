@@ -99,7 +99,8 @@ struct ComposedLaw {
     const V3 n = g.n;
     const V3 vs = g.vrel - dot(g.vrel, n) * n;
     Real fn = normal.update(h.n, k, g.overlap, dt);
-    V3 fs = shear.update(h.s, k, g, vs, dt);
+    V3 fs = state == kBonded ? shear.update(h.s, k, g, vs, dt)
+                             : shear.update_unbonded(h.s, k, g, vs, dt);
     if constexpr (Bonds) {
       if (state == kBonded) {
         if (fn < 0 && -fn >= h.b.normal_strength(k, bonds.strength)) {
@@ -145,7 +146,8 @@ struct ComposedLaw {
   }
   KOKKOS_INLINE_FUNCTION Real stored_energy(const History& h, int k, Real overlap) const {
     if (!engaged(h, k, overlap)) return 0;
-    return normal.energy(h.n, k, overlap) + shear.energy(h.s, k);
+    return normal.energy(h.n, k, overlap) +
+           (bond_state(h, k) == kBonded ? shear.energy(h.s, k) : shear.energy_unbonded(h.s, k));
   }
 };
 

@@ -36,6 +36,13 @@ struct LinearShear {
     store3(h.f, k, fs);
     return fs;
   }
+  KOKKOS_FORCEINLINE_FUNCTION V3 update_unbonded(const History& h, int k, const ContactGeometry& g,
+                                                 V3 vs, Real dt) const {
+    return update(h, k, g, vs, dt);
+  }
+  KOKKOS_INLINE_FUNCTION Real energy_unbonded(const History& h, int k) const {
+    return energy(h, k);
+  }
   // Coulomb slip: the stored force is scaled onto the limit.
   KOKKOS_INLINE_FUNCTION static void scale(const History& h, int k, Real s) {
     store3(h.f, k, s * load3(h.f, k));
@@ -73,6 +80,11 @@ struct BurgersShear {
   }
   void prepare(Real dt) { step = burgers_step_coefficients(params, dt); }
 
+  // > 0: a contact without an intact bond takes a linear spring of this stiffness (N/m) in
+  // shear instead of the Burgers element (bonds.unbonded_shear = "frictional", SPEC 11); its
+  // Kelvin displacement is left as it was (such a pair never bonds again, or had none).
+  Real frictional_ks = 0;
+
   // The element sees the displacement -u_s, so its force is the force on the second entity.
   KOKKOS_FORCEINLINE_FUNCTION V3 update(const History& h, int k, const ContactGeometry& g, V3 vs,
                                         Real dt) const {
@@ -85,6 +97,17 @@ struct BurgersShear {
     store3(h.f, k, f);
     store3(h.uk, k, uk);
     return f;
+  }
+  // Shear of a contact without an intact bond (ComposedLaw::force).
+  KOKKOS_FORCEINLINE_FUNCTION V3 update_unbonded(const History& h, int k, const ContactGeometry& g,
+                                                 V3 vs, Real dt) const {
+    if (frictional_ks <= 0) return update(h, k, g, vs, dt);
+    const V3 f = rotate_into_plane(load3(h.f, k), g.n, g.spin, dt) - (frictional_ks * dt) * vs;
+    store3(h.f, k, f);
+    return f;
+  }
+  KOKKOS_INLINE_FUNCTION Real energy_unbonded(const History& h, int k) const {
+    return frictional_ks > 0 ? Real(0.5) * norm2(load3(h.f, k)) / frictional_ks : energy(h, k);
   }
   // Coulomb slip: the force is scaled onto the limit; the Kelvin displacement is kept (the
   // slip is taken by a frictional slider in series and is not recovered).

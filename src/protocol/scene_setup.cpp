@@ -50,6 +50,8 @@ BallLaw burgers_law(const Scene& scene) {
     law.normal.film.creep_exponent = static_cast<Real>(f.creep_exponent);
   }
   law.shear.params = burgers_params(b.shear);
+  if (scene.bonds.unbonded_shear == "frictional")
+    law.shear.frictional_ks = ball_contact_law(scene).ks;  // material.ks, series or contact
   law.mu = static_cast<Real>(scene.material.friction);
   if constexpr (Bonds) law.bonds = bond_params(scene);
   return law;

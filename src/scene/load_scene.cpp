@@ -206,6 +206,7 @@ BondSettings read_bonds(const std::string& file, const toml::table& root) {
   r.boolean("bond_new_contacts", s.bond_new_contacts);
   r.number("remove_fraction", s.remove_fraction, kUnitClosed);
   r.optional_number("removed_friction", s.removed_friction, kNonNegative);
+  r.choice("unbonded_shear", s.unbonded_shear, {"burgers", "frictional"});
   r.finish("[bonds]");
   if (!s.enabled) return s;
   auto one_of = [&](bool direct, bool grain, const char* d, const char* g) {
@@ -438,6 +439,16 @@ void check_contact_combination(const std::string& file, const Scene& scene) {
                      "\"linear\" (only a bonded contact is in tension; the Burgers models "
                      "have their own tension set)",
                      fmt::format("{}", *scene.material.kt));
+  if (scene.bonds.unbonded_shear == "frictional" && (linear || !bonds))
+    throw SceneError(file, "bonds.unbonded_shear",
+                     "\"burgers\" unless [bonds] enabled = true with a Burgers model (the "
+                     "linear model's shear is already a frictional spring)",
+                     "\"frictional\"");
+  if (scene.bonds.unbonded_shear == "frictional" && !(scene.material.ks > 0))
+    throw SceneError(file, "material.ks",
+                     "> 0: the shear spring of unbonded contacts with bonds.unbonded_shear = "
+                     "\"frictional\"",
+                     fmt::format("{}", scene.material.ks));
   if (scene.contact.film.enabled && !bonds)
     throw SceneError(file, "contact.film.enabled",
                      "false unless [bonds] enabled = true (the film factor acts in tension, "

@@ -105,6 +105,10 @@ struct BondSettings {
   double remove_fraction = 0;        // fraction of the bonds removed before loading
   std::optional<double>
       removed_friction;  // Coulomb coefficient of removed-bond contacts; unset: material.friction
+  // Shear at a Burgers contact without an intact bond (removed, broken, never bonded):
+  // "burgers" keeps the shear Burgers element with the Coulomb cap; "frictional" (SPEC 11:
+  // "represented by frictional behaviour") a linear spring material.ks with the cap.
+  std::string unbonded_shear = "burgers";
 };
 
 struct MotionSettings {

@@ -150,6 +150,8 @@ void show_bonds(Printer& p, const BondSettings& b) {
   if (b.removed_friction)
     p.key("removed_friction", real(*b.removed_friction),
           "-, Coulomb coefficient of removed-bond contacts");
+  p.key("unbonded_shear", text(b.unbonded_shear),
+        "-, shear of Burgers contacts without an intact bond: burgers | frictional");
 }
 
 }  // namespace

@@ -222,6 +222,45 @@ TEST(BondsEngine, RemovedBondStaysFrictionalAfterLeavingTheNeighbourListBurgers)
   check_removed_bond(law, 1e6);
 }
 
+// bonds.unbonded_shear = "frictional" (SPEC 11): a Burgers contact without an intact bond
+// takes a linear shear spring ks capped at mu Fn, so a steady slide below the cap loads it
+// elastically, Fs = ks vs t (the Burgers element would creep: less force, growing slower);
+// a bonded contact of the same law keeps the Burgers element.
+TEST(Bonds, UnbondedBurgersContactWithFrictionalShearIsALinearSpringCappedByFriction) {
+  const double ks = 2e5, u = 1e-6, vs = 1e-3, mu = 0.5;
+  ModifiedBondedLaw law = burgers_bonded(1e30, 1e30, mu);
+  law.normal.ec = 2e7;
+  law.shear.params = burgers_params(1e6, 1e-2, 1e6, 1e-2);  // fast creep: a spring would not
+  ModifiedBondedLaw frictional = law;
+  frictional.shear.frictional_ks = static_cast<Real>(ks);
+  const V3 slide{0, vs, 0};
+  const int steps = 20;
+  ContactDriver<ModifiedBondedLaw> spring(frictional, kDt), burgers(law, kDt);
+  V3 fs_spring{0, 0, 0}, fs_burgers{0, 0, 0};
+  for (int i = 0; i < steps; ++i) {
+    fs_spring = spring.force(contact_geometry(kX, u, slide));
+    fs_burgers = burgers.force(contact_geometry(kX, u, slide));
+  }
+  // Below the cap (mu Ec U = 10 N): the spring's force is ks vs t on the second ball, opposing.
+  EXPECT_NEAR(fs_spring.y / (-ks * vs * kDt * steps), 1.0, 1e-9);
+  EXPECT_GT(std::abs(fs_spring.y), 2 * std::abs(fs_burgers.y));  // the Burgers element creeps
+  // Sliding on: capped at mu Fn, Fn = Ec U.
+  for (int i = 0; i < 200000 && std::abs(fs_spring.y) < mu * 2e7 * u * 0.999; ++i)
+    fs_spring = spring.force(contact_geometry(kX, u, {0, 1.0, 0}));
+  EXPECT_NEAR(std::abs(fs_spring.y) / (mu * 2e7 * u), 1.0, 1e-9);
+  EXPECT_NEAR(fs_spring.x / (2e7 * u), 1.0, 1e-9);
+  // A bonded contact of the frictional law still shears through the Burgers element.
+  ContactDriver<ModifiedBondedLaw> bonded_frictional(frictional, kDt), bonded(law, kDt);
+  bonded_frictional.bond();
+  bonded.bond();
+  V3 a{0, 0, 0}, b{0, 0, 0};
+  for (int i = 0; i < steps; ++i) {
+    a = bonded_frictional.force(contact_geometry(kX, u, slide));
+    b = bonded.force(contact_geometry(kX, u, slide));
+  }
+  EXPECT_EQ(a.y, b.y);
+}
+
 // A bonded pair pulled apart at a constant rate breaks when Kt times the gap reaches phi_n;
 // the engine records the break and the pair stays broken (frictional, mu) when it touches
 // again.

@@ -1,13 +1,17 @@
 """Report building blocks: sections, tables, verdicts and the rules they are decided by.
 
 Every verdict is computed from measured numbers by a rule stated in its own text (issue 8);
-`holds` is True, False, or None when the runs it needs are missing.
+`holds` is True, False, NC (a judged member is not comparable: rules.py) or None when the
+runs it needs are missing. The rules and their thresholds: rules.py.
 """
 import math
 
 import numpy as np
 
 from .data import NAN, finite, fmt, mean_sd
+from .rules import RULES
+
+NC = "not comparable"
 
 # SPEC 10 behaviours (and the SPEC 8 mean-field remark), each judged by one or more verdicts.
 BEHAVIOURS = {
@@ -29,6 +33,9 @@ BEHAVIOURS = {
     "S1": "Density scaling leaves the creep response essentially unchanged after the initial "
           "transient while cutting run time by orders of magnitude",
     "M1": "Measured bulk modulus slightly below the mean-field line (SPEC 8, Eq. 5.15)",
+    "D4": "In triaxial creep at a fixed stress ratio the dilation gradient does not depend on the "
+          "deviator stress (T2; issue 32)",
+    "P4": "Bonds break progressively before failure (V4, section 6.5; issue 32)",
 }
 
 
@@ -58,20 +65,26 @@ class Section:
             self.lines.append("| " + " | ".join(cell(c if isinstance(c, str) else fmt(c)) for c in r) + " |")
         self.lines.append("")
 
-    def verdict(self, key, holds, rule, need=None):
-        """rule: the rule with the numbers that decide it, as one sentence; need: the numbers
-        it judges (undecided with fewer than two of them measured: missing ones, e.g. a run
-        that stopped before its fit, are left out of the rule)."""
+    def verdict(self, rule_id, holds, numbers, need=None, nc=None):
+        """rule_id: a rules.RULES key; numbers: the measured numbers that decide it; need: the
+        numbers it judges (undecided with fewer than two of them measured: missing ones, e.g. a
+        run that stopped before its fit, are left out of the rule); nc: why judged members are
+        not comparable (any -> the verdict is NC, never holds)."""
+        rule = RULES[rule_id]
         if need is not None and len([x for x in need if usable(x)]) < 2:
             holds = None
-        self.verdicts.append((key, bool(holds) if holds is not None else None, rule))
+        if nc:
+            holds = NC
+            numbers += "; not comparable: " + "; ".join(nc)
+        text = f"{numbers} (rule {rule_id}: {rule.sentence()})"
+        self.verdicts.append((rule.behaviour, holds if holds in (None, NC) else bool(holds), text, rule_id))
 
     def markdown(self):
         out = list(self.lines)
         if self.verdicts:
             out.append("Verdicts (SPEC 10):")
             out.append("")
-            for key, holds, rule in self.verdicts:
+            for key, holds, rule, _ in self.verdicts:
                 out.append(f"- {word(holds)} - {key} {BEHAVIOURS[key]}: {rule}")
             out.append("")
         return out
@@ -83,6 +96,8 @@ def cell(text):
 
 
 def word(holds):
+    if holds == NC:
+        return "**not comparable**"
     return {True: "**holds**", False: "**does not hold**"}.get(holds, "**undecided** (numbers missing)")
 
 

@@ -5,6 +5,7 @@ summary of every verdict at the top. A partial study reads "not run yet" where n
 experiment is in the store."""
 import os
 import re
+import subprocess
 from datetime import datetime, timezone
 
 from . import sec_creep, sec_elastic, sec_triaxial, store, studies
@@ -142,13 +143,14 @@ def write(store_dir, out, jobs, tier, md_path, img_dir):
         sections.append(fn(ctx))
         ctx.done[sections[-1].id] = sections[-1]
     lines = header(ctx, tier, store_dir)
-    lines += ["## SPEC 10 behaviours", "", "| behaviour | experiment | verdict | decided by |", "|---|---|---|---|"]
+    lines += ["## SPEC 10 behaviours", "", rules_text(), "",
+              "| behaviour | experiment | rule | verdict | decided by |", "|---|---|---|---|---|"]
     for key, text in BEHAVIOURS.items():
         for sec in sections:
             ran = progress(ctx, sec)[0] > 0
-            for k, holds, rule in sec.verdicts:
+            for k, holds, rule, rule_id in sec.verdicts:
                 if k == key:
-                    lines.append(f"| {key} {text} | [{sec.id}](#{anchor(sec)}) | "
+                    lines.append(f"| {key} {text} | [{sec.id}](#{anchor(sec)}) | {rule_id} | "
                                  f"{word(holds) if ran else 'not run yet'} | {cell(rule) if ran else '-'} |")
     lines += ["", "## Wall time per experiment", "", "| experiment | jobs done | wall time, sum of its jobs (s) |",
               "|---|---|---|"]
@@ -177,6 +179,25 @@ def write(store_dir, out, jobs, tier, md_path, img_dir):
     for name in os.listdir(img_dir):   # figures of sections that read "not run yet"
         if name.endswith(".png") and name not in used:
             os.remove(os.path.join(img_dir, name))
+
+
+def rules_commit():
+    """The commit that last changed rules.py (the rules fixed before the runs), or why none."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    try:
+        out = subprocess.run(["git", "log", "-1", "--format=%h %cs", "--", "rules.py"], cwd=here,
+                             capture_output=True, text=True, timeout=30)
+        return out.stdout.strip() or "uncommitted"
+    except (OSError, subprocess.SubprocessError):
+        return "unknown (no git)"
+
+
+def rules_text():
+    return (f"Every verdict follows a rule of `tools/validation/rules.py` (commit {rules_commit()}: the "
+            "rules and thresholds, fixed before the runs of issue 32), named in the rule column. A verdict "
+            "reads holds, does not hold, not comparable (a judged member collapsed, lost its radial "
+            "gauges or did not reach the window its value is read in: that value is never used) or "
+            "undecided (numbers missing).")
 
 
 def full_estimate():

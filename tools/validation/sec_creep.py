@@ -6,6 +6,7 @@ import numpy as np
 from .core import Section, ensemble_rows, nums, rate, spearman, usable
 from .data import NAN, finite, fmt
 from .plots import pct, pct_abs, rel_time
+from .rules import th
 from .studies import CONFIGS
 from .sec_elastic import level_off
 
@@ -38,18 +39,19 @@ def creep_parts(sec, r):
     """B1 from one creep curve: instantaneous, delayed elastic (decelerating) and steady parts."""
     t, e = r.hist("time"), r.hist("axial_strain")
     if not r.ok or t is None or len(t) < 20:
-        sec.verdict("B1", None, f"{r.name}: needs a creep record")
+        sec.verdict("B1-creep", None, f"{r.name}: needs a creep record")
         return
     t = t - t[0]
     T, e_end = t[-1], abs(e[-1])
     e_inst = abs(np.interp(0.02 * T, t, e))
     early, q3, late = rate(t, e, 0.02 * T, 0.1 * T), rate(t, e, 0.5 * T, 0.75 * T), rate(t, e, 0.75 * T, T)
-    ok = (e_inst >= 0.1 * e_end and early >= 1.5 * late and late > 0 and abs(q3 - late) <= 0.3 * q3)
-    sec.verdict("B1", ok,
+    b = lambda k: th("B1-creep", k)  # noqa: E731
+    ok = (e_inst >= b("inst_min_pct") * e_end and early >= b("early_over_late_min") * late and late > 0
+          and abs(q3 - late) <= b("steady_tol_pct") * q3)
+    sec.verdict("B1-creep", ok,
                 f"{r.name}: |axial strain| at 2 % of the record {fmt(e_inst)} = {100 * e_inst / e_end:.0f} % "
-                f"of the final {fmt(e_end)} (rule: >= 10 %, instantaneous); rate over 2-10 % of the record "
-                f"{fmt(early)} 1/s against {fmt(late)} 1/s over the last quarter (rule: >= 1.5 x, delayed "
-                f"elastic); third-quarter rate {fmt(q3)} 1/s (rule: last quarter > 0 and within 30 % of it, steady)")
+                f"of the final {fmt(e_end)}; rate over 2-10 % of the record {fmt(early)} 1/s against "
+                f"{fmt(late)} 1/s over the last quarter; third-quarter rate {fmt(q3)} 1/s")
 
 
 def simple(exp_id, title, tag, b1=False, note=None):
@@ -82,7 +84,7 @@ def v2(ctx):
         if ref is not None and r.ok:
             t0, e0 = rel_time(ref.hist("time")), ref.hist("axial_strain")
             t, e = rel_time(r.hist("time")), r.hist("axial_strain")
-            keep = t0 >= 0.1 * t0[-1]
+            keep = t0 >= th("S1-V2", "skip_pct") * t0[-1]
             ei = np.interp(t0[keep], t, e)
             err = float(np.sqrt(np.mean((ei - e0[keep]) ** 2) / np.mean(e0[keep] ** 2)))
             mx = float(np.max(np.abs(ei - e0[keep])) / np.max(np.abs(e0[keep])))
@@ -104,16 +106,20 @@ def v2(ctx):
     sec.fig(ctx.figs.series("v2_speedup.png", "V2: speed-up against density scale",
                             {"main-stage wall time of 1e0 / of the member": (scales, speed)},
                             "density scale", "speed-up (-)", logx=True, logy=True), "V2 speed-up")
-    good = [(s, e, u) for s, e, u in zip(scales, errs, speed) if s > 1 and s <= 1e4 and usable(e, u)]
+    # Every scaled member of the tier (SPEC 9: 10 ... 1e5), none left out.
+    scaled = [(s, e, u) for s, e, u in zip(scales, errs, speed) if s > 1]
+    good = [x for x in scaled if usable(x[1], x[2])]
     if good:
         worst = max(e for _, e, _ in good)
         top = max(good)
-        sec.verdict("S1", worst <= 0.01 and top[2] >= 10,
-                    f"largest rel. L2 error of e33(t) after the first 10 % of the record over scales "
-                    f"{nums([s for s, _, _ in good])}: {100 * worst:.2f} % (rule: <= 1 %); speed-up at "
-                    f"{fmt(top[0])}: {fmt(top[2])} (rule: >= 10, at least an order of magnitude)")
+        missing = [fmt(s) for s, e, u in scaled if not usable(e, u)]
+        sec.verdict("S1-V2", (worst <= th("S1-V2", "err_max_pct") and top[2] >= th("S1-V2", "speedup_min"))
+                    if not missing else None,
+                    f"largest rel. L2 error of e33(t) after the first {100 * th('S1-V2', 'skip_pct'):g} % of "
+                    f"the record over scales {nums([s for s, _, _ in good])}: {100 * worst:.2f} %; speed-up "
+                    f"at {fmt(top[0])}: {fmt(top[2])}" + (f"; scales {', '.join(missing)} missing" if missing else ""))
     else:
-        sec.verdict("S1", None, "needs the unscaled member and a scaled one")
+        sec.verdict("S1-V2", None, "needs the unscaled member and a scaled one")
     return sec
 
 
@@ -139,9 +145,8 @@ def v3(ctx):
     sec = sweep("V3", "missing bonds", "v3", "missing", "bonds removed (%)", ("V1", 0.0))(ctx)
     rho = spearman(sec.x, sec.s)
     got = finite(sec.s)
-    sec.verdict("R1", usable(rho) and rho > 0 and len(got) >= 2 and got[-1] > got[0],
-                f"s = {nums(sec.s)} for {nums(sec.x)} % removed (0 %: V1): rank correlation "
-                f"{fmt(rho)} (rule: > 0) and s at the most removed (of those measured) above s with every bond",
+    sec.verdict("R1-V3", usable(rho) and rho > th("R1-V3", "rho_min") and len(got) >= 2 and got[-1] > got[0],
+                f"s = {nums(sec.s)} for {nums(sec.x)} % removed (0 %: V1): rank correlation {fmt(rho)}",
                 need=sec.s)
     return sec
 
@@ -166,23 +171,20 @@ def v4(ctx):
 def v5(ctx):
     sec = sweep("V5", "default Burgers, Kc/Kt via the tension set", "v5", "kckt", "Kc/Kt", logx=True)(ctx)
     if sec.s and sec.x[0] == 1:
-        sec.verdict("K1", usable(sec.s[0]) and sec.s[0] < 0,
-                    f"creep with Kc/Kt = 1 (Table 6.2): s = {fmt(sec.s[0])} (rule: < 0, contraction)",
-                    need=sec.s[:1] * 2)
+        sec.verdict("K1-V5", usable(sec.s[0]) and sec.s[0] < th("K1-V5", "s_max"),
+                    f"creep with Kc/Kt = 1 (Table 6.2): s = {fmt(sec.s[0])}", need=sec.s[:1] * 2)
     rho = spearman(sec.x, sec.s)
-    sec.verdict("K2", usable(rho) and rho >= 0.9,
-                f"s = {nums(sec.s)} for Kc/Kt = {nums(sec.x)}: rank correlation {fmt(rho)} (rule: >= 0.9)",
-                need=sec.s)
+    sec.verdict("K2-V5", usable(rho) and rho >= th("K2-V5", "rho_min"),
+                f"s = {nums(sec.s)} for Kc/Kt = {nums(sec.x)}: rank correlation {fmt(rho)}", need=sec.s)
     return sec
 
 
 def v8(ctx):
     sec = sweep("V8", "tension factor FT (Kc/Kt = 1/FT)", "v8", "ft", "1/FT = Kc/Kt", logx=True)(ctx)
     rho = spearman(sec.x, sec.s)
-    sec.verdict("K2", usable(rho) and rho >= 0.9,
-                f"s = {nums(sec.s)} for Kc/Kt = 1/FT = {nums(sec.x)}: rank correlation {fmt(rho)} (rule: >= 0.9)",
-                need=sec.s)
-    level_off(sec, "V8", sec.x, sec.s)
+    sec.verdict("K2-V8", usable(rho) and rho >= th("K2-V8", "rho_min"),
+                f"s = {nums(sec.s)} for Kc/Kt = 1/FT = {nums(sec.x)}: rank correlation {fmt(rho)}", need=sec.s)
+    level_off(sec, "K3-V8", "V8", sec.x, sec.s)
     sec.text("A run that ends at a stop (burst, 4 % strain) reports s over its whole record, the burst included.")
     return sec
 
@@ -192,11 +194,10 @@ def v9(ctx):
     s = [x for x in sec.s if usable(x)]
     if len(s) >= 2:
         spread = (max(s) - min(s)) / abs(np.mean(s))
-        sec.verdict("D1", spread <= 0.10,
-                    f"s = {nums(sec.s)} at {nums(sec.x)} kPa: (max - min) / |mean| = {100 * spread:.1f} % "
-                    f"(rule: <= 10 %)")
+        sec.verdict("D1-V9", spread <= th("D1-V9", "spread_max_pct"),
+                    f"s = {nums(sec.s)} at {nums(sec.x)} kPa: (max - min) / |mean| = {100 * spread:.1f} %")
     else:
-        sec.verdict("D1", None, "needs two deviator levels")
+        sec.verdict("D1-V9", None, "needs two deviator levels")
     return sec
 
 

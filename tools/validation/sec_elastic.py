@@ -5,6 +5,7 @@ import numpy as np
 
 from .core import Section, nums, spearman, usable
 from .data import finite, fmt
+from .rules import th
 from .plots import pct, pct_abs
 
 GPa = 1e9
@@ -33,18 +34,20 @@ def e1(ctx):
                             "balls", "modulus (GPa)", logx=True), "E1 moduli against size")
     sec.fig(ctx.figs.series("e1_poisson.png", "E1: Poisson's ratio against specimen size",
                             {"nu": (N, nu)}, "balls", "nu (-)", logx=True), "E1 nu against size")
-    # "Several thousand": the three largest specimens of at least 3000 balls with moduli.
-    big = [i for i in range(len(N)) if usable(E[i], nu[i]) and N[i] >= 3000][-3:]
-    if len(big) == 3:
-        e_spread = (max(E[i] for i in big) - min(E[i] for i in big)) / np.mean([E[i] for i in big])
-        nu_spread = max(nu[i] for i in big) - min(nu[i] for i in big)
-        sec.verdict("P3", e_spread <= 0.10 and nu_spread <= 0.02,
-                    f"over the three largest specimens ({nums([N[i] for i in big])} balls) E spreads "
-                    f"by {100 * e_spread:.1f} % (rule: <= 10 %) and nu by {nu_spread:.3f} (rule: "
-                    f"<= 0.02); E from the smallest: {nums(E)} GPa")
+    # "Several thousand": the largest specimens of at least min_balls balls with moduli.
+    n_big = th("P3-E1", "n_largest")
+    big = [i for i in range(len(N)) if usable(E[i], nu[i]) and N[i] >= th("P3-E1", "min_balls")][-n_big:]
+    if len(big) == n_big:
+        spread = lambda v: (max(v) - min(v)) / abs(np.mean(v))  # noqa: E731
+        e_spread, nu_spread = spread([E[i] for i in big]), spread([nu[i] for i in big])
+        sec.verdict("P3-E1", e_spread <= th("P3-E1", "e_spread_max_pct")
+                    and nu_spread <= th("P3-E1", "nu_spread_max_pct"),
+                    f"over the {n_big} largest specimens ({nums([N[i] for i in big])} balls) E spreads "
+                    f"by {100 * e_spread:.1f} % and nu ({nums([nu[i] for i in big])}) by "
+                    f"{100 * nu_spread:.1f} %; E from the smallest: {nums(E)} GPa")
     else:
         done, total = ctx.progress("E1")
-        sec.verdict("P3", False if done == total else None,
+        sec.verdict("P3-E1", False if done == total else None,
                     f"three sizes of at least 3000 balls with moduli are needed, "
                     f"{len(big)} {'are' if len(big) != 1 else 'is'} there"
                     + (f" ({nums([N[i] for i in big])} balls)" if big else "")
@@ -118,26 +121,22 @@ def e3(ctx):
             nus.append(np.mean(v))
     if spreads and len(nus) >= 2:
         x, y = max(spreads), max(nus) - min(nus)
-        sec.verdict("P1", x <= 0.02 and y >= 0.1,
+        sec.verdict("P1-E3", x <= th("P1-E3", "spread_max") and y >= th("P1-E3", "change_min"),
                     f"at each Ks/Kn ({nums(ratios)}) nu differs across the Ks levels by at most "
-                    f"{x:.3f} (rule: <= 0.02) while it changes by {y:.3f} over Ks/Kn (rule: >= 0.1)")
+                    f"{x:.3f} while it changes by {y:.3f} over Ks/Kn")
     else:
-        sec.verdict("P1", None, "needs two Ks levels at one Ks/Kn")
+        sec.verdict("P1-E3", None, "needs two Ks levels at one Ks/Kn")
     # P2: log K = a log Kn + b log Ks + c.
     pts = [(math.log(kn), math.log(ks), math.log(moduli(r)[2])) for r, ks, kn, _ in mem
            if usable(moduli(r)[2]) and moduli(r)[2] > 0]
     if len(pts) >= 4:
         A = np.array([[p[0], p[1], 1.0] for p in pts])
         a, b, _ = np.linalg.lstsq(A, np.array([p[2] for p in pts]), rcond=None)[0]
-        sec.verdict("P2", abs(a - 1) <= 0.1 and abs(b) <= 0.1,
-                    f"fit K ~ Kn^a Ks^b over {len(pts)} members: a = {a:.3f} (rule: within 0.1 of 1), "
-                    f"b = {b:.3f} (rule: |b| <= 0.1)")
+        sec.verdict("P2-E3", abs(a - 1) <= th("P2-E3", "a_tol") and abs(b) <= th("P2-E3", "b_max"),
+                    f"fit K ~ Kn^a Ks^b over {len(pts)} members: a = {a:.3f}, b = {b:.3f}")
     else:
-        sec.verdict("P2", None, "needs four members with a bulk modulus")
-    rho = [spearman([ratio for ratio, _, _ in v], [r.s for _, _, r in v]) for v in by.values()]
-    sec.verdict("K4", all(usable(x) and x <= -0.9 for x in rho) if rho else None,
-                f"rank correlation of s with Ks/Kn at each Ks level: {nums(rho)} (rule: <= -0.9 at "
-                f"every level: the lower the shear stiffness, the higher s)", need=[r.s for r, *_ in mem])
+        sec.verdict("P2-E3", None, "needs four members with a bulk modulus")
+    # K4 is not judged on E3: its s is not a rule quantity (rules.REMOVED["K4-E3"]).
     return sec
 
 
@@ -165,11 +164,11 @@ def mean_field(ctx):
                             diagonal=True, scatter=True), "K against mean field")
     q = [row[7] for row in rows if row[0] == "E3" and usable(row[7])]
     if q:
-        sec.verdict("M1", all(0.75 <= x < 1.0 for x in q),
+        sec.verdict("M1-MF", all(th("M1-MF", "lo") <= x < th("M1-MF", "hi") for x in q),
                     f"K / mean-field K over the {len(q)} E3 members: mean {np.mean(q):.3f}, range "
-                    f"{min(q):.3f}-{max(q):.3f} (rule: every member in [0.75, 1.0), slightly below)")
+                    f"{min(q):.3f}-{max(q):.3f}")
     else:
-        sec.verdict("M1", None, "needs E3 moduli")
+        sec.verdict("M1-MF", None, "needs E3 moduli")
     return sec
 
 
@@ -199,23 +198,23 @@ def e4(ctx):
                             fx=pct_abs, fy=pct), "E4a H against E")
     if 1 in ratios:
         v1 = [s[v][0] for v in "abc"]
-        sec.verdict("K1", max(finite(v1), default=0) < 0,
-                    f"s at Kc/Kt = 1: {nums(v1)} (rule: < 0, contraction)", need=v1)
+        sec.verdict("K1-E4", max(finite(v1), default=0) < th("K1-E4", "s_max"),
+                    f"s at Kc/Kt = 1: {nums(v1)}", need=v1)
     for v in "ab":
         rho = spearman(ratios, s[v])
-        sec.verdict("K2", usable(rho) and rho >= 0.9 and usable(s[v][-1]) and s[v][-1] > 0,
-                    f"({v}) s = {nums(s[v])} for Kc/Kt = {nums(ratios)}: rank correlation {fmt(rho)} "
-                    f"(rule: >= 0.9) and s at the highest ratio > 0", need=s[v])
-        level_off(sec, f"({v})", ratios, s[v])
+        sec.verdict("K2-E4", usable(rho) and rho >= th("K2-E4", "rho_min") and usable(s[v][-1])
+                    and s[v][-1] > th("K2-E4", "s_last_min"),
+                    f"({v}) s = {nums(s[v])} for Kc/Kt = {nums(ratios)}: rank correlation {fmt(rho)}",
+                    need=s[v])
+        level_off(sec, "K3-E4", f"({v})", ratios, s[v])
     more = [sb - sa for sa, sb, k in zip(s["a"], s["b"], ratios) if k > 1 and usable(sa, sb)]
-    sec.verdict("K4", bool(more) and min(more) > 0,
-                f"s(b, Ks = Kt) - s(a, Ks = Kc) at Kc/Kt > 1: {nums(more)} (rule: > 0 at every ratio)",
-                need=more + s["a"] + s["b"])
+    sec.verdict("K4-E4ab", bool(more) and min(more) > th("K4-E4ab", "gain_min"),
+                f"s(b, Ks = Kt) - s(a, Ks = Kc) at Kc/Kt > 1: {nums(more)}", need=more + s["a"] + s["b"])
     why_a_catches_up(sec, ratios, s)
     rho = spearman(ratios, s["c"])
-    sec.verdict("K4", usable(rho) and rho >= 0.9,
-                f"(c) s against Kc/Ks (shear stiffness falling): rank correlation {fmt(rho)} (rule: >= 0.9)",
-                need=s["c"])
+    sec.verdict("K4-E4c", usable(rho) and rho >= th("K4-E4c", "rho_min"),
+                f"(c) s = {nums(s['c'])} against Kc/Ks = {nums(ratios)} (shear stiffness falling): rank "
+                f"correlation {fmt(rho)}", need=s["c"])
     return sec
 
 
@@ -241,18 +240,17 @@ def why_a_catches_up(sec, ratios, s):
                        if below else ".") if ga > 2 * abs(gb) else "."))
 
 
-def level_off(sec, label, ratios, s):
+def level_off(sec, rule_id, label, ratios, s):
     """K3: gain of s per decade of the ratio over the last interval < over the first one."""
     pts = [(k, x) for k, x in zip(ratios, s) if usable(x) and k > 0]
     if len(pts) < 3:
-        sec.verdict("K3", None, f"{label} needs three ratios")
+        sec.verdict(rule_id, None, f"{label} needs three ratios")
         return
     first = (pts[1][1] - pts[0][1]) / math.log10(pts[1][0] / pts[0][0])
     last = (pts[-1][1] - pts[-2][1]) / math.log10(pts[-1][0] / pts[-2][0])
-    sec.verdict("K3", last < first,
+    sec.verdict(rule_id, last < first,
                 f"{label} gain of s per decade of the ratio: {fmt(first)} from {fmt(pts[0][0])} to "
-                f"{fmt(pts[1][0])}, {fmt(last)} from {fmt(pts[-2][0])} to {fmt(pts[-1][0])} "
-                f"(rule: last < first)", need=s)
+                f"{fmt(pts[1][0])}, {fmt(last)} from {fmt(pts[-2][0])} to {fmt(pts[-1][0])}", need=s)
 
 
 SECTIONS = [e1, e2, e3, mean_field, e4]

@@ -3,6 +3,7 @@
 from .core import Section, ensemble_rows, monotone, nums, spearman, usable
 from .data import fmt, mean_sd
 from .plots import pct_abs
+from .rules import th
 from .sec_creep import CREEP_HEAD, ENSEMBLE_METRICS, creep_figs, creep_row
 
 ETA = {"033": 1 / 3, "06": 0.6, "08": 0.8}
@@ -50,12 +51,11 @@ def stress_ratio_study(ctx, exp_id, title, prefix, tag):
                             sphere_coordination), f"{exp_id} coordination against strain")
     creep_figs(sec, ctx, tag, seed1)
     s = [m for m, _ in s_ms]
-    sec.verdict("D2", monotone(s, increasing=False),
-                f"mean s = {nums(s)} at eta = {nums(eta)} (rule: falls at every step)", need=s)
+    sec.verdict(f"D2-{exp_id}", monotone(s, increasing=False), f"mean s = {nums(s)} at eta = {nums(eta)}", need=s)
     c = [m for m, _ in c_ms]
-    sec.verdict("D3", monotone(c, increasing=True),
-                f"mean coordination of the spheres = {nums(c, 4)} at eta = {nums(eta)}, i.e. confining "
-                f"stress rising at q fixed (rule: rises at every step)", need=c)
+    sec.verdict("D3-eta", monotone(c, increasing=True),
+                f"{exp_id}: mean coordination of the spheres = {nums(c, 4)} at eta = {nums(eta)}, i.e. "
+                f"confining stress rising at q fixed", need=c)
     sec.s_by_eta = dict(zip(groups, s))
     return sec
 
@@ -69,9 +69,8 @@ def f2(ctx):
     t1s = ctx.done["T1"].s_by_eta if "T1" in ctx.done else {}
     pairs = [(c, s, t1s.get(c)) for c, s in sec.s_by_eta.items()]
     gain = [s - t for _, s, t in pairs if usable(s) and t is not None and usable(t)]
-    sec.verdict("R1", bool(gain) and min(gain) > 0,
-                f"mean s of F2 minus mean s of T1 (every bond, mu 0.5) at each eta: {nums(gain)} "
-                f"(rule: > 0 at every eta; F2 also differs in size)", need=gain)
+    sec.verdict("R1-F2", bool(gain) and min(gain) > th("R1-F2", "gain_min"),
+                f"mean s of F2 minus mean s of T1 (every bond, mu 0.5) at each eta: {nums(gain)}", need=gain)
     return sec
 
 
@@ -87,9 +86,8 @@ def t2(ctx):
                             "deviator q (kPa)", "(-)"), "T2 s against q")
     creep_figs(sec, ctx, "t2", runs)
     c = [r.coordination for r in runs]
-    sec.verdict("D3", monotone(c, increasing=True),
-                f"coordination of the spheres = {nums(c, 4)} at q = {nums(q)} kPa, P = q (0.6 - 1/3) "
-                f"(rule: rises at every step)", need=c)
+    sec.verdict("D3-T2", monotone(c, increasing=True),
+                f"coordination of the spheres = {nums(c, 4)} at q = {nums(q)} kPa, P = q (0.6 - 1/3)", need=c)
     return sec
 
 
@@ -127,18 +125,18 @@ def f1(ctx):
                      "shear, which lowers the specimen's effective shear stiffness, and in this model a "
                      "lower shear stiffness gives the larger s (K4, E3 and E4 (c) above); that reading "
                      "is not tested by a separate run here.")
-        sec.verdict("R2", usable(rho) and rho > 0,
-                    f"{b} % removed: s = {nums(s)} at mu = {nums(mus)}: rank correlation {fmt(rho)} (rule: > 0)"
+        sec.verdict("R2-F1", usable(rho) and rho > th("R2-F1", "rho_min"),
+                    f"{b} % removed: s = {nums(s)} at mu = {nums(mus)}: rank correlation {fmt(rho)}"
                     + (f"; {len(ok)} of them stopped at failure, s includes the failure" if ok else ""),
                     need=s)
     v11 = next(iter(ctx.runs("V11")), None)
     s20 = [r.s for b, mu, r in pts if b == 20 and usable(r.s)]
     if v11 is not None and usable(v11.s) and s20:
-        sec.verdict("R1", min(s20) > v11.s,
+        sec.verdict("R1-F1", min(s20) > v11.s,
                     f"s with 20 % removed = {nums(s20)} (mu 0 / 0.5 / 1.0) against {fmt(v11.s)} for V11 with "
-                    f"every bond (rule: every one above)")
+                    f"every bond")
     else:
-        sec.verdict("R1", None, "needs V11 and F1 at 20 %")
+        sec.verdict("R1-F1", None, "needs V11 and F1 at 20 %")
     return sec
 
 
@@ -166,16 +164,16 @@ def c1(ctx):
     r0 = next((r for r in runs if r.name == "c1_bonds0" and r.summary), None)
     if r0 is not None:
         zc, zs = r0.get("clumps", "clump_coordination_number"), r0.get("preparation", "coordination_number")
-        sec.verdict("C1", usable(zc, zs) and zc > zs,
+        sec.verdict("C1-C1", usable(zc, zs) and zc > zs,
                     f"c1_bonds0: {fmt(zc, 4)} contacts per clump against {fmt(zs, 4)} per sphere of the "
-                    f"sphere pack it was made from (rule: higher)")
+                    f"sphere pack it was made from")
     else:
-        sec.verdict("C1", None, "needs c1_bonds0")
+        sec.verdict("C1-C1", None, "needs c1_bonds0")
     cmp = [(b, r.s, spheres[b].s) for b, r in zip(frac, runs) if b in (20, 50) and spheres.get(b)
            and usable(r.s, spheres[b].s)]
-    sec.verdict("C2", (all(a > b for _, a, b in cmp) if cmp else None),
-                "; ".join(f"{b} % removed: s = {fmt(a)} clumps against {fmt(c)} spheres" for b, a, c in cmp)
-                + " (rule: clumps higher at 20 % and 50 % removed)", need=[x for c in cmp for x in c[1:]])
+    sec.verdict("C2-C1", (all(a > b for _, a, b in cmp) if cmp else None),
+                "; ".join(f"{b} % removed: s = {fmt(a)} clumps against {fmt(c)} spheres" for b, a, c in cmp),
+                need=[x for c in cmp for x in c[1:]])
     return sec
 
 

@@ -137,7 +137,7 @@ def check_report(text, out, partial):
     fails += [f"decided on no numbers: {line[:120]}" for line in text.splitlines()
               if ("**holds**" in line or "**does not hold**" in line) and re.search(r":\s+\(rule", line)]
     if not partial:
-        fails += [f"undecided: {line[:120]}" for line in text.splitlines() if "undecided" in line]
+        fails += [f"undecided: {line[:120]}" for line in text.splitlines() if "**undecided**" in line]
         fails += [f"no figure: {line[:100]}" for line in text.splitlines() if line.startswith("*(no figure")]
     return fails
 

@@ -90,6 +90,18 @@ class Section:
         return out
 
 
+def s_cells(r):
+    """s at the member's window, the |E| range it was read over, and how (windows.py)."""
+    if not r.ok:
+        return ["-", "-", "-"]
+    w = r.window
+    rng = "-" if not usable(w.lo, w.hi) else (f"{100 * w.lo:.2f} %" if w.lo == w.hi
+                                               else f"{100 * w.lo:.2f}-{100 * w.hi:.2f} %")
+    if w.nc:
+        return [f"not used ({fmt(w.s_read)})", rng, f"not comparable: {w.nc}"]
+    return [fmt(w.s), rng, w.flag + (f"; rows cut: {w.cut}" if w.cut else "")]
+
+
 def cell(text):
     """Text for a markdown table cell: its pipes (|E|, |axial strain|) escaped."""
     return text.replace("|", "\\|")

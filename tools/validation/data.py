@@ -5,6 +5,7 @@ import os
 
 import numpy as np
 
+from . import windows
 from .store import read_history
 
 NAN = float("nan")
@@ -25,6 +26,7 @@ class Run:
         except (OSError, ValueError):
             pass
         self._hist = None
+        self._window = None
 
     @property
     def ok(self):
@@ -44,7 +46,20 @@ class Run:
         return float(v) if isinstance(v, (int, float)) else NAN
 
     @property
+    def window(self):
+        """s read at the window of its experiment from its comparable rows (windows.py)."""
+        if self._window is None:
+            self._window = windows.read(self)
+        return self._window
+
+    @property
     def s(self):
+        """The member's dilation gradient at its window (NaN: not comparable or missing)."""
+        return self.window.s
+
+    @property
+    def s_stored(self):
+        """The engine's own fit (summary.json: second half of the |E| record), reported only."""
         return self.res("dilation_gradient", "slope")
 
     @property

@@ -8,8 +8,9 @@ import re
 import subprocess
 from datetime import datetime, timezone
 
-from . import sec_creep, sec_elastic, sec_triaxial, store, studies
+from . import changes, sec_creep, sec_elastic, sec_triaxial, store, studies, windows
 from .core import BEHAVIOURS, cell, word
+from .rules import EXPERIMENT_WINDOW, WINDOWS
 from .data import Run, fmt
 from .plots import Figures
 from .runner import build_jobs, estimate
@@ -152,7 +153,8 @@ def write(store_dir, out, jobs, tier, md_path, img_dir):
                 if k == key:
                     lines.append(f"| {key} {text} | [{sec.id}](#{anchor(sec)}) | {rule_id} | "
                                  f"{word(holds) if ran else 'not run yet'} | {cell(rule) if ran else '-'} |")
-    lines += ["", "## Wall time per experiment", "", "| experiment | jobs done | wall time, sum of its jobs (s) |",
+    lines += [""] + changes.lines(sections, store_dir, md_path) + windows_text() + differences()
+    lines += ["## Wall time per experiment", "", "| experiment | jobs done | wall time, sum of its jobs (s) |",
               "|---|---|---|"]
     for sec in sections:
         if sec.id not in NEEDS:
@@ -179,6 +181,49 @@ def write(store_dir, out, jobs, tier, md_path, img_dir):
     for name in os.listdir(img_dir):   # figures of sections that read "not run yet"
         if name.endswith(".png") and name not in used:
             os.remove(os.path.join(img_dir, name))
+
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+DIFFERENCES = os.path.join(ROOT, "validation", "differences.md")
+
+
+def differences():
+    """validation/differences.md verbatim (the A/B evidence, issue 32 item 3), where it exists."""
+    if not os.path.isfile(DIFFERENCES):
+        return []
+    with open(DIFFERENCES) as f:
+        body = f.read().strip()
+    return ["## Differences from the reference study, and why", "",
+            "*(from `validation/differences.md`, included verbatim)*", "", body, ""]
+
+
+def windows_text():
+    """The windows s is read in and the comparable rows (rules.py, windows.py), as the report uses them."""
+    by = {}
+    for exp, w in EXPERIMENT_WINDOW.items():
+        by.setdefault(w, []).append(exp)
+    out = ["## Windows and comparable rows", "",
+           "Where each experiment's dilation gradient s is read (SPEC 11; `tools/validation/rules.py`, "
+           "`WINDOWS`), from its comparable rows (`tools/validation/windows.py`):", ""]
+    out += [f"- {', '.join(exps)}: {WINDOWS[w]['text']}." for w, exps in by.items()]
+    out += ["", f"Local dilation gradient s(|E|) (figures `*_local_s.png`): the least-squares slope of H on |E| "
+            f"over the rows within +- {100 * windows.LOCAL_WIDTH / 2:g} % of |E| around each row (a "
+            f"{100 * windows.LOCAL_WIDTH:g} % wide window; where fewer than {windows.LOCAL_MIN_ROWS} rows are that close, "
+            f"the {windows.LOCAL_MIN_ROWS} rows centred on it). \"H stays > 0\" "
+            f"needs at least {windows.LOCAL_MIN_ROWS} rows over {100 * windows.STEADY_MIN_SPAN:g} % of |E|; a fixed "
+            f"window at least {windows.WINDOW_MIN_ROWS} comparable rows in it.", "",
+            "Comparable rows: a member whose run stopped at the platen-collapse stop (\"the specimen "
+            "collapsed\") is not comparable (the study's specimens do not collapse); rows from the first one "
+            "where no radial gauge is in contact (`radial_gauges_in_contact` = 0, where the history has it) or "
+            "where the radial strain reads exactly 0 again after non-zero rows are dropped; so are the rows of "
+            f"a terminal burst: the last row intervals, after the first {100 * windows.SKIP_FRAC:g} % of the "
+            f"rows, whose strain rate (the larger of |de33/dt| and |de11/dt|) each exceed "
+            f"{windows.BURST_FACTOR:g} x the median rate, up to the end; a run that stopped at a failure-rate "
+            "stop loses at least its last row. A member whose comparable rows do not reach its window is "
+            "not comparable (\"ends at |E| = x %\"); its s is never used by a rule. The tables give "
+            "the s at the window, the |E| range it was read over and the flag, and, for comparison only, "
+            "the engine's own fit over the second half of the record (`results.dilation_gradient`).", ""]
+    return out
 
 
 def rules_commit():

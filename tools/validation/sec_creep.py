@@ -3,22 +3,28 @@ import os
 
 import numpy as np
 
-from .core import Section, ensemble_rows, nums, rate, spearman, usable
+from .core import Section, ensemble_rows, nums, rate, s_cells, spearman, usable
 from .data import NAN, finite, fmt
 from .plots import pct, pct_abs, rel_time
-from .rules import th
+from .rules import RULES, WINDOWS, th, window_of
+from .windows import local_curve, not_comparable
 from .studies import CONFIGS
 from .sec_elastic import level_off
 
 CREEP_HEAD = ["member", "balls", "status", "simulated (s)", "axial strain", "radial strain", "H", "E",
-              "s (R^2)", "coordination", "bonds broken / intact", "wall (s)"]
+              "s at the window", "|E| read", "flag", "engine's s (2nd half)", "coordination",
+              "bonds broken / intact", "wall (s)"]
 
 
 def creep_row(r, first=None):
     return [first or r.name, r.balls, r.status_text(), r.get("simulated_time_s"), r.res("axial_strain"),
-            r.res("radial_strain"), r.res("volumetric_strain"), r.res("distortional_strain"),
-            f"{fmt(r.s)} ({fmt(r.res('dilation_gradient', 'r2'), 3)})", r.coordination,
+            r.res("radial_strain"), r.res("volumetric_strain"), r.res("distortional_strain")] + s_cells(r) + [
+            f"{fmt(r.s_stored)} ({fmt(r.res('dilation_gradient', 'r2'), 3)})", r.coordination,
             f"{fmt(r.res('bonds_broken'))} / {fmt(r.res('bonds_intact'))}", r.wall_s]
+
+
+def window_note(exp_id):
+    return f"s of {exp_id} is read at its window: {WINDOWS[window_of(exp_id)]['text']} (rules.py, windows.py)."
 
 
 def creep_figs(sec, ctx, tag, runs, label=None):
@@ -33,13 +39,17 @@ def creep_figs(sec, ctx, tag, runs, label=None):
     sec.fig(f.curves(f"{tag}_volumetric.png", f"{tag.upper()}: volumetric against distortional strain",
                      runs, "distortional_strain", "volumetric_strain", "|distortional strain E| (%)",
                      "volumetric strain H (%)", label, pct_abs, pct), f"{tag} H against |E|")
+    sec.fig(f.curves(f"{tag}_local_s.png", f"{tag.upper()}: local dilation gradient s(|E|), comparable rows, |E| <= 15 %",
+                     runs, "distortional_strain", "volumetric_strain", "|distortional strain E| (%)",
+                     "local s = dH/d|E| (-)", label, lambda x, r: local_curve(r)[0],
+                     lambda y, r: local_curve(r)[1]), f"{tag} local s")
 
 
 def creep_parts(sec, r):
     """B1 from one creep curve: instantaneous, delayed elastic (decelerating) and steady parts."""
     t, e = r.hist("time"), r.hist("axial_strain")
     if not r.ok or t is None or len(t) < 20:
-        sec.verdict("B1-creep", None, f"{r.name}: needs a creep record")
+        sec.verdict("B1-creep", None, f"{r.name}: needs a creep record", nc=not_comparable([r], s=False))
         return
     t = t - t[0]
     T, e_end = t[-1], abs(e[-1])
@@ -51,7 +61,8 @@ def creep_parts(sec, r):
     sec.verdict("B1-creep", ok,
                 f"{r.name}: |axial strain| at 2 % of the record {fmt(e_inst)} = {100 * e_inst / e_end:.0f} % "
                 f"of the final {fmt(e_end)}; rate over 2-10 % of the record {fmt(early)} 1/s against "
-                f"{fmt(late)} 1/s over the last quarter; third-quarter rate {fmt(q3)} 1/s")
+                f"{fmt(late)} 1/s over the last quarter; third-quarter rate {fmt(q3)} 1/s",
+                nc=not_comparable([r], s=False))
 
 
 def simple(exp_id, title, tag, b1=False, note=None):
@@ -60,6 +71,7 @@ def simple(exp_id, title, tag, b1=False, note=None):
         if note:
             sec.text(note)
         runs = ctx.runs(exp_id)
+        sec.text(window_note(exp_id))
         sec.table(CREEP_HEAD, [creep_row(r) for r in runs])
         creep_figs(sec, ctx, tag, runs)
         if b1:
@@ -117,7 +129,8 @@ def v2(ctx):
                     if not missing else None,
                     f"largest rel. L2 error of e33(t) after the first {100 * th('S1-V2', 'skip_pct'):g} % of "
                     f"the record over scales {nums([s for s, _, _ in good])}: {100 * worst:.2f} %; speed-up "
-                    f"at {fmt(top[0])}: {fmt(top[2])}" + (f"; scales {', '.join(missing)} missing" if missing else ""))
+                    f"at {fmt(top[0])}: {fmt(top[2])}" + (f"; scales {', '.join(missing)} missing" if missing else ""),
+                    nc=not_comparable(runs, s=False))
     else:
         sec.verdict("S1-V2", None, "needs the unscaled member and a scaled one")
     return sec
@@ -130,6 +143,7 @@ def sweep(exp_id, title, tag, key, xlabel, spec_first=None, logx=False):
         runs = ctx.runs(exp_id)
         extra = ctx.runs(spec_first[0])[:1] if spec_first else []
         pts = [(spec_first[1], r) for r in extra] + [(number_after(r.name, key), r) for r in runs]
+        sec.text(window_note(exp_id))
         sec.table([xlabel] + CREEP_HEAD, [[fmt(x)] + creep_row(r) for x, r in pts])
         creep_figs(sec, ctx, tag, [r for _, r in pts])
         x, s = [p[0] for p in pts], [p[1].s for p in pts]
@@ -147,8 +161,28 @@ def v3(ctx):
     got = finite(sec.s)
     sec.verdict("R1-V3", usable(rho) and rho > th("R1-V3", "rho_min") and len(got) >= 2 and got[-1] > got[0],
                 f"s = {nums(sec.s)} for {nums(sec.x)} % removed (0 %: V1): rank correlation {fmt(rho)}",
-                need=sec.s)
+                need=sec.s, nc=not_comparable(sec.runs))
+    # -de11/de33 over the rows s is read from (the steady window of each member).
+    nu = [radial_axial(r) for r in sec.runs]
+    sec.table(["bonds removed (%)", "member", "-de11/de33 over the rows of s"],
+              [[fmt(x), r.name, fmt(v, 3)] for x, r, v in zip(sec.x, sec.runs, nu)])
+    rho = spearman(sec.x, nu)
+    got = finite(nu)
+    sec.verdict("R1-V3-slope", usable(rho) and rho > th("R1-V3-slope", "rho_min") and len(got) >= 2
+                and got[-1] > got[0],
+                f"-de11/de33 = {nums(nu)} for {nums(sec.x)} % removed (0 %: V1): rank correlation {fmt(rho)}",
+                need=nu, nc=not_comparable(sec.runs))
     return sec
+
+
+def radial_axial(r):
+    """Least-squares slope of -e11 against e33 over the rows the member's s is read from."""
+    e11, e33 = r.hist("radial_strain"), r.hist("axial_strain")
+    if not r.ok or e11 is None or r.window.nc:
+        return NAN
+    rows = r.window.rows
+    x, y = e33[rows], -e11[rows]
+    return float(np.polyfit(x, y, 1)[0]) if len(x) >= 2 and np.ptp(x) > 0 else NAN
 
 
 def v4(ctx):
@@ -164,18 +198,64 @@ def v4(ctx):
                             "axial_strain", "bonds/broken", "|axial strain| (%)", "broken bonds (-)",
                             fx=pct_abs), "V4 broken bonds")
     creep_figs(sec, ctx, "v4", runs)
-    sec.text("SPEC 10 lists no breakage behaviour; the stop reason tells whether and how it failed.")
+    for r in runs[:1]:
+        progressive(sec, r)
     return sec
+
+
+def failure_point(t, e):
+    """Row of the failure point (rules.py, P4-V4): the first row, after the first 10 % of the
+    record, whose interval's |axial strain| rate exceeds rate_ratio x the slowest rate before
+    it (None: none)."""
+    dt = np.diff(t)
+    r = np.where(dt > 0, np.abs(np.diff(e)) / np.where(dt > 0, dt, 1), np.inf)
+    k = max(1, len(t) // 10)
+    slowest = np.minimum.accumulate(r[k:])
+    for i in range(1, len(slowest)):
+        if r[k + i] > th("P4-V4", "rate_ratio") * slowest[i - 1] > 0:
+            return k + i
+    return None
+
+
+def progressive(sec, r):
+    """P4: broken bonds grow over a range of axial strain before the failure point."""
+    t, e, b = r.hist("time"), r.hist("axial_strain"), r.hist("bonds/broken")
+    made = r.get("contacts", "bonds_made", default=0) or 0
+    if not r.ok or t is None or b is None or len(t) < 10 or not made:
+        sec.verdict("P4-V4", None, f"{r.name}: needs a record of broken bonds")
+        return
+    e = np.abs(e)
+    i = failure_point(t, e)
+    if i is None:
+        why = ("one runaway to the platen-collapse stop, no failure point before it"
+               if r.window.member else f"no failure point in the record (ends at |axial strain| {100 * e[-1]:.2f} %)")
+        sec.verdict("P4-V4", None, f"{r.name}: axial strain rate never above {th('P4-V4', 'rate_ratio')} x "
+                    "its slowest value", nc=[f"{r.name}: {why}"])
+        return
+    ef, bf = e[i], b[i]
+    at = lambda frac: float(np.interp(frac * ef, e[:i + 1], b[:i + 1]))  # noqa: E731 (e rises in creep)
+    first = lambda n: float(e[np.argmax(b[:i + 1] >= n)])  # noqa: E731
+    b10 = at(0.1)
+    span = (first(0.9 * bf) - first(0.1 * bf)) / ef if bf > 0 else 0.0
+    ok = (bf > 0 and b10 / made <= th("P4-V4", "loading_frac_max_pct")
+          and b10 / bf <= th("P4-V4", "early_share_max_pct") and span >= th("P4-V4", "span_min_pct"))
+    sec.verdict("P4-V4", ok,
+                f"{r.name}: failure point at |axial strain| {100 * ef:.3g} % (t = {t[i] - t[0]:.4g} s) with "
+                f"{fmt(bf)} of {fmt(made)} bonds broken; at a tenth of that strain {fmt(b10)} broken "
+                f"({100 * b10 / made:.2f} % of those made, {100 * b10 / bf if bf else 0:.0f} % of those at "
+                f"failure); 10 % -> 90 % of them over {100 * span:.0f} % of the failure strain")
 
 
 def v5(ctx):
     sec = sweep("V5", "default Burgers, Kc/Kt via the tension set", "v5", "kckt", "Kc/Kt", logx=True)(ctx)
     if sec.s and sec.x[0] == 1:
         sec.verdict("K1-V5", usable(sec.s[0]) and sec.s[0] < th("K1-V5", "s_max"),
-                    f"creep with Kc/Kt = 1 (Table 6.2): s = {fmt(sec.s[0])}", need=sec.s[:1] * 2)
+                    f"creep with Kc/Kt = 1 (Table 6.2): s = {fmt(sec.s[0])}", need=sec.s[:1] * 2,
+                    nc=not_comparable(sec.runs[:1]))
     rho = spearman(sec.x, sec.s)
     sec.verdict("K2-V5", usable(rho) and rho >= th("K2-V5", "rho_min"),
-                f"s = {nums(sec.s)} for Kc/Kt = {nums(sec.x)}: rank correlation {fmt(rho)}", need=sec.s)
+                f"s = {nums(sec.s)} for Kc/Kt = {nums(sec.x)}: rank correlation {fmt(rho)}", need=sec.s,
+                nc=not_comparable(sec.runs))
     return sec
 
 
@@ -183,22 +263,29 @@ def v8(ctx):
     sec = sweep("V8", "tension factor FT (Kc/Kt = 1/FT)", "v8", "ft", "1/FT = Kc/Kt", logx=True)(ctx)
     rho = spearman(sec.x, sec.s)
     sec.verdict("K2-V8", usable(rho) and rho >= th("K2-V8", "rho_min"),
-                f"s = {nums(sec.s)} for Kc/Kt = 1/FT = {nums(sec.x)}: rank correlation {fmt(rho)}", need=sec.s)
-    level_off(sec, "K3-V8", "V8", sec.x, sec.s)
-    sec.text("A run that ends at a stop (burst, 4 % strain) reports s over its whole record, the burst included.")
+                f"s = {nums(sec.s)} for Kc/Kt = 1/FT = {nums(sec.x)}: rank correlation {fmt(rho)}", need=sec.s,
+                nc=not_comparable(sec.runs))
+    level_off(sec, "K3-V8", "V8", sec.x, sec.s, nc=not_comparable(sec.runs))
     return sec
 
 
 def v9(ctx):
     sec = sweep("V9", "deviator level, uniaxial", "v9", "_q", "axial stress (kPa)")(ctx)
-    s = [x for x in sec.s if usable(x)]
+    spread_rule(sec, "D1-V9", sec.runs, sec.x, "kPa")
+    return sec
+
+
+def spread_rule(sec, rule_id, runs, x, unit):
+    """D1, D4: (max - min) / |mean| of s over the levels, every s read where H > 0."""
+    s_all = [r.s for r in runs]
+    s = [v for v in s_all if usable(v)]
+    nc = not_comparable(runs, need_positive_h=RULES[rule_id].extra.get("needs_positive_H", False))
     if len(s) >= 2:
         spread = (max(s) - min(s)) / abs(np.mean(s))
-        sec.verdict("D1-V9", spread <= th("D1-V9", "spread_max_pct"),
-                    f"s = {nums(sec.s)} at {nums(sec.x)} kPa: (max - min) / |mean| = {100 * spread:.1f} %")
+        sec.verdict(rule_id, spread <= th(rule_id, "spread_max_pct"),
+                    f"s = {nums(s_all)} at {nums(x)} {unit}: (max - min) / |mean| = {100 * spread:.1f} %", nc=nc)
     else:
-        sec.verdict("D1-V9", None, "needs two deviator levels")
-    return sec
+        sec.verdict(rule_id, None, "needs two levels", nc=nc)
 
 
 def v7(ctx):
@@ -214,10 +301,9 @@ def v7(ctx):
     sec.fig(ctx.figs.curves("v7_porosity.png", "V7: density (sphere porosity) against |E|", runs,
                             "distortional_strain", "spheres/lower/porosity", "|distortional strain E| (%)",
                             "porosity, lower sphere (-)", fx=pct_abs), "V7 porosity")
-    sec.fig(ctx.figs.curves("v7_local_s.png", "V7: local dilation gradient dH/d|E|", runs,
-                            "distortional_strain", "volumetric_strain", "|distortional strain E| (%)",
-                            "dH/d|E| over 10 % windows (-)", fx=lambda x, r: local_slope(x, r)[0],
-                            fy=lambda y, r: local_slope(None, r)[1]), "V7 local s")
+    sec.text(window_note("V7") + " " + "; ".join(
+        f"{r.name}: largest local s {fmt(r.s)} at |E| = {100 * r.window.at:.2f} %" for r in runs
+        if r.ok and usable(r.s)) + ".")
     return sec
 
 
@@ -294,19 +380,6 @@ def v6(ctx):
         sec.text(f"Rank correlation of the local s with Kc/Kt(t) over {len(t_mid)} windows: "
                  f"{fmt(spearman(list(ratio), list(s_loc)), 3)}.")
     return sec
-
-
-def local_slope(_, r):
-    """dH/d|E| over sliding windows of a tenth of the record (SPEC 8, Eq. 6.2)."""
-    E, H = np.abs(r.hist("distortional_strain")), r.hist("volumetric_strain")
-    w = max(2, len(E) // 10)
-    mid, s = [], []
-    for i in range(0, len(E) - w, max(1, w // 4)):
-        dE = E[i + w] - E[i]
-        if dE > 0:
-            mid.append(100 * 0.5 * (E[i] + E[i + w]))
-            s.append((H[i + w] - H[i]) / dE)
-    return np.array(mid), np.array(s)
 
 
 def v11(ctx):

@@ -3,9 +3,10 @@ import math
 
 import numpy as np
 
-from .core import Section, nums, spearman, usable
+from .core import Section, nums, s_cells, spearman, usable
 from .data import finite, fmt
-from .rules import th
+from .rules import WINDOWS, th
+from .windows import not_comparable
 from .plots import pct, pct_abs
 
 GPa = 1e9
@@ -175,18 +176,23 @@ def mean_field(ctx):
 def e4(ctx):
     sec = Section("E4", "Kc/Kt and dilation")
     runs = {r.name: r for r in ctx.runs("E4")}
+    series = lambda v, keep=lambda k: True: [runs[f"e4{v}_ratio{k}"] for k in ratios  # noqa: E731
+                                              if f"e4{v}_ratio{k}" in runs and keep(k)]
     ratios = sorted({int(n.split("ratio")[1]) for n in runs})
     s = {v: [runs[f"e4{v}_ratio{k}"].s if f"e4{v}_ratio{k}" in runs else float("nan") for k in ratios]
          for v in "abc"}
     rows = []
     for i, k in enumerate(ratios):
         get = lambda v, f: f(runs[f"e4{v}_ratio{k}"]) if f"e4{v}_ratio{k}" in runs else float("nan")  # noqa: E731
-        rows.append([k] + [f"{fmt(s[v][i])} (R^2 {fmt(get(v, lambda r: r.res('dilation_gradient', 'r2')), 3)})"
-                           for v in "abc"]
+        rows.append([k] + [fmt(s[v][i]) for v in "abc"]
                     + [" / ".join(fmt(get(v, lambda r: r.res("radial_strain")), 3) for v in "abc"),
                        " / ".join(fmt(get(v, lambda r: r.coordination), 3) for v in "abc")])
+    sec.text("s of E4 is read at its window: " + WINDOWS["steady"]["text"] + " (rules.py, windows.py); "
+             "the |E| range and flag of each member follow the table.")
     sec.table(["Kc/Kt", "(a) Ks = Kc: s", "(b) Ks = Kt: s", "(c) Kt = Kc, Kc/Ks: s",
                "radial strain at the end (a / b / c)", "coordination (a / b / c)"], rows)
+    sec.table(["member", "s at the window", "|E| read", "flag", "engine's s (2nd half)"],
+              [[r.name] + s_cells(r) + [fmt(r.s_stored)] for r in runs.values()])
     sec.fig(ctx.figs.series("e4_dilation.png", "E4: dilation gradient against stiffness ratio",
                             {"(a) Ks = Kc": (ratios, s["a"]), "(b) Ks = Kt": (ratios, s["b"]),
                              "(c) Kt = Kc, ratio Kc/Ks": (ratios, s["c"])},
@@ -199,22 +205,24 @@ def e4(ctx):
     if 1 in ratios:
         v1 = [s[v][0] for v in "abc"]
         sec.verdict("K1-E4", max(finite(v1), default=0) < th("K1-E4", "s_max"),
-                    f"s at Kc/Kt = 1: {nums(v1)}", need=v1)
+                    f"s at Kc/Kt = 1: {nums(v1)}", need=v1,
+                    nc=not_comparable([r for v in "abc" for r in series(v, lambda k: k == 1)]))
     for v in "ab":
         rho = spearman(ratios, s[v])
         sec.verdict("K2-E4", usable(rho) and rho >= th("K2-E4", "rho_min") and usable(s[v][-1])
                     and s[v][-1] > th("K2-E4", "s_last_min"),
                     f"({v}) s = {nums(s[v])} for Kc/Kt = {nums(ratios)}: rank correlation {fmt(rho)}",
-                    need=s[v])
-        level_off(sec, "K3-E4", f"({v})", ratios, s[v])
+                    need=s[v], nc=not_comparable(series(v)))
+        level_off(sec, "K3-E4", f"({v})", ratios, s[v], nc=not_comparable(series(v)))
     more = [sb - sa for sa, sb, k in zip(s["a"], s["b"], ratios) if k > 1 and usable(sa, sb)]
     sec.verdict("K4-E4ab", bool(more) and min(more) > th("K4-E4ab", "gain_min"),
-                f"s(b, Ks = Kt) - s(a, Ks = Kc) at Kc/Kt > 1: {nums(more)}", need=more + s["a"] + s["b"])
+                f"s(b, Ks = Kt) - s(a, Ks = Kc) at Kc/Kt > 1: {nums(more)}", need=more + s["a"] + s["b"],
+                nc=not_comparable(series("a", lambda k: k > 1) + series("b", lambda k: k > 1)))
     why_a_catches_up(sec, ratios, s)
     rho = spearman(ratios, s["c"])
     sec.verdict("K4-E4c", usable(rho) and rho >= th("K4-E4c", "rho_min"),
                 f"(c) s = {nums(s['c'])} against Kc/Ks = {nums(ratios)} (shear stiffness falling): rank "
-                f"correlation {fmt(rho)}", need=s["c"])
+                f"correlation {fmt(rho)}", need=s["c"], nc=not_comparable(series("c")))
     return sec
 
 
@@ -240,17 +248,17 @@ def why_a_catches_up(sec, ratios, s):
                        if below else ".") if ga > 2 * abs(gb) else "."))
 
 
-def level_off(sec, rule_id, label, ratios, s):
+def level_off(sec, rule_id, label, ratios, s, nc=None):
     """K3: gain of s per decade of the ratio over the last interval < over the first one."""
     pts = [(k, x) for k, x in zip(ratios, s) if usable(x) and k > 0]
     if len(pts) < 3:
-        sec.verdict(rule_id, None, f"{label} needs three ratios")
+        sec.verdict(rule_id, None, f"{label} needs three ratios", nc=nc)
         return
     first = (pts[1][1] - pts[0][1]) / math.log10(pts[1][0] / pts[0][0])
     last = (pts[-1][1] - pts[-2][1]) / math.log10(pts[-1][0] / pts[-2][0])
     sec.verdict(rule_id, last < first,
                 f"{label} gain of s per decade of the ratio: {fmt(first)} from {fmt(pts[0][0])} to "
-                f"{fmt(pts[1][0])}, {fmt(last)} from {fmt(pts[-2][0])} to {fmt(pts[-1][0])}", need=s)
+                f"{fmt(pts[1][0])}, {fmt(last)} from {fmt(pts[-2][0])} to {fmt(pts[-1][0])}", need=s, nc=nc)
 
 
 SECTIONS = [e1, e2, e3, mean_field, e4]

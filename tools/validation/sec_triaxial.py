@@ -1,10 +1,11 @@
 """Report sections T1, T2, F1, F2, C1: triaxial creep (Eq. 7.1-7.2), friction, clumps."""
 
 from .core import Section, ensemble_rows, monotone, nums, spearman, usable
-from .data import fmt, mean_sd
+from .data import finite, fmt, mean_sd
 from .plots import pct_abs
 from .rules import th
-from .sec_creep import CREEP_HEAD, ENSEMBLE_METRICS, creep_figs, creep_row
+from .sec_creep import CREEP_HEAD, ENSEMBLE_METRICS, creep_figs, creep_row, spread_rule, window_note
+from .windows import not_comparable
 
 ETA = {"033": 1 / 3, "06": 0.6, "08": 0.8}
 TRI_HEAD = ["eta target", "eta measured", "q (kPa)", "P (kPa)"]
@@ -33,6 +34,7 @@ def stress_ratio_study(ctx, exp_id, title, prefix, tag):
     sec = Section(exp_id, title)
     runs = ctx.runs(exp_id)
     groups = by_eta(runs, prefix)
+    sec.text(window_note(exp_id))
     sec.table(TRI_HEAD + CREEP_HEAD,
               [[fmt(ETA[c])] + tri_cols(r) + creep_row(r) for c, g in groups.items() for r in g])
     sec.text("Ensemble over packing and bond seeds (`run.seed`, `bonds.seed`), mean +- sample sd (min..max):")
@@ -51,11 +53,12 @@ def stress_ratio_study(ctx, exp_id, title, prefix, tag):
                             sphere_coordination), f"{exp_id} coordination against strain")
     creep_figs(sec, ctx, tag, seed1)
     s = [m for m, _ in s_ms]
-    sec.verdict(f"D2-{exp_id}", monotone(s, increasing=False), f"mean s = {nums(s)} at eta = {nums(eta)}", need=s)
+    sec.verdict(f"D2-{exp_id}", monotone(s, increasing=False), f"mean s = {nums(s)} at eta = {nums(eta)}", need=s,
+                nc=not_comparable(runs))
     c = [m for m, _ in c_ms]
     sec.verdict("D3-eta", monotone(c, increasing=True),
                 f"{exp_id}: mean coordination of the spheres = {nums(c, 4)} at eta = {nums(eta)}, i.e. "
-                f"confining stress rising at q fixed", need=c)
+                f"confining stress rising at q fixed", need=c, nc=not_comparable(runs, s=False))
     sec.s_by_eta = dict(zip(groups, s))
     return sec
 
@@ -70,7 +73,8 @@ def f2(ctx):
     pairs = [(c, s, t1s.get(c)) for c, s in sec.s_by_eta.items()]
     gain = [s - t for _, s, t in pairs if usable(s) and t is not None and usable(t)]
     sec.verdict("R1-F2", bool(gain) and min(gain) > th("R1-F2", "gain_min"),
-                f"mean s of F2 minus mean s of T1 (every bond, mu 0.5) at each eta: {nums(gain)}", need=gain)
+                f"mean s of F2 minus mean s of T1 (every bond, mu 0.5) at each eta: {nums(gain)}", need=gain,
+                nc=not_comparable(ctx.runs("F2") + ctx.runs("T1")))
     return sec
 
 
@@ -78,6 +82,7 @@ def t2(ctx):
     sec = Section("T2", "triaxial deviator level (eta 0.6)")
     runs = ctx.runs("T2")
     q = [float(r.name.split("_q")[1]) for r in runs]
+    sec.text(window_note("T2"))
     sec.table(["q target (kPa)", "eta measured", "q (kPa)", "P (kPa)"] + CREEP_HEAD,
               [[fmt(x)] + tri_cols(r) + creep_row(r) for x, r in zip(q, runs)])
     sec.fig(ctx.figs.series("t2_s_q.png", "T2: dilation gradient and strain against deviator",
@@ -87,7 +92,9 @@ def t2(ctx):
     creep_figs(sec, ctx, "t2", runs)
     c = [r.coordination for r in runs]
     sec.verdict("D3-T2", monotone(c, increasing=True),
-                f"coordination of the spheres = {nums(c, 4)} at q = {nums(q)} kPa, P = q (0.6 - 1/3)", need=c)
+                f"coordination of the spheres = {nums(c, 4)} at q = {nums(q)} kPa, P = q (0.6 - 1/3)", need=c,
+                nc=not_comparable(runs, s=False))
+    spread_rule(sec, "D4-T2", runs, q, "kPa (eta 0.6)")
     return sec
 
 
@@ -96,6 +103,7 @@ def f1(ctx):
     runs = ctx.runs("F1")
     pts = [(int(r.name.split("bonds")[1].split("_")[0]), {"0": 0.0, "05": 0.5, "10": 1.0}[r.name.split("mu")[1]], r)
            for r in runs]
+    sec.text(window_note("F1"))
     sec.table(["bonds removed (%)", "mu"] + CREEP_HEAD, [[b, mu] + creep_row(r) for b, mu, r in pts])
     fracs = sorted({b for b, _, _ in pts})
     sec.fig(ctx.figs.series("f1_s_mu.png", "F1: dilation gradient against friction",
@@ -127,16 +135,17 @@ def f1(ctx):
                      "is not tested by a separate run here.")
         sec.verdict("R2-F1", usable(rho) and rho > th("R2-F1", "rho_min"),
                     f"{b} % removed: s = {nums(s)} at mu = {nums(mus)}: rank correlation {fmt(rho)}"
-                    + (f"; {len(ok)} of them stopped at failure, s includes the failure" if ok else ""),
-                    need=s)
+                    + (f"; {len(ok)} of them stopped at failure" if ok else ""),
+                    need=s, nc=not_comparable([r for bb, _, r in pts if bb == b]))
     v11 = next(iter(ctx.runs("V11")), None)
+    judged = [r for b, _, r in pts if b == 20] + [v11]
     s20 = [r.s for b, mu, r in pts if b == 20 and usable(r.s)]
     if v11 is not None and usable(v11.s) and s20:
         sec.verdict("R1-F1", min(s20) > v11.s,
                     f"s with 20 % removed = {nums(s20)} (mu 0 / 0.5 / 1.0) against {fmt(v11.s)} for V11 with "
-                    f"every bond")
+                    f"every bond", nc=not_comparable(judged))
     else:
-        sec.verdict("R1-F1", None, "needs V11 and F1 at 20 %")
+        sec.verdict("R1-F1", None, "needs V11 and F1 at 20 %", nc=not_comparable(judged))
     return sec
 
 
@@ -151,6 +160,7 @@ def c1(ctx):
                      r.get("preparation", "coordination_number"), cl("height_to_diameter"),
                      cl("unconverged_stages")] + creep_row(r)[2:])
         frac.append(b)
+    sec.text(window_note("C1"))
     sec.table(["bonds removed (%)", "clumps", "balls", "coordination per clump", "per ball",
                "sphere pack before clumping", "H:D", "unconverged servo stages"] + CREEP_HEAD[2:], rows)
     spheres = {0: ctx.first("V11"), 20: ctx.member("F1", "f1_bonds20_mu05"),
@@ -166,14 +176,20 @@ def c1(ctx):
         zc, zs = r0.get("clumps", "clump_coordination_number"), r0.get("preparation", "coordination_number")
         sec.verdict("C1-C1", usable(zc, zs) and zc > zs,
                     f"c1_bonds0: {fmt(zc, 4)} contacts per clump against {fmt(zs, 4)} per sphere of the "
-                    f"sphere pack it was made from")
+                    f"sphere pack it was made from", nc=not_comparable([r0], s=False))
     else:
         sec.verdict("C1-C1", None, "needs c1_bonds0")
+    s = [r.s for r in runs]
+    rho, got = spearman(frac, s), finite(s)
+    sec.verdict("R1-C1", usable(rho) and rho > th("R1-C1", "rho_min") and len(got) >= 2 and got[-1] > got[0],
+                f"clumps: s = {nums(s)} for {nums(frac)} % removed: rank correlation {fmt(rho)}", need=s,
+                nc=not_comparable(runs))
     cmp = [(b, r.s, spheres[b].s) for b, r in zip(frac, runs) if b in (20, 50) and spheres.get(b)
            and usable(r.s, spheres[b].s)]
+    judged = [r for b, r in zip(frac, runs) if b in (20, 50)] + [spheres[20], spheres[50]]
     sec.verdict("C2-C1", (all(a > b for _, a, b in cmp) if cmp else None),
                 "; ".join(f"{b} % removed: s = {fmt(a)} clumps against {fmt(c)} spheres" for b, a, c in cmp),
-                need=[x for c in cmp for x in c[1:]])
+                need=[x for c in cmp for x in c[1:]], nc=not_comparable(judged))
     return sec
 
 

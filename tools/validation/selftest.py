@@ -11,6 +11,10 @@ Usage: selftest.py WORK_DIR   (the e2e test Validation.ReportFromSyntheticRuns r
 3. The runner with a fake `dem` (V1: a specimen and a run): jobs go into a store, a second
    session skips them, a fresh run folder prepares the specimen again for a run still to do,
    --max-hours 0 starts nothing, --skip of a specimen drops the runs that need it.
+4. The windows and rules (selfcases.py): synthetic members with a known s inside each window
+   and a different one outside it, and per new or tightened rule a case where it holds, one
+   where it does not hold and one where a judged member is not comparable: a window read in
+   the wrong place or a moved threshold fails here.
 Exit status 0 when all holds, 1 with the failed checks printed.
 """
 import json
@@ -23,16 +27,22 @@ import zlib
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from validation import report, runner, store, studies  # noqa: E402
+from validation import changes, report, rules, runner, selfcases, store, studies  # noqa: E402
 
 
 def fake_run(path, rng):
-    """A stored job: summary.json and history.csv.gz."""
+    """A stored job: summary.json and history.csv.gz. Its creep record reaches |E| = 10 % with H
+    turning positive (every window of rules.py is reached); V4 accelerates in its last rows (a
+    failure point after progressive breakage)."""
     os.makedirs(path, exist_ok=True)
-    t = np.linspace(0, 4, 80)
-    e33 = -(1e-3 + 2e-4 * (1 - np.exp(-t)) + rng.uniform(1, 3) * 1e-4 * t)
-    e11 = -rng.uniform(0.3, 0.6) * e33
-    H, E = 2 * e11 + e33, 2 / 3 * (e33 - e11)
+    cols = selfcases.history(0.10, [(0.0, -0.3), (0.005, rng.uniform(0.2, 1.5))], n=80, t_end=4.0, h0=0.0)
+    t, e33, e11 = cols["time"], cols["axial_strain"], cols["radial_strain"]
+    H, E = cols["volumetric_strain"], cols["distortional_strain"]
+    broken = 3 * t
+    if os.sep + "V4" + os.sep in path:
+        for c in (e33, e11, H, E):
+            c[72:] = c[71] + 40 * (c[72:] - c[71])
+        broken = 300 * (np.abs(e33) / abs(e33[72])).clip(0, 1) ** 2
     z = rng.uniform(4.5, 6.0)
     sph = lambda: {"porosity": rng.uniform(0.35, 0.4), "coordination_number": z, "balls_inside": 30}  # noqa: E731
     kmf = rng.uniform(1e9, 3e9)
@@ -56,8 +66,8 @@ def fake_run(path, rng):
     with open(os.path.join(path, "summary.json"), "w") as f:
         json.dump(summary, f)
     cols = {"time": t, "axial_strain": e33, "radial_strain": e11, "volumetric_strain": H,
-            "distortional_strain": E, "coordination_number": z + 0 * t, "bonds/broken": 3 * t,
-            "walls/top/stress": -1e11 * e33}
+            "distortional_strain": E, "coordination_number": z + 0 * t, "bonds/broken": broken,
+            "walls/top/stress": -1e11 * e33, "radial_gauges_in_contact": 12 + 0 * t}
     for s in ("lower", "upper"):
         cols[f"spheres/{s}/porosity"] = 0.37 + 0.01 * t
         cols[f"spheres/{s}/coordination_number"] = z + 0.01 * t
@@ -138,6 +148,8 @@ def check_report(text, out, partial):
               if ("**holds**" in line or "**does not hold**" in line) and re.search(r":\s+\(rule", line)]
     if not partial:
         fails += [f"undecided: {line[:120]}" for line in text.splitlines() if "**undecided**" in line]
+        fails += [f"not comparable: {line[:120]}" for line in text.splitlines() if "**not comparable**" in line]
+        fails += [f"rule {r} judges nothing in the smoke tier" for r in rules.RULES if f"| {r} |" not in text]
         fails += [f"no figure: {line[:100]}" for line in text.splitlines() if line.startswith("*(no figure")]
     return fails
 
@@ -164,6 +176,10 @@ def main(argv):
     v1 = manifest["jobs"]["run:V1/v1_burgers_creep"]   # a job run on two threads (--threads 2)
     v1["cmd"] = v1["cmd"].replace("--threads 1", "--threads 2")
     store.save(st, manifest)
+    with open(os.path.join(st, changes.FILE), "w") as f:   # a previous report to compare with
+        json.dump({"source": "selftest", "verdicts": [
+            {"key": "D1", "exp": "V9", "word": "undecided", "text": "-"},
+            {"key": "K4", "exp": "E3", "word": "holds", "text": "-"}]}, f)
     md = os.path.join(out, "validation.md")
     report.write(st, os.path.join(out, "runs"), jobs, "smoke", md, os.path.join(out, "img"))
     text = open(md).read()
@@ -174,6 +190,12 @@ def main(argv):
         fails.append("V1's wall time does not say that its run used 2 threads")
     if "62 jobs (1 at a time, 2 threads each), engine `selftest`" not in text:
         fails.append("session 2's line does not give its jobs and threads")
+    for want in ("| D1 / V9 | D1-V9 | undecided | ", "tightened rule: s read where H > 0",
+                 "| K4 / E3 | - | holds | removed | E1/E3 s is not a rule quantity",
+                 "| D4 / T2 | D4-T2 | - | ", "## Differences from the reference study, and why",
+                 "## Windows and comparable rows", "(rule D1-V9: ", "local_s.png"):
+        if want not in text:
+            fails.append(f"validation.md lacks {want!r} (verdict changes, windows, differences)")
     n_fig = len(re.findall(r"!\[", text))
     n_verdicts = text.count("**holds**") + text.count("**does not hold**")
     # Part 2: E3, V7 and C1 not run, one T1 member and its specimen not run.
@@ -196,6 +218,7 @@ def main(argv):
     if f"Jobs done: {len(jobs) - len(gone)} of {len(jobs)}" not in text or "**the study is partial**" not in text:
         fails.append("partial report: no count of the jobs done")
     fails += check_runner(out)
+    fails += selfcases.window_cases() + selfcases.rule_cases()
     for f in fails:
         print(f"selftest: {f}")
     print(f"selftest: {n_fig} figures, {n_verdicts} verdicts; partial report of {len(jobs) - len(gone)} of "

@@ -22,7 +22,8 @@ import numpy as np
 COLUMNS = ["time", "axial_strain", "radial_strain", "volumetric_strain", "distortional_strain",
            "coordination_number", "bonds/broken", "walls/top/stress",
            "spheres/lower/porosity", "spheres/upper/porosity",
-           "spheres/lower/coordination_number", "spheres/upper/coordination_number"]
+           "spheres/lower/coordination_number", "spheres/upper/coordination_number",
+           "radial_gauges_in_contact"]
 MAX_ROWS = 2000
 OK_RC = {"prepare": (0,), "run": (0, 3)}   # dem run exits 3 for an unstable (final) run
 

@@ -30,13 +30,13 @@ TEST(Validation, ReportFromSyntheticRuns) {
   const std::string output = fs::exists(log) ? read_text_file(log) : "";
   ASSERT_EQ(status, 0) << command << "\n" << output;
   const std::string md = read_text_file(dir / "out" / "validation.md");
-  for (const char* text : {"# Validation of the SPEC 9 experiments", "## SPEC 10 behaviours",
-                           "## Wall time per experiment", "## E3: stiffness sweep",
-                           "## MF: mean-field bulk modulus", "## C1: two-ball clumps",
-                           "Ensemble over packing and bond seeds", "## Windows and comparable rows",
-                           "## Verdicts changed since the previous report and why",
-                           "## Differences from the reference study, and why",
-                           "| D4-T2 | **", "| P4-V4 | **", "| R1-C1 | **", "(rule S1-V2: "})
+  for (const char* text :
+       {"# Validation of the SPEC 9 experiments", "## SPEC 10 behaviours",
+        "## Wall time per experiment", "## E3: stiffness sweep", "## MF: mean-field bulk modulus",
+        "## C1: two-ball clumps", "Ensemble over packing and bond seeds",
+        "## Windows and comparable rows", "## Verdicts changed since the previous report and why",
+        "## Differences from the reference study, and why", "| D4-T2 | **", "| P4-V4 | **",
+        "| R1-C1 | **", "(rule S1-V2: "})
     EXPECT_NE(md.find(text), std::string::npos) << "validation.md lacks: " << text;
   EXPECT_TRUE(fs::exists(dir / "out" / "img" / "mean_field.png"));
   EXPECT_TRUE(fs::exists(dir / "out" / "img" / "f1_local_s.png"));

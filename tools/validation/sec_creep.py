@@ -1,5 +1,4 @@
 """Report sections V1-V11: uniaxial creep (SPEC 9; strains and s of SPEC 8, Eq. 5.18, 6.2)."""
-import os
 
 import numpy as np
 
@@ -8,7 +7,7 @@ from .data import NAN, finite, fmt
 from .plots import pct, pct_abs, rel_time
 from .rules import RULES, WINDOWS, th, window_of
 from .windows import local_curve, not_comparable
-from .studies import CONFIGS
+from .scenes import scene_table
 from .sec_elastic import level_off
 
 CREEP_HEAD = ["member", "balls", "status", "simulated (s)", "axial strain", "radial strain", "H", "E",
@@ -305,30 +304,6 @@ def v7(ctx):
         f"{r.name}: largest local s {fmt(r.s)} at |E| = {100 * r.window.at:.2f} %" for r in runs
         if r.ok and usable(r.s)) + ".")
     return sec
-
-
-def scene_table(stem):
-    """A configs/experiments scene as a dict, its `extends` chain merged (base first)."""
-    import tomllib
-
-    def load(path):
-        with open(path, "rb") as f:
-            t = tomllib.load(f)
-        base = t.pop("extends", None)
-        if base is None:
-            return t
-        merged = load(os.path.join(os.path.dirname(path), base))
-        merge(merged, t)
-        return merged
-
-    def merge(a, b):
-        for k, v in b.items():
-            if isinstance(v, dict) and isinstance(a.get(k), dict):
-                merge(a[k], v)
-            else:
-                a[k] = v
-    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    return load(os.path.join(root, CONFIGS, f"{stem}.toml"))
 
 
 def kc_over_kt(scene, t):

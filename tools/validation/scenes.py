@@ -1,0 +1,119 @@
+"""Scenes of the validation study as the engine resolves them, and their fingerprints.
+
+scene_table: a configs/experiments scene merged with its `extends` chain, base first, by the
+rules of docs/scene-reference.md ("Scenes built on other scenes"). fingerprint: the resolved
+scene of one job with its `--set` overrides applied as the CLI does ("Overrides"), as
+canonical JSON -> sha256, first 16 hex digits; a run from a specimen also covers the
+specimen's fingerprint. The store (store.py) holds a job as current only while its recorded
+fingerprint equals the one computed now, so comments and formatting do not matter, any value
+does. `read` gives a file's bytes by its path relative to the repository root (a git
+revision's files for migrate_fingerprints.py).
+"""
+import hashlib
+import json
+import os
+import posixpath
+import re
+import tomllib
+
+from .studies import CONFIGS
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def read_worktree(rel):
+    with open(os.path.join(ROOT, rel), "rb") as f:
+        return f.read()
+
+
+def merge(a, b):
+    """b over a in place: tables key by key, a [[wall]] of the same name key by key (others
+    appended), every other value replaces."""
+    for k, v in b.items():
+        if isinstance(v, dict) and isinstance(a.get(k), dict):
+            merge(a[k], v)
+        elif k == "wall" and isinstance(v, list) and isinstance(a.get(k), list):
+            for w in v:
+                same = next((x for x in a[k] if isinstance(x, dict) and isinstance(w, dict)
+                             and "name" in w and x.get("name") == w["name"]), None)
+                if same is None:
+                    a[k].append(w)
+                else:
+                    merge(same, w)
+        else:
+            a[k] = v
+
+
+def load(rel, read=read_worktree, depth=0):
+    """The scene file `rel` (relative to the repository root), its `extends` chain merged."""
+    if depth > 16:
+        raise ValueError(f"{rel}: `extends` deeper than 16")
+    t = tomllib.loads(read(rel).decode())
+    base = t.pop("extends", None)
+    if base is None:
+        return t
+    merged = load(posixpath.normpath(posixpath.join(posixpath.dirname(rel), base)), read, depth + 1)
+    merge(merged, t)
+    return merged
+
+
+def scene_table(stem, read=read_worktree):
+    """A configs/experiments scene by its stem, as a dict."""
+    return load(f"{CONFIGS}/{stem}.toml", read)
+
+
+WALL = re.compile(r"^wall\[(\d+)\]$")
+
+
+def apply_set(scene, text):
+    """One `--set key.path=value`: the value read as a TOML value, else a bare string;
+    `wall[N]` indexes (N = count appends) the [[wall]] array; missing tables are created."""
+    if "=" not in text:
+        raise ValueError(f"--set {text}: no '='")
+    path, raw = text.split("=", 1)
+    try:
+        value = tomllib.loads(f"v = {raw}")["v"]
+    except tomllib.TOMLDecodeError:
+        value = raw
+    node, keys = scene, path.split(".")
+    for k in keys[:-1]:
+        m = WALL.match(k)
+        if m:
+            walls, n = node.setdefault("wall", []), int(m.group(1))
+            if n == len(walls):
+                walls.append({})
+            node = walls[n]
+        else:
+            node = node.setdefault(k, {})
+    node[keys[-1]] = value
+
+
+def command_scene(argv, read=read_worktree):
+    """The scene a `dem prepare|run SCENE ... --set K=V ...` command runs (argv as a list)."""
+    scene = load(argv[2], read)
+    for i, a in enumerate(argv):
+        if a == "--set":
+            apply_set(scene, argv[i + 1])
+    return scene
+
+
+def fingerprint(argv, read=read_worktree, specimen_fp=None):
+    doc = {"scene": command_scene(argv, read), "verb": argv[1]}
+    if specimen_fp is not None:
+        doc["specimen"] = specimen_fp
+    canon = json.dumps(doc, sort_keys=True, separators=(",", ":"), ensure_ascii=True)
+    return hashlib.sha256(canon.encode()).hexdigest()[:16]
+
+
+def job_fingerprints(jobs, read=read_worktree):
+    """{job id: fingerprint} of runner.build_jobs' jobs (cmd, needs: its prepare job)."""
+    fps = {}
+
+    def fp(j):
+        if j not in fps:
+            need = jobs[j].get("needs")
+            fps[j] = fingerprint(jobs[j]["cmd"], read, fp(need) if need else None)
+        return fps[j]
+    for j in jobs:
+        fp(j)
+    return fps

@@ -15,7 +15,8 @@ from .rules import REMOVED, RULES, WINDOWS
 
 FILE = "previous_verdicts.json"
 WORDS = {"**holds**": "holds", "**does not hold**": "does not hold", "**not comparable**": "not comparable",
-         "**undecided** (numbers missing)": "undecided", "not run yet": "not run yet"}
+         "**undecided** (numbers missing)": "undecided", "not run yet": "not run yet",
+         "stale (scene changed)": "stale"}
 
 
 def parse(md):

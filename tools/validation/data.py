@@ -9,14 +9,16 @@ from . import windows
 from .store import read_history
 
 NAN = float("nan")
+STALE = "stale: its scene changed since it was stored (not run again yet)"
 
 
 class Run:
-    """One member's stored results (entry: its store manifest entry, None: not run yet);
-    missing values read as NaN."""
+    """One member's stored results (entry: its current store manifest entry, None: not run
+    yet, or stale: stored from a scene that changed since, store.split); missing values read
+    as NaN."""
 
-    def __init__(self, store, exp, name, entry=None):
-        self.exp, self.name, self.job = exp, name, entry or {}
+    def __init__(self, store, exp, name, entry=None, stale=False):
+        self.exp, self.name, self.job, self.stale = exp, name, entry or {}, stale
         self.dir = os.path.join(store, exp, name)
         self.summary = None
         try:
@@ -85,6 +87,8 @@ class Run:
 
     def status_text(self):
         if self.summary is None:
+            if self.stale:
+                return STALE
             rc = self.job.get("rc")
             return "not run yet" if rc is None else f"error (exit {rc})"
         reason = self.summary.get("stop_reason", "")

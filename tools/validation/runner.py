@@ -5,8 +5,9 @@ Jobs: one `dem prepare` per specimen (OUT/specimens/KEY/), one `dem run` per mem
 OMP_WAIT_POLICY=passive, `jobs` at a time. The thread count is not part of a job's identity in
 the store: results are bit-identical for any count (ARCHITECTURE.md, determinism), so T > 1
 serves the last long jobs of a study. A job that ends goes into the committed store
-(store.py) at once; a job the store holds with the same command is done and skipped (one
-that failed is rerun only with retry_failed), so successive sessions continue the study. A stored specimen whose specimen.h5 is not in OUT
+(store.py) at once with the fingerprint of its scene (scenes.py); a job the store holds with
+the same command and fingerprint is done and skipped (one that failed is rerun only with
+retry_failed; one whose scene changed since is run again), so successive sessions continue the study. A stored specimen whose specimen.h5 is not in OUT
 (a new session) is prepared again when runs that need it remain. Runs whose specimen is
 ready start first (longest first), then new specimens, so a session that stops leaves few
 prepared specimens unused. max_hours: no job starts after that much wall time, running ones
@@ -19,7 +20,7 @@ import subprocess
 import time
 from datetime import datetime, timezone
 
-from . import store, studies
+from . import scenes, store, studies
 
 
 def now():
@@ -107,7 +108,8 @@ def run_jobs(jobs, out, store_dir, dem, n_jobs, retry_failed, max_hours, info, s
     manifest = store.load(store_dir)
     manifest.update(info)
     version = engine_version(dem)
-    st = states(jobs, store.current(manifest, jobs, out), retry_failed)
+    fps = scenes.job_fingerprints(jobs)   # the scenes as they are now (store.split)
+    st = states(jobs, store.current(manifest, jobs, out, fps), retry_failed)
     done = {j for j, s in st.items() if s == "ok"}
     todo = sorted((j for j, s in st.items() if s is None),
                   key=lambda j: (jobs[j]["kind"] != "run", -jobs[j]["est_s"]))
@@ -154,10 +156,11 @@ def run_jobs(jobs, out, store_dir, dem, n_jobs, retry_failed, max_hours, info, s
                 log.close()
                 del running[j]
                 wall = time.monotonic() - start
-                entry = dict(cmd=store.portable(jobs[j]["cmd"], out), rc=rc, wall_s=round(wall, 2),
+                entry = dict(cmd=store.portable(jobs[j]["cmd"], out), scene_fp=fps[j], rc=rc, wall_s=round(wall, 2),
                              ended=now(), engine_version=version, session=len(manifest["sessions"]))
                 prev = manifest["jobs"].get(j)
-                if prev and store.same_work(prev.get("cmd"), entry["cmd"]) and store.done(prev, jobs[j]):
+                if prev and store.same_work(prev.get("cmd"), entry["cmd"]) and \
+                        prev.get("scene_fp") == fps[j] and store.done(prev, jobs[j]):
                     # a specimen prepared again: its earlier preparations' wall times
                     entry["earlier_wall_s"] = prev.get("earlier_wall_s", []) + [prev.get("wall_s")]
                 store.put(store_dir, jobs[j], out, log.name, rc)

@@ -6,8 +6,9 @@ summary.json, a run's history columns that the report reads as history.csv.gz (a
 MAX_ROWS rows, evenly spaced), and, for a job that failed, the end of its log. Specimens
 (specimen.h5) are not stored: a later session prepares a specimen again when runs that need
 it remain. STORE/manifest.json: the sessions (start, end, wall time, command, engine
-version) and per job its command (binary as `dem`, the run folder as `OUT`), exit status,
-wall time, engine version and session; the report is written from the store alone.
+version) and per job its command (binary as `dem`, the run folder as `OUT`), the
+fingerprint of the scene it ran (`scene_fp`, scenes.py), exit status, wall time, engine
+version and session; the report is written from the store alone.
 """
 import gzip
 import json
@@ -17,6 +18,8 @@ import shlex
 import shutil
 
 import numpy as np
+
+from . import scenes
 
 # History columns the report's figures and rules read (sec_*.py).
 COLUMNS = ["time", "axial_strain", "radial_strain", "volumetric_strain", "distortional_strain",
@@ -70,11 +73,22 @@ def same_work(a, b):
     return a is not None and THREADS.sub("", a) == THREADS.sub("", b)
 
 
-def current(manifest, jobs, out):
-    """Store entries of `jobs` made by the command the study gives them now."""
+def split(manifest, jobs, out, fps=None):
+    """(current, stale) store entries of `jobs`. Current: made by the command the study gives
+    the job now (same_work) from a scene whose fingerprint (scenes.py: the resolved scene,
+    its --set and a run's specimen) equals the one recorded in the entry. Stale: the same
+    command but another or no recorded fingerprint, i.e. its scene changed since it was
+    stored; the report shows it as such and uses none of its results."""
+    fps = scenes.job_fingerprints(jobs) if fps is None else fps
     got = manifest.get("jobs", {})
-    return {j: got[j] for j, job in jobs.items()
-            if j in got and same_work(got[j].get("cmd"), portable(job["cmd"], out))}
+    same = [j for j, job in jobs.items() if j in got and same_work(got[j].get("cmd"), portable(job["cmd"], out))]
+    return ({j: got[j] for j in same if got[j].get("scene_fp") == fps[j]},
+            {j: got[j] for j in same if got[j].get("scene_fp") != fps[j]})
+
+
+def current(manifest, jobs, out, fps=None):
+    """Store entries of `jobs` made by the command and the scene the study gives them now."""
+    return split(manifest, jobs, out, fps)[0]
 
 
 def done(entry, job):

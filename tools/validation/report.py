@@ -149,12 +149,13 @@ def header(ctx, tier, store_dir):
     return lines
 
 
-def write(store_dir, out, jobs, tier, md_path, img_dir):
+def write(store_dir, out, jobs, tier, md_path, img_dir, fps=None):
     """The report of the whole tier (jobs) from store_dir; out: the run folder the jobs'
-    commands name (it only normalises them, store.portable)."""
+    commands name (it only normalises them, store.portable); fps: the jobs' scene
+    fingerprints (default: of the scenes now, scenes.job_fingerprints)."""
     manifest = store.load(store_dir)
     md_dir = os.path.dirname(os.path.abspath(md_path))
-    cur, stale = store.split(manifest, jobs, out)
+    cur, stale = store.split(manifest, jobs, out, fps)
     ctx = Ctx(store_dir, manifest, cur, jobs, Figures(img_dir, md_dir), stale)
     sections = []
     for fn in SECTIONS:  # in order, each visible to the later ones (F2 compares with T1)

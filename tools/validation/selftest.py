@@ -15,6 +15,10 @@ Usage: selftest.py WORK_DIR   (the e2e test Validation.ReportFromSyntheticRuns r
    and a different one outside it, and per new or tightened rule a case where it holds, one
    where it does not hold and one where a judged member is not comparable: a window read in
    the wrong place or a moved threshold fails here.
+5. Scene fingerprints (scenes.py, store.split): with one V9 scene given another value (read
+   through a patched reader, configs untouched) its stored member reads "stale" in the report
+   and D1-V9 does not use it; with a comment and spacing only, no fingerprint changes and no
+   member is stale; a run's fingerprint changes with its specimen's.
 Exit status 0 when all holds, 1 with the failed checks printed.
 """
 import json
@@ -27,7 +31,7 @@ import zlib
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from validation import changes, report, rules, runner, selfcases, store, studies  # noqa: E402
+from validation import changes, data, report, rules, runner, scenes, selfcases, store, studies  # noqa: E402
 
 
 def fake_run(path, rng):
@@ -135,6 +139,42 @@ def check_runner(work):
     return fails
 
 
+def check_fingerprints(st, out, jobs, full_text):
+    """Part 5: a changed value in v9_q400.toml makes its stored member stale; a comment and
+    spacing do not."""
+    scene = f"{studies.CONFIGS}/v9_q400.toml"
+
+    def patched(change):
+        return lambda rel: change(scenes.read_worktree(rel)) if rel == scene else scenes.read_worktree(rel)
+    value = patched(lambda b: b + b"\n[selftest]\nextra = 1\n")
+    comment = patched(lambda b: b.replace(b" = ", b"   =   ", 1) + b"\n# a comment only\n")
+    fails = []
+
+    def md(name, read):
+        path = os.path.join(out, name)
+        report.write(st, os.path.join(out, "runs"), jobs, "smoke", path, os.path.join(out, "img_" + name[:-3]),
+                     scenes.job_fingerprints(jobs, read))
+        return open(path).read()
+    text = md("validation_stale.md", value)
+    v9 = text.split("## V9:")[1].split("\n## ")[0]
+    row = next((line for line in v9.splitlines() if "| v9_q400 |" in line), "")
+    d1 = [line for line in text.splitlines() if "| D1-V9 |" in line]
+    if data.STALE not in row or f"Jobs done: {len(jobs) - 1} of {len(jobs)} in the store (0 failed, 1 stale" not in text:
+        fails.append("a changed value in v9_q400.toml did not make its stored member read stale")
+    # the stale member's s is not used: its place in the rule's list reads "-"
+    if not d1 or "**holds**" in d1[0] or "s = -, " not in d1[0]:
+        fails.append(f"D1-V9 judged with the stale member's results: {d1[:1]}")
+    if "s = -, " in next((line for line in full_text.splitlines() if "| D1-V9 |" in line), ""):
+        fails.append("D1-V9 lacks v9_q400's s in the complete report: the stale case proves nothing")
+    fp_comment = scenes.job_fingerprints(jobs, comment)
+    if fp_comment != scenes.job_fingerprints(jobs) or store.split(store.load(st), jobs, os.path.join(out, "runs"), fp_comment)[1]:
+        fails.append("a comment-only change in v9_q400.toml made a member stale")
+    run = next(j for j in jobs if j.startswith("run:V9/"))
+    if len({scenes.fingerprint(jobs[run]["cmd"], specimen_fp=x) for x in ("a", "b", None)}) != 3:
+        fails.append("a run's fingerprint does not change with its specimen's")
+    return fails
+
+
 def check_report(text, out, partial):
     fails = [f"no section {e.id}" for e in studies.EXPERIMENTS if f"## {e.id}:" not in text]
     fails += [f"missing figure {img}" for img in re.findall(r"!\[[^]]*\]\(([^)]+)\)", text)
@@ -161,6 +201,7 @@ def main(argv):
     out = argv[0]
     st = os.path.join(out, "store")
     jobs = runner.build_jobs("smoke", [], "dem", os.path.join(out, "runs"))
+    fps = scenes.job_fingerprints(jobs)
     manifest = {"tier": "smoke", "total_wall_s": 3.0, "jobs": {},
                 "sessions": [{"started": "start 1", "ended": "end 1", "wall_s": 1.0, "jobs_run": 60,
                               "command": "perf/validate --tier smoke --max-hours 1", "engine_version": "selftest"},
@@ -171,7 +212,7 @@ def main(argv):
         rng = np.random.default_rng(zlib.crc32(j.encode()))
         fake_run(store.job_dir(st, job, os.path.join(out, "runs")), rng)   # specimens too: their ball count
         manifest["jobs"][j] = dict(cmd=store.portable(job["cmd"], os.path.join(out, "runs")), rc=0,
-                                   wall_s=1.0, engine_version="selftest", session=2)
+                                   wall_s=1.0, engine_version="selftest", session=2, scene_fp=fps[j])
     manifest["jobs"]["prepare:v1_burgers_creep"]["earlier_wall_s"] = [1.0]
     v1 = manifest["jobs"]["run:V1/v1_burgers_creep"]   # a job run on two threads (--threads 2)
     v1["cmd"] = v1["cmd"].replace("--threads 1", "--threads 2")
@@ -196,6 +237,7 @@ def main(argv):
                  "## Windows and comparable rows", "(rule D1-V9: ", "local_s.png"):
         if want not in text:
             fails.append(f"validation.md lacks {want!r} (verdict changes, windows, differences)")
+    fails += check_fingerprints(st, out, jobs, text)
     n_fig = len(re.findall(r"!\[", text))
     n_verdicts = text.count("**holds**") + text.count("**does not hold**")
     # Part 2: E3, V7 and C1 not run, one T1 member and its specimen not run.

@@ -47,13 +47,15 @@ int main(int argc, char** argv) {
   CLI::App app{"asphalt-dem: discrete element engine for bituminous materials"};
   app.require_subcommand(1);
   int threads = 0;
+  // Kokkos' OpenMP backend holds a fixed pool of kMaxHostThreads thread slots (above it the
+  // process crashes in Kokkos::initialize): refused here with the bound in the message.
+  const CLI::Range kThreadRange(0, dem::kMaxHostThreads);
   app.add_option("--threads", threads,
                  "threads of the OpenMP backend (default: OMP_NUM_THREADS or all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kThreadRange);
 
   auto* cmd_info = app.add_subcommand("info", "engine and Kokkos versions, backends, threads");
-  cmd_info->add_option("--threads", threads, "threads of the OpenMP backend")
-      ->check(CLI::NonNegativeNumber);
+  cmd_info->add_option("--threads", threads, "threads of the OpenMP backend")->check(kThreadRange);
   std::string scene_path, out_dir, backend;
   std::vector<std::string> overrides;
   auto* cmd_run =
@@ -62,13 +64,15 @@ int main(int argc, char** argv) {
   cmd_run->add_option("--out", out_dir, "output directory (default: runs/<run.name>)");
   cmd_run->add_option("--set", overrides, "override a scene key: key.path=value (repeatable)");
   cmd_run->add_option("--backend", backend, "serial | openmp | cuda (overrides run.backend)");
-  cmd_run->add_option("--threads", threads, "threads of the OpenMP backend")
-      ->check(CLI::NonNegativeNumber);
+  cmd_run->add_option("--threads", threads, "threads of the OpenMP backend")->check(kThreadRange);
   std::string specimen;
   cmd_run
       ->add_option("--specimen", specimen,
                    "start from a prepared specimen (DIR/specimen.h5 of `dem prepare`)")
       ->check(CLI::ExistingFile);
+  bool allow_large = false;
+  cmd_run->add_flag("--allow-large", allow_large,
+                    "run a scene whose memory estimate exceeds the available memory");
   std::string checkpoint_every, resume_dir;
   cmd_run->add_option("--checkpoint-every", checkpoint_every,
                       "write OUT/checkpoint.h5 every N main-stage steps (N) or wall seconds (Ns)");
@@ -85,7 +89,9 @@ int main(int argc, char** argv) {
   cmd_prepare->add_option("--set", overrides, "override a scene key: key.path=value (repeatable)");
   cmd_prepare->add_option("--backend", backend, "serial | openmp | cuda (overrides run.backend)");
   cmd_prepare->add_option("--threads", threads, "threads of the OpenMP backend")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kThreadRange);
+  cmd_prepare->add_flag("--allow-large", allow_large,
+                        "prepare a scene whose memory estimate exceeds the available memory");
   std::vector<std::string> varies;
   auto* cmd_sweep = app.add_subcommand(
       "sweep", "run the Cartesian product of --vary values (one specimen where possible)");
@@ -95,8 +101,7 @@ int main(int argc, char** argv) {
       ->required();
   cmd_sweep->add_option("--out", out_dir, "sweep directory (default: runs/<run.name>-sweep)");
   cmd_sweep->add_option("--set", overrides, "override a scene key for every member");
-  cmd_sweep->add_option("--threads", threads, "threads of the OpenMP backend")
-      ->check(CLI::NonNegativeNumber);
+  cmd_sweep->add_option("--threads", threads, "threads of the OpenMP backend")->check(kThreadRange);
   std::string tradeoff_vary, tradeoff_reference;
   double transient = -1;
   auto* cmd_tradeoff = app.add_subcommand(
@@ -114,7 +119,7 @@ int main(int argc, char** argv) {
   cmd_tradeoff->add_option("--out", out_dir, "directory (default: runs/<run.name>-tradeoff)");
   cmd_tradeoff->add_option("--set", overrides, "override a scene key for every member");
   cmd_tradeoff->add_option("--threads", threads, "threads of the OpenMP backend")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kThreadRange);
   auto* cmd_check = app.add_subcommand("check", "validate a scene file and exit");
   cmd_check->add_option("scene", scene_path, "scene file (TOML)")
       ->required()
@@ -221,12 +226,14 @@ int main(int argc, char** argv) {
     dem::RunOptions opt;
     if (*cmd_prepare) {
       opt.out_dir = out_dir.empty() ? "runs/" + scene->run.name + "-specimen" : out_dir;
+      opt.allow_large = allow_large;
       dem::prepare_scene(*scene, opt);
       return 0;
     }
     opt.out_dir = out_dir.empty() ? "runs/" + scene->run.name : out_dir;
     opt.specimen = specimen;
     opt.resume = !resume_dir.empty();
+    opt.allow_large = allow_large;
     opt.checkpoint_every_steps = every->steps;
     opt.checkpoint_every_seconds = every->seconds;
     dem::driver::catch_stop_signals();

@@ -2,6 +2,7 @@
 // SIGINT/SIGTERM handler that asks a run to stop with a checkpoint (src/run/run_scene.hpp).
 #pragma once
 
+#include <charconv>
 #include <csignal>
 #include <cstdint>
 #include <filesystem>
@@ -25,7 +26,13 @@ inline CheckpointEvery parse_checkpoint_every(const std::string& text) {
   if (text.empty()) return every;
   static const std::regex steps("^[0-9]+$"), seconds("^([0-9]+(\\.[0-9]*)?)s$");
   std::smatch m;
-  if (std::regex_match(text, steps)) every.steps = std::stoll(text);
+  if (std::regex_match(text, steps)) {
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), every.steps);
+    if (ec != std::errc() || end != text.data() + text.size())
+      throw std::invalid_argument("--checkpoint-every: " + text +
+                                  " steps is out of range (at most " + std::to_string(INT64_MAX) +
+                                  ")");
+  }
   if (std::regex_match(text, m, seconds)) every.seconds = std::stod(m[1].str());
   if (every.steps <= 0 && !(every.seconds > 0))
     throw std::invalid_argument(

@@ -1,12 +1,23 @@
 #include "engine/kokkos_runtime.hpp"
 
 #include <cstdlib>
+#include <stdexcept>
+#include <string>
 
 #include <Kokkos_Core.hpp>
 
 namespace dem {
 
+#if defined(KOKKOS_ENABLE_OPENMP) && KOKKOS_VERSION < 40000
+static_assert(Kokkos::Impl::OpenMPExec::MAX_THREAD_COUNT == kMaxHostThreads,
+              "kMaxHostThreads must be Kokkos' OpenMP thread pool size");
+#endif
+
 KokkosRuntime::KokkosRuntime(int threads) {
+  if (threads > kMaxHostThreads)
+    throw std::invalid_argument("--threads " + std::to_string(threads) + ": at most " +
+                                std::to_string(kMaxHostThreads) +
+                                " threads (the OpenMP backend's thread pool)");
   // Kokkos' OpenMP backend warns without these; spread threads over cores by default.
   setenv("OMP_PROC_BIND", "spread", 0);
   setenv("OMP_PLACES", "threads", 0);

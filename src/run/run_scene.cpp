@@ -22,7 +22,9 @@
 #include "protocol/prepare_stage.hpp"
 #include "protocol/scene_setup.hpp"
 #include "run/checkpoint_file.hpp"
+#include "run/memory_budget.hpp"
 #include "run/precision.hpp"
+#include "run/resume_scene_check.hpp"
 #include "run/sample_gauges.hpp"
 #include "run/sample_results.hpp"
 #include "run/specimen_stage.hpp"
@@ -249,6 +251,14 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   const std::string checkpoint_path = opt.out_dir + "/checkpoint.h5";
   const Say say = progress_printer(opt);
 
+  // Every input is validated and the directory claimed (locked) before any work and before
+  // any file in it is touched: a refused run leaves an existing run directory as it was.
+  std::optional<Specimen> specimen;
+  if (!opt.resume && !opt.specimen.empty()) specimen = read_specimen(opt.specimen);
+  if (!opt.resume)
+    check_memory_budget(scene, specimen ? static_cast<std::int64_t>(specimen->balls.x.size()) : 0,
+                        opt.allow_large);
+  const RunDirectoryLock lock(opt.out_dir);
   const auto t0 = std::chrono::steady_clock::now();
   std::optional<RunCheckpoint> resumed;
   if (opt.resume) {
@@ -260,12 +270,14 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
           "was changed in {}",
           opt.out_dir, checkpoint_path, e.what(), opt.out_dir));
     }
+    check_resume_scene(resumed->scene, show_scene(scene), opt.out_dir + "/scene.toml",
+                       checkpoint_path);
     say(fmt::format("resuming {} at step {} of the main stage (t = {:.6g} s)", opt.out_dir,
                     resumed->stage.done, resumed->engine.time));
   }
-  SpecimenBuild built = resumed                ? resume_specimen(scene, backend, *resumed)
-                        : opt.specimen.empty() ? build_specimen(scene, backend, say)
-                                               : load_specimen(scene, backend, opt.specimen, say);
+  SpecimenBuild built = resumed    ? resume_specimen(scene, backend, *resumed)
+                        : specimen ? load_specimen(scene, backend, *specimen, opt.specimen, say)
+                                   : build_specimen(scene, backend, say);
   Engine& engine = *built.engine;
   // A fixed timestep above the critical one is bad input: refuse it before any output.
   if (!resumed) choose_timestep(engine, scene.timestep, false);
@@ -296,7 +308,6 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
           opt.out_dir, checkpoint_path, opt.out_dir, e.what()));
     }
   }
-  prepare_run_directory(opt.out_dir);
   // The resolved scene (extends, overrides and defaults applied): `dem run` can rerun it.
   write_text_file_atomically(opt.out_dir + "/scene.toml", show_scene(scene));
   HistoryWriter history =
@@ -553,9 +564,10 @@ JsonValue prepare_scene(const Scene& scene, const RunOptions& opt) {
   const Backend backend = parse_backend(scene.run.backend);
   const Say say = progress_printer(opt);
   if (scene.clumps.enabled) throw std::invalid_argument(kNoClumpSpecimens);
+  check_memory_budget(scene, 0, opt.allow_large);
+  const RunDirectoryLock lock(opt.out_dir);
   const auto t0 = std::chrono::steady_clock::now();
   SpecimenBuild built = build_specimen(scene, backend, say);
-  prepare_run_directory(opt.out_dir);
   write_text_file_atomically(opt.out_dir + "/scene.toml", show_scene(scene));
   JsonValue summary = summary_header(scene, backend, built.engine->ball_count());
   for (const auto& [key, value] : built.preparation.as_object()) summary[key] = value;

@@ -22,7 +22,8 @@ struct RunOptions {
   // which have no checkpoint) they end the process at once.
   std::int64_t checkpoint_every_steps = 0;
   double checkpoint_every_seconds = 0;
-  bool resume = false;  // go on from out_dir/checkpoint.h5 (the scene: out_dir/scene.toml)
+  bool resume = false;       // go on from out_dir/checkpoint.h5 (the scene: out_dir/scene.toml)
+  bool allow_large = false;  // run a scene above the available memory (check_memory_budget)
 };
 
 // The signal that asked the run to stop (0: none); set from a signal handler, read at every

@@ -170,10 +170,9 @@ SpecimenBuild build_specimen(const Scene& scene, Backend backend, const Say& say
   return b;
 }
 
-SpecimenBuild load_specimen(const Scene& scene, Backend backend, const std::string& path,
-                            const Say& say) {
+SpecimenBuild load_specimen(const Scene& scene, Backend backend, const Specimen& s,
+                            const std::string& path, const Say& say) {
   if (scene.clumps.enabled) throw std::invalid_argument(kNoClumpSpecimens);
-  const Specimen s = read_specimen(path);
   SpecimenBuild b;
   b.source = path;
   std::vector<WallState> walls = scene_walls(scene);

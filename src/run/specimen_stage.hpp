@@ -10,6 +10,7 @@
 
 #include "engine/engine.hpp"
 #include "output/json_writer.hpp"
+#include "output/specimen_file.hpp"
 #include "protocol/clump_specimen.hpp"
 #include "protocol/contact_stage.hpp"
 #include "protocol/pack_stage.hpp"
@@ -39,10 +40,11 @@ SpecimenBuild build_specimen(const Scene& scene, Backend backend, const Say& say
 inline constexpr const char* kNoClumpSpecimens =
     "clumps.enabled = true: clump specimens are not stored in specimen files yet; run the C1 "
     "scene with `dem run` (it prepares its own specimen), without --specimen";
-// The balls, walls and bonds of `path` with the scene's materials, contact model and
-// bonds (strengths drawn from the scene's [bonds]; bond removal applied per the scene).
-SpecimenBuild load_specimen(const Scene& scene, Backend backend, const std::string& path,
-                            const Say& say);
+// The balls, walls and bonds of specimen `s` (read_specimen of `path`, validated there) with
+// the scene's materials, contact model and bonds (strengths drawn from the scene's [bonds];
+// bond removal applied per the scene).
+SpecimenBuild load_specimen(const Scene& scene, Backend backend, const Specimen& s,
+                            const std::string& path, const Say& say);
 
 struct RunCheckpoint;
 // A resumed run (`dem run --resume`): the engine of the scene's law with the checkpoint's

@@ -565,11 +565,8 @@ Scene load_scene_file(const std::string& path, const std::vector<std::string>& o
   if (!std::filesystem::is_regular_file(path, ec))
     throw SceneError(path, "", "a scene file",
                      std::filesystem::exists(path, ec) ? "not a regular file" : "no such file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in.is_open()) throw SceneError(path, "", "a readable scene file", "no read permission");
-  std::ostringstream text;
-  text << in.rdbuf();
-  toml::table root = scene_detail::parse_document(text.str(), path);
+  toml::table root =
+      scene_detail::parse_document(scene_detail::read_scene_text(path, path, ""), path);
   scene_detail::resolve_extends(root, path);
   return load_document(std::move(root), path, overrides);
 }

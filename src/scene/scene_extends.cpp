@@ -3,7 +3,10 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <system_error>
 #include <utility>
@@ -52,15 +55,32 @@ void merge_into(toml::table& base, toml::table& derived) {
   }
 }
 
+}  // namespace
+
+std::string read_scene_text(const std::filesystem::path& path, const std::string& file,
+                            const std::string& key) {
+  const std::string what = "a readable scene file";
+  std::ifstream in(path, std::ios::binary);
+  if (!in.is_open())
+    throw SceneError(
+        file, key, what,
+        fmt::format("{} (cannot be opened: {})", in_quotes(path.string()), std::strerror(errno)));
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad())
+    throw SceneError(
+        file, key, what,
+        fmt::format("{} (read error: {})", in_quotes(path.string()), std::strerror(errno)));
+  return text;
+}
+
+namespace {
+
 toml::table read_base(const std::filesystem::path& base, const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(base, ec))
     throw SceneError(file.string(), "extends", "the path of a scene file, relative to this file",
                      fmt::format("{} ({})", in_quotes(base.string()), "no such file"));
-  std::ifstream in(base, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_document(text.str(), base.string());
+  return parse_document(read_scene_text(base, file.string(), "extends"), base.string());
 }
 
 void resolve(toml::table& root, const std::filesystem::path& file,

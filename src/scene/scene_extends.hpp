@@ -11,6 +11,12 @@
 
 namespace dem::scene_detail {
 
+// The text of scene file `path`; a file that cannot be opened or read (permissions, a
+// directory, an I/O error) is a SceneError naming `file` and `key` (the referring scene and
+// "extends" for a base; `path` and "" for a top-level scene), never an empty scene.
+std::string read_scene_text(const std::filesystem::path& path, const std::string& file,
+                            const std::string& key);
+
 // The TOML document of a scene; a syntax error is a SceneError with line and column.
 toml::table parse_document(std::string_view text, const std::string& source);
 

@@ -378,7 +378,7 @@ TEST_F(OutputTest, RunDirectoryIsCreatedAndChecked) {
   std::ofstream(plain) << "x";
   expect_error_naming([&] { dem::prepare_run_directory(plain); }, "not a directory");
   expect_error_naming([&] { dem::prepare_run_directory(plain + "/sub"); }, plain);
-  EXPECT_THROW(dem::prepare_run_directory(""), std::runtime_error);
+  EXPECT_THROW(dem::prepare_run_directory(""), std::invalid_argument);
 }
 
 TEST_F(OutputTest, RunDirectoryMustBeWritable) {

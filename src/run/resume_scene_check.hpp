@@ -1,0 +1,21 @@
+// `dem run --resume DIR`: the scene a run goes on with (DIR/scene.toml with the --set
+// overrides) must be the one its checkpoint recorded (RunCheckpoint::scene, show_scene of
+// the scene the run started with), except for the keys an extension may change. A
+// hand-edited DIR/scene.toml with other physics would silently mix two models in one run.
+#pragma once
+
+#include <string>
+
+namespace dem {
+
+// The [run] keys a resumed run may change: its length (run.steps, run.time,
+// run.max_axial_strain) and run.backend (results are bit-identical across backends).
+bool resume_may_change(const std::string& section, const std::string& key);
+
+// Compares two show_scene texts key by key (comments aside); throws std::invalid_argument
+// naming `scene_file`, the first differing key and both values when a key outside
+// resume_may_change differs.
+void check_resume_scene(const std::string& recorded, const std::string& current,
+                        const std::string& scene_file, const std::string& checkpoint_file);
+
+}  // namespace dem

@@ -17,16 +17,17 @@ TEST(CliBounds, ThreadsAboveTheBackendLimitAreRefused) {
     const DemResult r = run_dem(args);
     EXPECT_EQ(r.status, 2) << r.describe();
     EXPECT_NE(r.err.find(std::to_string(kMaxHostThreads)), std::string::npos) << r.err;
-    EXPECT_EQ(r.err.find("1.8e+308"), std::string::npos) << r.err;
-    EXPECT_EQ(r.err.find("1.8e308"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("179769"), std::string::npos) << r.err;
   }
 }
 
 TEST(CliBounds, NegativeThreadsMessageHasNoHugeBound) {
   const DemResult r = run_dem({"info", "--threads", "-3"});
   EXPECT_EQ(r.status, 2) << r.describe();
-  EXPECT_EQ(r.err.find("e+308"), std::string::npos) << r.err;
-  EXPECT_EQ(r.err.find("e308"), std::string::npos) << r.err;
+  // The old bound, DBL_MAX, printed in full (309 digits) or as 1.8e308.
+  for (const char* huge : {"179769", "e+308", "e308"})
+    EXPECT_EQ(r.err.find(huge), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(std::to_string(kMaxHostThreads)), std::string::npos) << r.err;
 }
 
 TEST(CliBounds, CheckpointEveryBeyondInt64IsARangeError) {

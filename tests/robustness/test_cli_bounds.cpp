@@ -21,6 +21,14 @@ TEST(CliBounds, ThreadsAboveTheBackendLimitAreRefused) {
   }
 }
 
+#ifdef DEM_BACKEND_OPENMP
+TEST(CliBounds, DefaultThreadCountAboveTheBackendLimitIsRefused) {
+  const DemResult r = run_dem({"info"}, {{"OMP_NUM_THREADS", "600"}});
+  EXPECT_EQ(r.status, 2) << r.describe();
+  EXPECT_NE(r.err.find("--threads"), std::string::npos) << r.err;
+}
+#endif
+
 TEST(CliBounds, NegativeThreadsMessageHasNoHugeBound) {
   const DemResult r = run_dem({"info", "--threads", "-3"});
   EXPECT_EQ(r.status, 2) << r.describe();

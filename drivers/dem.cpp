@@ -102,6 +102,7 @@ int main(int argc, char** argv) {
   cmd_sweep->add_option("--out", out_dir, "sweep directory (default: runs/<run.name>-sweep)");
   cmd_sweep->add_option("--set", overrides, "override a scene key for every member");
   cmd_sweep->add_option("--threads", threads, "threads of the OpenMP backend")->check(kThreadRange);
+  cmd_sweep->add_flag("--allow-large", allow_large, "run members above the memory estimate");
   std::string tradeoff_vary, tradeoff_reference;
   double transient = -1;
   auto* cmd_tradeoff = app.add_subcommand(
@@ -120,6 +121,7 @@ int main(int argc, char** argv) {
   cmd_tradeoff->add_option("--set", overrides, "override a scene key for every member");
   cmd_tradeoff->add_option("--threads", threads, "threads of the OpenMP backend")
       ->check(kThreadRange);
+  cmd_tradeoff->add_flag("--allow-large", allow_large, "run members above the memory estimate");
   auto* cmd_check = app.add_subcommand("check", "validate a scene file and exit");
   cmd_check->add_option("scene", scene_path, "scene file (TOML)")
       ->required()
@@ -190,6 +192,7 @@ int main(int argc, char** argv) {
       const dem::Scene base = load(scene_path, overrides);
       sweep->out_dir = out_dir.empty() ? "runs/" + base.run.name + "-sweep" : out_dir;
       sweep->threads = threads;
+      sweep->allow_large = allow_large;
       wanted_precision = base.run.precision;
     }
     std::optional<dem::TradeoffOptions> tradeoff;
@@ -204,6 +207,7 @@ int main(int argc, char** argv) {
       const dem::Scene base = load(scene_path, overrides);
       tradeoff->sweep.out_dir = out_dir.empty() ? "runs/" + base.run.name + "-tradeoff" : out_dir;
       tradeoff->sweep.threads = threads;
+      tradeoff->sweep.allow_large = allow_large;
       wanted_precision = base.run.precision;
     }
     if (dem::needs_other_precision(wanted_precision))

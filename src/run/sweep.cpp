@@ -11,6 +11,7 @@
 #include "output/json_reader.hpp"
 #include "output/json_writer.hpp"
 #include "output/run_directory.hpp"
+#include "run/memory_budget.hpp"
 #include "run/precision.hpp"
 #include "scene/load_scene.hpp"
 
@@ -35,6 +36,7 @@ RunOutcome run_in_sibling(const SweepOptions& o, const SweepMember& m, const Sce
   args.insert(args.end(), {"--out", opt.out_dir});
   if (!opt.specimen.empty()) args.insert(args.end(), {"--specimen", opt.specimen});
   if (o.threads > 0) args.insert(args.end(), {"--threads", std::to_string(o.threads)});
+  if (o.allow_large) args.push_back("--allow-large");
   const std::string binary = precision_binary(scene.run.precision);
   fmt::print("sweep: run.precision = \"{}\": running {}\n", scene.run.precision, binary);
   RunOutcome r;
@@ -153,8 +155,11 @@ int run_sweep(const SweepOptions& o, std::vector<SweepResult>* results) {
       throw std::invalid_argument(
           "dem sweep: clumps.enabled = true scenes cannot share a specimen file; vary a key "
           "that changes the specimen or run the members one by one");
+  // The memory bound of every member before the first runs (issue 34, defect 9).
+  for (const Scene& s : scenes) check_memory_budget(s, 0, o.allow_large);
   prepare_run_directory(o.out_dir);
   RunOptions base;
+  base.allow_large = o.allow_large;
   if (sweep_reuses_specimen(o.axes) && load(o, {}).prepare.enabled) {
     base.out_dir = o.out_dir + "/specimen";
     fmt::print("sweep: {} members from one specimen ({})\n", members.size(), base.out_dir);

@@ -37,7 +37,8 @@ struct SweepOptions {
   std::vector<std::string> overrides;  // --set, applied to every member
   std::vector<SweepAxis> axes;
   std::string out_dir;
-  int threads = 0;  // --threads of members run by the sibling executable (run.precision)
+  int threads = 0;           // --threads of members run by the sibling executable (run.precision)
+  bool allow_large = false;  // --allow-large: members above the memory bound run anyway
 };
 // What one member ran: its run directory and outcome (summary.json as written).
 struct SweepResult {

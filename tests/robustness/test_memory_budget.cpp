@@ -58,5 +58,16 @@ TEST(MemoryBudget, TinyRadiusIsRefusedByTheCliBeforePacking) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// A sweep checks every member before the first one runs.
+TEST(MemoryBudget, SweepAboveTheBoundIsRefusedBeforeAnyMember) {
+  if (available_memory_bytes() > 1e12) GTEST_SKIP() << "2e9 balls fit this machine";
+  const fs::path out = e2e::test_dir() / "sweep";
+  const DemResult r = run_dem({"sweep", e2e::compress_smoke(), "--out", out.string(), "--vary",
+                               "material.friction=0.3,0.5", "--set", "pack.count=2000000000"});
+  EXPECT_EQ(r.status, 2) << r.describe();
+  EXPECT_NE(r.err.find("--allow-large"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 }  // namespace
 }  // namespace dem::robustness

@@ -140,6 +140,16 @@ void write_double_attribute(hid_t obj, const std::string& name, double value,
   check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value), "write attribute " + name, file);
 }
 
+void write_int_attribute(hid_t obj, const std::string& name, std::int64_t value,
+                         const std::string& file) {
+  delete_attribute_if_present(obj, name, file);
+  const Handle space = check_id(H5Screate(H5S_SCALAR), Kind::dataspace, "H5Screate", file);
+  const Handle attr =
+      check_id(H5Acreate2(obj, name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+               Kind::attribute, "create attribute " + name, file);
+  check(H5Awrite(attr.get(), H5T_NATIVE_INT64, &value), "write attribute " + name, file);
+}
+
 // Parent groups of "a/b/c" are created as needed (link creation property).
 Handle create_dataset(hid_t file, const std::string& name, hid_t type, hid_t space,
                       const std::string& path) {

@@ -60,6 +60,8 @@ void write_string_attribute(hid_t obj, const std::string& name, const std::strin
                             const std::string& file);
 void write_double_attribute(hid_t obj, const std::string& name, double value,
                             const std::string& file);
+void write_int_attribute(hid_t obj, const std::string& name, std::int64_t value,
+                         const std::string& file);
 Handle open_file_read(const std::string& path);   // read-only
 Handle open_file_write(const std::string& path);  // read-write, must exist
 

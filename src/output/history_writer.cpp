@@ -409,6 +409,22 @@ double HistoryWriter::read_double_attribute(const std::string& path, const std::
   return value;
 }
 
+std::int64_t HistoryWriter::read_int_attribute(const std::string& path, const std::string& name) {
+  const Handle file = h5::open_file_read(path);
+  const Handle attr = open_attribute(file.get(), ".", name, path);
+  const Handle ftype = check_id(H5Aget_type(attr.get()), Kind::datatype, "H5Aget_type", path);
+  if (H5Tget_class(ftype.get()) != H5T_INTEGER)
+    throw std::runtime_error("history '" + path + "': attribute " + name + " is not an integer");
+  std::int64_t value = 0;
+  check(H5Aread(attr.get(), H5T_NATIVE_INT64, &value), "read attribute " + name, path);
+  return value;
+}
+
+bool HistoryWriter::has_attribute(const std::string& path, const std::string& name) {
+  const Handle file = h5::open_file_read(path);
+  return h5::check_tri(H5Aexists(file.get(), name.c_str()), "H5Aexists " + name, path);
+}
+
 std::vector<std::string> HistoryWriter::list_datasets(const std::string& path) {
   const Handle file = h5::open_file_read(path);
   std::vector<std::string> names;

@@ -65,6 +65,8 @@ class HistoryWriter {
   static std::string read_units(const std::string& path, const std::string& name);
   static std::string read_string_attribute(const std::string& path, const std::string& name);
   static double read_double_attribute(const std::string& path, const std::string& name);
+  static std::int64_t read_int_attribute(const std::string& path, const std::string& name);
+  static bool has_attribute(const std::string& path, const std::string& name);
   // Every dataset's path, without the leading '/', sorted.
   static std::vector<std::string> list_datasets(const std::string& path);
 

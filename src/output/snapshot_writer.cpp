@@ -27,8 +27,8 @@ SnapshotWriter::SnapshotWriter(const std::string& run_dir, int kept) : dir_(run_
     Entry e;
     e.file = fmt::format("snapshots/snap_{:06d}.h5", k);
     const std::string path = (fs::path(run_dir) / e.file).string();
-    e.time = std::stod(HistoryWriter::read_string_attribute(path, "time"));
-    e.step = std::stoll(HistoryWriter::read_string_attribute(path, "step"));
+    e.time = HistoryWriter::read_double_attribute(path, "time");
+    e.step = HistoryWriter::read_int_attribute(path, "step");
     e.balls = static_cast<int>(HistoryWriter::read_column(path, "balls/radius").size());
     e.contacts = static_cast<int>(HistoryWriter::read_column(path, "contacts/shear_force").size());
     e.walls = static_cast<int>(HistoryWriter::read_column(path, "walls/radius").size());
@@ -42,17 +42,19 @@ SnapshotWriter::SnapshotWriter(const std::string& run_dir, int kept) : dir_(run_
 }
 
 void SnapshotWriter::write(const Engine& engine) {
-  const std::vector<Vec3> x = engine.positions(), v = engine.velocities();
+  const std::vector<Vec3> x = engine.positions(), v = engine.velocities(),
+                          w = engine.angular_velocities();
   const std::vector<double> r = engine.radii();
   const std::vector<int> clump = engine.clump_ids(), counts = engine.contact_counts();
   const auto contacts = engine.contacts();
-  std::vector<double> pos, vel, force, fn, fs_;
+  std::vector<double> pos, vel, spin, force, fn, fs_;
   std::vector<std::int64_t> clump_id(clump.begin(), clump.end()),
       n_contacts(counts.begin(), counts.end());
   std::vector<std::int64_t> link, bond, tension;
   for (std::size_t b = 0; b < x.size(); ++b) {
     pos.insert(pos.end(), x[b].begin(), x[b].end());
     vel.insert(vel.end(), v[b].begin(), v[b].end());
+    spin.insert(spin.end(), w[b].begin(), w[b].end());
   }
   for (const auto& c : contacts) {
     double n[3], len2 = 0;
@@ -90,6 +92,7 @@ void SnapshotWriter::write(const Engine& engine) {
   f.write("balls/position", "m", pos, 3);
   f.write("balls/radius", "m", r);
   f.write("balls/velocity", "m/s", vel, 3);
+  f.write("balls/spin", "rad/s", spin, 3);
   f.write_int("balls/clump", "1 (-1: free ball)", clump_id);
   f.write_int("balls/contacts", "1", n_contacts);
   f.write_int("contacts/connectivity", "ball index", link, 2);
@@ -102,8 +105,8 @@ void SnapshotWriter::write(const Engine& engine) {
   f.write("walls/normal", "1", wnormal, 3);
   f.write("walls/radius", "m", wradius);
   f.write_int("walls/active", "1", wactive);
-  f.set_attribute("time", fmt::format("{:.17g}", e.time));
-  f.set_attribute("step", std::to_string(e.step));
+  f.set_attribute("time", e.time);
+  f.set_attribute("step", e.step);
   f.close();
   entries_.push_back(e);
   write_xdmf();
@@ -149,6 +152,7 @@ void SnapshotWriter::write_xdmf() const {
     x += attribute("radius", "Scalar", "Node", item(e.file, "balls/radius", n, "Float", 8));
     x += attribute("velocity", "Vector", "Node",
                    item(e.file, "balls/velocity", n + " 3", "Float", 8));
+    x += attribute("spin", "Vector", "Node", item(e.file, "balls/spin", n + " 3", "Float", 8));
     x += attribute("clump", "Scalar", "Node", item(e.file, "balls/clump", n, "Int", 8));
     x += attribute("contacts", "Scalar", "Node", item(e.file, "balls/contacts", n, "Int", 8));
     x += "      </Grid>\n";

@@ -2,15 +2,17 @@
 // DIR/snapshots/snap_NNNNNN.h5, written whole and renamed into place, and after each one
 // DIR/snapshots.xdmf is rewritten (temporary file, rename) to list them all as a time series,
 // so an interrupted run leaves a valid series. Each snapshot holds
-//   balls/position (n, 3) m, radius (n) m, velocity (n, 3) m/s, clump (n) (-1: free ball),
+//   balls/position (n, 3) m, radius (n) m, velocity (n, 3) m/s, spin (n, 3) rad/s (angular
+//     velocity), clump (n) (-1: free ball),
 //     contacts (n) (ball-ball and ball-wall contacts);
 //   contacts/connectivity (m, 2) ball indices, force (m, 3) N on the second ball,
 //     normal_force (m) N (positive in compression, negative in tension: force . n, n from the
 //     first ball to the second), shear_force (m) N, bond (m) (0 none, 1 bonded, 2 broken,
 //     3 removed), tension (m) (1 where normal_force < 0);
 //   walls/point (w, 3) m, normal (w, 3), radius (w) m, active (w);
-// and attributes time (s) and step. The XDMF file shows the balls as points (radius,
-// velocity, clump, contacts) and the contacts as two-node lines between ball centres.
+// and the numeric attributes time (s, float64) and step (int64). Velocities and spins are
+// the engine's (half-step, SPEC 3). The XDMF file shows the balls as points (radius,
+// velocity, spin, clump, contacts) and the contacts as two-node lines between ball centres.
 // Host-only.
 #pragma once
 

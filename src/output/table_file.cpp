@@ -22,6 +22,7 @@ struct TableFile::Impl {
   Handle file;
   std::uint64_t hash = 0;  // XOR of the items' hashes: independent of their order
   std::string hashed_attributes;
+  std::string hashed_numbers;  // names of the numeric attributes
 };
 
 namespace {
@@ -99,9 +100,24 @@ void TableFile::set_attribute(const std::string& name, const std::string& value)
   impl_->hashed_attributes += name + "\n";
 }
 
+void TableFile::set_attribute(const std::string& name, double value) {
+  h5::write_double_attribute(impl_->file.get(), name, value, impl_->tmp);
+  impl_->hash ^= item_hash("@" + name, &value, sizeof value);
+  impl_->hashed_numbers += name + "\n";
+}
+
+void TableFile::set_attribute(const std::string& name, std::int64_t value) {
+  h5::write_int_attribute(impl_->file.get(), name, value, impl_->tmp);
+  impl_->hash ^= item_hash("@" + name, &value, sizeof value);
+  impl_->hashed_numbers += name + "\n";
+}
+
 void TableFile::close() {
   h5::write_string_attribute(impl_->file.get(), "hashed_attributes", impl_->hashed_attributes,
                              impl_->tmp);
+  if (!impl_->hashed_numbers.empty())
+    h5::write_string_attribute(impl_->file.get(), "hashed_number_attributes", impl_->hashed_numbers,
+                               impl_->tmp);
   h5::write_string_attribute(impl_->file.get(), "content_hash", hex(impl_->hash), impl_->tmp);
   check(H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL), "H5Fflush", impl_->tmp);
   impl_->file.close(impl_->tmp);
@@ -124,6 +140,18 @@ void TableFile::verify(const std::string& path) {
   for (std::string name; std::getline(names, name);) {
     const std::string value = H::read_string_attribute(path, name);
     hash ^= item_hash("@" + name, value.data(), value.size());
+  }
+  if (H::has_attribute(path, "hashed_number_attributes")) {
+    std::istringstream numbers(H::read_string_attribute(path, "hashed_number_attributes"));
+    for (std::string name; std::getline(numbers, name);) {
+      try {
+        const double v = H::read_double_attribute(path, name);
+        hash ^= item_hash("@" + name, &v, sizeof v);
+      } catch (const std::runtime_error&) {  // an integer attribute
+        const std::int64_t v = H::read_int_attribute(path, name);
+        hash ^= item_hash("@" + name, &v, sizeof v);
+      }
+    }
   }
   const std::string stored = H::read_string_attribute(path, "content_hash");
   if (stored != hex(hash))

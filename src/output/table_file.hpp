@@ -25,6 +25,9 @@ class TableFile {
   void write_int(const std::string& name, const std::string& units,
                  std::span<const std::int64_t> values, int width = 1);
   void set_attribute(const std::string& name, const std::string& value);
+  // Numeric attributes (float64, int64), hashed by their bytes.
+  void set_attribute(const std::string& name, double value);
+  void set_attribute(const std::string& name, std::int64_t value);
   // Flushes, closes and renames the temporary file to `path`. The file gets a content hash
   // of every dataset and attribute (attributes content_hash, hashed_attributes).
   void close();

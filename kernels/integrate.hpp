@@ -5,7 +5,9 @@
 // Fused so a step costs one pass over the balls: the affine remap of a deforming periodic
 // box is applied here too (`box` is the box after this step's deformation). Returns the
 // largest squared displacement since the last neighbour build (the rebuild trigger).
-// Members of clumps only get their force and moment here; move_clumps moves them.
+// Members of clumps only get their force and moment here; move_clumps moves them. Fixed
+// balls (body kFixedBody) get them too and never move; `has_clumps` is set for either, so
+// that the generic loop, which knows both, runs.
 // The net force and moment of a free ball are stored only when `mp.store_forces` is set (the
 // last step before the engine is read): nothing inside a step reads them, and at 1e6 balls
 // the two stores are 5 % of the memory traffic.
@@ -86,6 +88,13 @@ double integrate(const Exec& exec, const ParticleViews& p, const PairData& set,
     if (p.body(b) >= 0) {  // clump member: gravity acts on the clump's mass
       store3(p.f, b, f);
       store3(p.m, b, m);
+      return;
+    }
+    if (p.body(b) == kFixedBody) {  // a fixed ball: its forces are kept, it never moves
+      if (mp.store_forces) {
+        store3(p.f, b, f);
+        store3(p.m, b, m);
+      }
       return;
     }
     f = f + mb * V3{mp.gravity[0], mp.gravity[1], mp.gravity[2]};

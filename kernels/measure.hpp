@@ -139,7 +139,7 @@ WallSums wall_sums(const Exec& exec, const ParticleViews& p, const WallParams& w
         acc[3] +=
             w.type == kPlaten ? -(fw.x * w.n[0] + fw.y * w.n[1] + fw.z * w.n[2]) : dot(fw, c.n);
         acc[4] += 1.0;
-        acc[5] += law.stored_energy(hist, b, c.overlap);
+        acc[5] += law.stored_energy(hist, b, c.overlap, p.radius(b));
         acc[6] += norm(fw);
       });
   WallSums out;

@@ -9,6 +9,8 @@
 
 namespace dem {
 
+inline constexpr int kFixedBody = -2;
+
 struct ParticleViews {
   int n = 0;
   Kokkos::View<int*, MemSpace> gid;
@@ -21,7 +23,8 @@ struct ParticleViews {
   RealView radius;   // m
   RealView mass;     // kg (density scaling applied)
   RealView inertia;  // kg m^2, 2/5 m R^2 for a sphere
-  IntView body;      // clump of the ball (kernels/clump_motion.hpp), -1 for a free ball
+  IntView body;      // clump of the ball (kernels/clump_motion.hpp), -1 for a free ball,
+                     // kFixedBody for a ball that never moves (docs/ball-files.md)
 
   void allocate(int count) {
     n = count;

@@ -9,6 +9,7 @@
 #include "engine/backend.hpp"
 #include "engine/contact_arrays.hpp"
 #include "kernels/contact/linear.hpp"
+#include "kernels/contact/wall_law.hpp"
 #include "kernels/contact_set.hpp"
 #include "kernels/integrate.hpp"
 #include "kernels/measure.hpp"
@@ -63,7 +64,7 @@ class BallContacts {
 
   void compute_forces(const ParticleViews& p, const Box& box, double dt, double time);
   CriticalStep critical_timestep(const ParticleViews& p, const Box& box, const WallSet& walls,
-                                 const WallLaws<LinearLaw>& wall_laws, bool conservative);
+                                 const WallLaws<WallLaw>& wall_laws, bool conservative);
   PairSums sums();
   PairOverlapPeak overlap_peak(const ParticleViews& p) const;
   std::vector<ContactRecord> records(const ParticleViews& p) const;

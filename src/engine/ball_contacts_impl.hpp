@@ -8,6 +8,7 @@
 
 #include "engine/ball_contacts.hpp"
 #include "kernels/contact/pair_forces.hpp"
+#include "kernels/rayleigh_timestep.hpp"
 
 namespace dem {
 
@@ -279,11 +280,14 @@ void BallContacts<Law>::compute_forces(const ParticleViews& p, const Box& box, d
 template <class Law>
 CriticalStep BallContacts<Law>::critical_timestep(const ParticleViews& p, const Box& box,
                                                   const WallSet& walls,
-                                                  const WallLaws<LinearLaw>& wall_laws,
+                                                  const WallLaws<WallLaw>& wall_laws,
                                                   bool conservative) {
   CriticalStep out;
   with_backend(backend_, [&](auto exec) {
-    out = ::dem::critical_timestep(exec, p, set_, law_, box, walls, wall_laws, conservative);
+    if constexpr (requires { Law::kRayleighTimestep; })
+      out = rayleigh_timestep(exec, p, law_.shear_modulus, law_.poisson);
+    else
+      out = ::dem::critical_timestep(exec, p, set_, law_, box, walls, wall_laws, conservative);
   });
   return out;
 }

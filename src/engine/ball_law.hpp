@@ -1,5 +1,6 @@
 // The ball-ball contact laws a scene can choose (SPEC 5), each a compile-time policy
-// (kernels/contact/linear.hpp, kernels/contact/composed_law.hpp). The engine dispatches
+// (kernels/contact/linear.hpp, kernels/contact/composed_law.hpp,
+// kernels/contact/hertz_mindlin.hpp). The engine dispatches
 // once per call on the alternative held; every alternative has its own instantiation of
 // the kernels in src/engine/laws/.
 #pragma once
@@ -7,7 +8,9 @@
 #include <variant>
 
 #include "kernels/contact/composed_law.hpp"
+#include "kernels/contact/hertz_mindlin.hpp"
 #include "kernels/contact/linear.hpp"
+#include "kernels/contact/wall_law.hpp"
 
 namespace dem {
 
@@ -21,7 +24,7 @@ using BurgersLaw = ComposedLaw<BurgersNormal<ElasticCompression, Film>, BurgersS
 using BallLaw = std::variant<LinearLaw, BondedLinearLaw, BurgersLaw<false, false, false>,
                              BurgersLaw<false, false, true>, BurgersLaw<true, false, false>,
                              BurgersLaw<true, false, true>, BurgersLaw<false, true, true>,
-                             BurgersLaw<true, true, true>>;
+                             BurgersLaw<true, true, true>, HertzMindlinLaw>;
 
 // Coulomb coefficient of unbonded contacts, whichever law is held.
 inline double friction_of(const BallLaw& law) {

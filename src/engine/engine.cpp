@@ -91,8 +91,18 @@ Engine::Engine(const EngineSettings& settings, const BallInput& balls, std::vect
   from_vec3(particles_.x, x);
   if (!balls.v.empty()) from_vec3(particles_.v, balls.v);
   if (!balls.w.empty()) from_vec3(particles_.w, balls.w);
+  if (!balls.fixed.empty()) {
+    if (balls.fixed.size() != balls.x.size())
+      throw std::invalid_argument("ball positions and fixed flags differ in count");
+    auto body = Kokkos::create_mirror_view(particles_.body);
+    Kokkos::deep_copy(body, particles_.body);
+    for (int i = 0; i < n; ++i)
+      if (balls.fixed[i]) body(i) = kFixedBody;
+    Kokkos::deep_copy(particles_.body, body);
+    has_fixed_ = std::find(balls.fixed.begin(), balls.fixed.end(), 1) != balls.fixed.end();
+  }
   for (std::size_t w = 0; w < walls_.size(); ++w) {
-    wall_state_.history[w] = LinearLaw::allocate(n);
+    wall_state_.history[w] = WallLaw::allocate(n);
     wall_state_.force[w] = Vec3View("wall_force", n);
   }
   update_masses();
@@ -126,8 +136,8 @@ WallSet Engine::device_walls() const {
   return ws;
 }
 
-WallLaws<LinearLaw> Engine::wall_laws() const {
-  WallLaws<LinearLaw> laws;
+WallLaws<WallLaw> Engine::wall_laws() const {
+  WallLaws<WallLaw> laws;
   for (std::size_t w = 0; w < walls_.size(); ++w) laws.l[w] = walls_[w].law;
   return laws;
 }
@@ -222,7 +232,7 @@ void Engine::cycle_impl(const Exec& exec, std::int64_t steps) {
   mp.dt = dt_;
   mp.alpha = settings_.local_damping;
   for (int a = 0; a < 3; ++a) mp.gravity[a] = settings_.gravity[a];
-  const WallLaws<LinearLaw> laws = wall_laws();
+  const WallLaws<WallLaw> laws = wall_laws();
   ClumpMotion clump_mp;
   clump_mp.dt = mp.dt;
   clump_mp.alpha = mp.alpha;
@@ -240,7 +250,8 @@ void Engine::cycle_impl(const Exec& exec, std::int64_t steps) {
     const WallSet ws = device_walls();
     const Box next = deformed_box(mp);
     mp.store_forces = s + 1 == steps;  // read only between cycle calls (measurements)
-    double d2 = integrate(exec, particles_, pd, ws, laws, wall_state_, next, mp, clumps_.n > 0);
+    double d2 = integrate(exec, particles_, pd, ws, laws, wall_state_, next, mp,
+                          clumps_.n > 0 || has_fixed_);
     if (clumps_.n > 0) d2 = std::max(d2, move_clumps(exec, clumps_, particles_, next, clump_mp));
     box_ = next;
     for (WallState& w : walls_) {

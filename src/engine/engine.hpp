@@ -17,10 +17,11 @@ namespace dem {
 using Vec3 = std::array<double, 3>;
 
 struct BallInput {
-  std::vector<Vec3> x;       // m
-  std::vector<double> r;     // m
-  std::vector<Vec3> v = {};  // m/s (optional)
-  std::vector<Vec3> w = {};  // rad/s (optional)
+  std::vector<Vec3> x;           // m
+  std::vector<double> r;         // m
+  std::vector<Vec3> v = {};      // m/s (optional)
+  std::vector<Vec3> w = {};      // rad/s (optional)
+  std::vector<char> fixed = {};  // 1: the ball never moves (optional; v and w must be 0)
 };
 
 struct WallState {
@@ -32,7 +33,7 @@ struct WallState {
   double height = 0;           // m (cylinder)
   Vec3 velocity{0, 0, 0};      // m/s (platen)
   double radial_velocity = 0;  // m/s (cylinder)
-  LinearLaw law;               // ball-wall contact law (contact-level stiffness)
+  WallLaw law;                 // ball-wall contact law (contact-level values)
   bool active = true;
 };
 
@@ -247,7 +248,7 @@ class Engine {
   Box deformed_box(MotionParams& mp) const;
   void update_masses();
   WallSet device_walls() const;
-  WallLaws<LinearLaw> wall_laws() const;
+  WallLaws<WallLaw> wall_laws() const;
   Box box() const { return box_; }
   void drain_breaks();
   void remember_bonds(const std::vector<std::uint64_t>& keys, int state);
@@ -266,13 +267,14 @@ class Engine {
   EngineSettings settings_;
   ParticleViews particles_;
   ClumpViews clumps_;
+  bool has_fixed_ = false;                 // some ball never moves (body kFixedBody)
   std::vector<double> member_mass_share_;  // per ball: its share of its clump's mass (0: free)
   BallRuntime contacts_;
   std::vector<BreakEvent> breaks_;
   // Broken or removed pairs (sorted keys, kernels/contact/bond.hpp), host and device copies.
   std::vector<std::pair<std::uint64_t, int>> memory_host_;
   BondMemory memory_;
-  WallContactState<LinearLaw> wall_state_;
+  WallContactState<WallLaw> wall_state_;
   std::vector<WallState> walls_;
   Box box_;
   double dt_ = 0;

@@ -1,6 +1,7 @@
 // Engine::checkpoint / Engine::restore: every piece of mutable engine state as host arrays.
 // The pair list is restored as saved (not rebuilt), with x_ref and the displacement since
 // the last build, so the next rebuild happens at the same step as in an uninterrupted run.
+#include <algorithm>
 #include <stdexcept>
 
 #include "engine/engine.hpp"
@@ -127,6 +128,7 @@ void Engine::restore(const EngineCheckpoint& s) {
   Kokkos::deep_copy(particles_.gid, gid);
   Kokkos::deep_copy(particles_.radius, rad);
   Kokkos::deep_copy(particles_.body, body);
+  has_fixed_ = std::find(s.body.begin(), s.body.end(), kFixedBody) != s.body.end();
 
   clumps_ = ClumpViews{};
   member_mass_share_.clear();

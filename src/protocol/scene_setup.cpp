@@ -62,9 +62,39 @@ BallLaw burgers_law_of(const Scene& scene) {
   return burgers_law<Elastic, false, false>(scene);
 }
 
+// Effective moduli of two elastic bodies (Johnson 1985): 1/E* = sum (1 - nu^2)/E,
+// 1/G* = sum 2 (2 - nu)(1 + nu)/E (docs/contact-hertz-mindlin.md).
+struct Elastic {
+  double e, nu;
+};
+double effective_young(Elastic a, Elastic b) {
+  return 1.0 / ((1 - a.nu * a.nu) / a.e + (1 - b.nu * b.nu) / b.e);
+}
+double effective_shear(Elastic a, Elastic b) {
+  return 1.0 / (2 * (2 - a.nu) * (1 + a.nu) / a.e + 2 * (2 - b.nu) * (1 + b.nu) / b.e);
+}
+
+HertzMindlinLaw hertz_law(const Scene& scene, Elastic other) {
+  const MaterialSettings& m = scene.material;
+  const Elastic ball{m.youngs_modulus, m.poisson_ratio};
+  HertzMindlinLaw law;
+  law.e_star = static_cast<Real>(effective_young(ball, other));
+  law.g_star = static_cast<Real>(effective_shear(ball, other));
+  law.beta = static_cast<Real>(restitution_beta(m.restitution));
+  law.shear_modulus = static_cast<Real>(m.youngs_modulus / (2 * (1 + m.poisson_ratio)));
+  law.poisson = static_cast<Real>(m.poisson_ratio);
+  return law;
+}
+
 }  // namespace
 
 BallLaw scene_ball_law(const Scene& scene) {
+  if (scene.contact.model == "hertz-mindlin") {
+    const MaterialSettings& m = scene.material;
+    HertzMindlinLaw law = hertz_law(scene, {m.youngs_modulus, m.poisson_ratio});
+    law.mu = static_cast<Real>(m.friction);
+    return law;
+  }
   if (scene.contact.model == "burgers") return burgers_law_of<false>(scene);
   if (scene.contact.model == "burgers-modified") return burgers_law_of<true>(scene);
   const LinearLaw linear = ball_contact_law(scene);
@@ -107,6 +137,13 @@ std::vector<WallState> scene_walls(const Scene& scene) {
     w.law.kn = series ? series_stiffness(scene.material.kn, s.kn) : s.kn;
     w.law.ks = series ? series_stiffness(scene.material.ks, s.ks) : s.ks;
     w.law.mu = s.friction;
+    if (scene.contact.model == "hertz-mindlin") {  // walls take the balls' E, nu when unset
+      const MaterialSettings& m = scene.material;
+      w.law.kn = w.law.ks = 0;
+      w.law.hertz = hertz_law(scene, {s.youngs_modulus.value_or(m.youngs_modulus),
+                                      s.poisson_ratio.value_or(m.poisson_ratio)});
+      w.law.hertz.mu = static_cast<Real>(s.friction);
+    }
     walls.push_back(w);
   }
   return walls;
@@ -117,7 +154,14 @@ EngineSettings engine_settings(const Scene& scene, Backend backend) {
   e.backend = backend;
   e.density = scene.material.density * scene.material.density_scale;
   e.ball_law = ball_contact_law(scene);
-  e.skin = scene.neighbour.skin * 2.0 * scene.material.radius;
+  // neighbour.skin is a fraction of the mean ball diameter: of the placed balls if any.
+  double mean_radius = scene.material.radius;
+  if (!scene.balls.empty()) {
+    double sum = 0;
+    for (const BallSettings& b : scene.balls) sum += b.radius;
+    mean_radius = sum / static_cast<double>(scene.balls.size());
+  }
+  e.skin = scene.neighbour.skin * 2.0 * mean_radius;
   e.periodic = scene.domain.periodic;
   e.box_lo = scene.domain.lo;
   e.box_hi = scene.domain.hi;
@@ -125,6 +169,18 @@ EngineSettings engine_settings(const Scene& scene, Backend backend) {
   e.gravity = scene.motion.gravity;
   e.local_damping = scene.motion.local_damping;
   return e;
+}
+
+BallInput placed_balls(const Scene& scene) {
+  BallInput in;
+  for (const BallSettings& b : scene.balls) {
+    in.x.push_back(b.position);
+    in.r.push_back(b.radius);
+    in.v.push_back(b.velocity);
+    in.w.push_back(b.spin);
+    in.fixed.push_back(b.fixed ? 1 : 0);
+  }
+  return in;
 }
 
 PackRequest pack_request(const Scene& scene) {

@@ -19,5 +19,7 @@ BallLaw scene_ball_law(const Scene& scene);
 std::vector<WallState> scene_walls(const Scene& scene);
 EngineSettings engine_settings(const Scene& scene, Backend backend);
 PackRequest pack_request(const Scene& scene);
+// The placed balls of the scene ([[ball]] tables or pack.file) as engine input.
+BallInput placed_balls(const Scene& scene);
 
 }  // namespace dem

@@ -12,9 +12,11 @@ TimestepChoice choose_timestep(Engine& engine, const TimestepSettings& settings,
   TimestepChoice c;
   c.t_crit = crit.t_crit;
   c.limiting_ball = crit.ball;
+  const bool rayleigh = std::holds_alternative<HertzMindlinLaw>(engine.ball_law());
   const std::string basis =
-      conservative ? "min over balls of sqrt(m/k) assuming 12 contacts per ball (pack growth)"
-                   : "min over balls of sqrt(m/k_tran), sqrt(I/k_rot) over current contacts";
+      rayleigh       ? "min over balls of the Rayleigh time pi R sqrt(rho/G) / (0.1631 nu + 0.8766)"
+      : conservative ? "min over balls of sqrt(m/k) assuming 12 contacts per ball (pack growth)"
+                     : "min over balls of sqrt(m/k_tran), sqrt(I/k_rot) over current contacts";
   if (settings.fixed > 0) {
     c.dt = settings.fixed;
     c.method = fmt::format("fixed timestep.fixed = {:.6g} s; critical estimate {:.6g} s ({})",

@@ -553,6 +553,11 @@ JsonValue prepare_scene(const Scene& scene, const RunOptions& opt) {
   const Backend backend = parse_backend(scene.run.backend);
   const Say say = progress_printer(opt);
   if (scene.clumps.enabled) throw std::invalid_argument(kNoClumpSpecimens);
+  for (const BallSettings& b : scene.balls)
+    if (b.fixed)
+      throw std::invalid_argument(
+          "a ball of the scene is fixed: specimen files do not store fixed balls yet; run the "
+          "scene with `dem run` (docs/ball-files.md)");
   const auto t0 = std::chrono::steady_clock::now();
   SpecimenBuild built = build_specimen(scene, backend, say);
   prepare_run_directory(opt.out_dir);

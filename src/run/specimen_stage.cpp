@@ -97,7 +97,31 @@ JsonValue timestep_json(const TimestepChoice& t) {
   return j;
 }
 
+namespace {
+
+// Placed balls (docs/ball-files.md): the engine starts from them as given, no packing.
+SpecimenBuild placed_specimen(const Scene& scene, Backend backend, const Say& say) {
+  SpecimenBuild b;
+  const bool from_file = !scene.pack.file.empty();
+  b.source = from_file ? scene.pack.file : "scene";
+  b.engine = std::make_unique<Engine>(engine_settings(scene, backend), placed_balls(scene),
+                                      scene_walls(scene));
+  say(fmt::format("{} placed balls ({})", b.engine->ball_count(),
+                  from_file ? scene.pack.file : "[[ball]] tables"));
+  b.contacts = install_contact_model(*b.engine, scene);
+  b.preparation = JsonValue::object();
+  JsonValue pj = JsonValue::object();
+  pj["balls"] = b.engine->ball_count();
+  pj["source"] = from_file ? scene.pack.file : "[[ball]]";
+  b.preparation["placed"] = pj;
+  b.preparation["contacts"] = contacts_json(b.contacts);
+  return b;
+}
+
+}  // namespace
+
 SpecimenBuild build_specimen(const Scene& scene, Backend backend, const Say& say) {
+  if (!scene.balls.empty()) return placed_specimen(scene, backend, say);
   SpecimenBuild b;
   b.source = "scene";
   const PackRequest req = pack_request(scene);

@@ -16,6 +16,7 @@
 #include <limits>
 #include <sstream>
 
+#include "scene/ball_file.hpp"
 #include "scene/default_scene.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_extends.hpp"
@@ -37,6 +38,7 @@ using scene_detail::kUnitBelowOne;
 using scene_detail::kUnitClosed;
 using scene_detail::kUnitOpen;
 using scene_detail::overrides_key;
+using scene_detail::Range;
 using scene_detail::TableReader;
 using scene_detail::vector_text;
 using scene_detail::with_override_note;
@@ -89,18 +91,31 @@ RunSettings read_run(const std::string& file, const toml::table& root) {
   return s;
 }
 
-MaterialSettings read_material(const std::string& file, const toml::table& root) {
+constexpr Range kPoisson{0.0, 0.5, false, true};  // [0, 0.5)
+
+// The stiffness keys of the linear and Burgers models, or the elastic constants of
+// "hertz-mindlin": a key of the other kind is rejected rather than ignored.
+MaterialSettings read_material(const std::string& file, const toml::table& root, bool hertz) {
   MaterialSettings s;
   TableReader r(file, "material", section(file, root, "material"));
   r.number("radius", s.radius, kPositive);
   r.number("radius_spread", s.radius_spread, kUnitBelowOne);
   r.number("density", s.density, kPositive);
   r.number("density_scale", s.density_scale, kPositive);
-  r.number("kn", s.kn, kPositive);
-  r.optional_number("kt", s.kt, kPositive);  // unset: Kt = kn
-  r.number("ks", s.ks, kNonNegative);
+  if (hertz) {
+    if (!r.has("youngs_modulus"))
+      r.fail("youngs_modulus", "a number > 0 (Pa) for contact.model = \"hertz-mindlin\"",
+             "no value");
+    r.number("youngs_modulus", s.youngs_modulus, kPositive);
+    r.number("poisson_ratio", s.poisson_ratio, kPoisson);
+    r.number("restitution", s.restitution, kUnitAboveZero);
+  } else {
+    r.number("kn", s.kn, kPositive);
+    r.optional_number("kt", s.kt, kPositive);  // unset: Kt = kn
+    r.number("ks", s.ks, kNonNegative);
+  }
   r.number("friction", s.friction, kNonNegative);
-  r.finish("[material]");
+  r.finish(hertz ? "[material] with contact.model = \"hertz-mindlin\"" : "[material]");
   return s;
 }
 
@@ -129,9 +144,10 @@ BurgersSettings read_burgers(const std::string& file, const toml::table* table,
   b.shear = read_burgers_set(file, "contact.burgers.shear", r.table("shear"));
   r.number("compression_stiffness", b.compression_stiffness, kNonNegative);
   r.finish("[contact.burgers]");
-  if (model == "linear") {
+  if (model == "linear" || model == "hertz-mindlin") {
     if (table)
-      throw SceneError(file, "contact.burgers", "no [contact.burgers] table for model \"linear\"",
+      throw SceneError(file, "contact.burgers",
+                       fmt::format("no [contact.burgers] table for model \"{}\"", model),
                        "a [contact.burgers] table");
     return b;
   }
@@ -176,16 +192,18 @@ FilmSettings read_film(const std::string& file, const toml::table* table) {
 ContactSettings read_contact(const std::string& file, const toml::table& root) {
   ContactSettings s;
   TableReader r(file, "contact", section(file, root, "contact"));
-  r.choice("model", s.model, {"linear", "burgers", "burgers-modified"});
+  r.choice("model", s.model, {"linear", "burgers", "burgers-modified", "hertz-mindlin"});
   r.choice("stiffness", s.stiffness, {"series", "contact"});
   r.number("normal_damping", s.normal_damping, kUnitClosed);
   r.number("shear_damping", s.shear_damping, kUnitClosed);
   s.burgers = read_burgers(file, r.table("burgers"), s.model);
   s.film = read_film(file, r.table("film"));
   r.finish("[contact]");
-  if (s.film.enabled && s.model == "linear")
+  if (s.film.enabled && (s.model == "linear" || s.model == "hertz-mindlin"))
     throw SceneError(file, "contact.film.enabled",
-                     "false for model \"linear\" (the film factor scales the tensile Burgers set)",
+                     fmt::format("false for model \"{}\" (the film factor scales the tensile "
+                                 "Burgers set)",
+                                 s.model),
                      "true");
   return s;
 }
@@ -270,7 +288,16 @@ DomainSettings read_domain(const std::string& file, const toml::table& root) {
 PackSettings read_pack(const std::string& file, const toml::table& root,
                        const DomainSettings& domain) {
   PackSettings s;
-  TableReader r(file, "pack", section(file, root, "pack"));
+  const toml::table* table = section(file, root, "pack");
+  TableReader r(file, "pack", table);
+  if (r.has("file")) {  // placed balls: none of the packing keys applies
+    r.name("file", s.file);
+    for (auto&& [k, v] : *table)
+      if (k.str() != "file")
+        r.fail(k.str(), "no other [pack] key beside pack.file (the balls are read, not packed)",
+               describe(v));
+    return s;
+  }
   r.choice("region", s.region, {"cylinder", "box"});
   r.number("porosity", s.porosity, kUnitOpen);
   r.integer("count", s.count, 0);
@@ -344,7 +371,8 @@ PrepareSettings read_prepare(const std::string& file, const toml::table& root) {
   return s;
 }
 
-WallSettings read_wall(const std::string& file, const toml::node& node, std::size_t index) {
+WallSettings read_wall(const std::string& file, const toml::node& node, std::size_t index,
+                       bool hertz) {
   const std::string path = fmt::format("wall[{}]", index);
   if (!node.is_table()) throw SceneError(file, path, "a table ([[wall]] entry)", describe(node));
   WallSettings w;
@@ -356,13 +384,24 @@ WallSettings read_wall(const std::string& file, const toml::node& node, std::siz
   if (platen) r.vector("normal", w.normal);  // a cylinder's axis is z
   r.number("radius", w.radius, kPositive);
   if (!platen) r.number("height", w.height, kNonNegative);
-  r.number("kn", w.kn, kPositive);
-  r.number("ks", w.ks, kNonNegative);
+  if (hertz) {
+    r.optional_number("youngs_modulus", w.youngs_modulus, kPositive);
+    r.optional_number("poisson_ratio", w.poisson_ratio, kPoisson);
+  } else {
+    r.number("kn", w.kn, kPositive);
+    r.number("ks", w.ks, kNonNegative);
+  }
   r.number("friction", w.friction, kNonNegative);
   if (platen) r.vector("velocity", w.velocity);
   if (!platen) r.number("radial_velocity", w.radial_velocity, kFinite);
   r.integer("remove_at_step", w.remove_at_step, -1);
   r.optional_number("servo_stress", w.servo_stress, kNonNegative);
+  // The servo gain (SPEC 6) is made of the wall's linear stiffness kn.
+  if (hertz && w.servo_stress)
+    r.fail("servo_stress",
+           "no value with contact.model = \"hertz-mindlin\" (the servo gain "
+           "needs a linear wall stiffness kn)",
+           fmt::format("{}", *w.servo_stress));
   const bool moving = platen ? (w.velocity != Vec3d{0.0, 0.0, 0.0}) : w.radial_velocity != 0;
   if (w.servo_stress && moving)
     r.fail(platen ? "velocity" : "radial_velocity",
@@ -381,14 +420,14 @@ WallSettings read_wall(const std::string& file, const toml::node& node, std::siz
   return w;
 }
 
-std::vector<WallSettings> read_walls(const std::string& file, const toml::table& root) {
+std::vector<WallSettings> read_walls(const std::string& file, const toml::table& root, bool hertz) {
   std::vector<WallSettings> walls;
   const toml::node* n = root.get("wall");
   if (!n) return walls;
   auto* array = n->as_array();
   if (!array) throw SceneError(file, "wall", "an array of tables ([[wall]])", describe(*n));
   for (std::size_t i = 0; i < array->size(); ++i) {
-    walls.push_back(read_wall(file, (*array)[i], i));
+    walls.push_back(read_wall(file, (*array)[i], i, hertz));
     for (std::size_t j = 0; j < i; ++j) {
       if (walls[j].name == walls[i].name)
         throw SceneError(file, fmt::format("wall[{}].name", i), "a name no other wall uses",
@@ -396,6 +435,61 @@ std::vector<WallSettings> read_walls(const std::string& file, const toml::table&
     }
   }
   return walls;
+}
+
+BallSettings read_ball(const std::string& file, const toml::node& node, std::size_t index,
+                       const MaterialSettings& material) {
+  const std::string path = fmt::format("ball[{}]", index);
+  if (!node.is_table()) throw SceneError(file, path, "a table ([[ball]] entry)", describe(node));
+  BallSettings b;
+  b.radius = material.radius;
+  TableReader r(file, path, node.as_table());
+  if (!r.has("position")) r.fail("position", "an array of 3 finite numbers (m)", "no value");
+  r.vector("position", b.position);
+  r.number("radius", b.radius, kPositive);
+  r.vector("velocity", b.velocity);
+  r.vector("spin", b.spin);
+  r.boolean("fixed", b.fixed);
+  r.finish("a [[ball]] table");
+  check_ball(file, path, b);
+  return b;
+}
+
+// Placed balls (docs/ball-files.md): [[ball]] tables, or the ball file pack.file, resolved
+// relative to the scene file's folder (`base`) and kept as an absolute path.
+void read_placed_balls(const std::string& file, const toml::table& root,
+                       const std::filesystem::path& base, Scene& scene) {
+  if (const toml::node* n = root.get("ball")) {
+    auto* array = n->as_array();
+    if (!array) throw SceneError(file, "ball", "an array of tables ([[ball]])", describe(*n));
+    if (root.get("pack"))
+      throw SceneError(file, "pack",
+                       "no [pack] table beside [[ball]] tables (the balls are placed, not packed)",
+                       "a [pack] table");
+    for (std::size_t i = 0; i < array->size(); ++i)
+      scene.balls.push_back(read_ball(file, (*array)[i], i, scene.material));
+    if (scene.balls.empty())
+      throw SceneError(file, "ball", "at least one [[ball]] table", "an empty array");
+  }
+  if (!scene.pack.file.empty()) {
+    scene.pack.file = std::filesystem::absolute(base / scene.pack.file).lexically_normal().string();
+    scene.balls = read_ball_file(scene.pack.file);
+  }
+  if (scene.balls.empty()) {
+    // Packing grows and settles with the linear law of material.kn (SPEC 7).
+    if (scene.contact.model == "hertz-mindlin")
+      throw SceneError(file, "contact.model",
+                       "\"hertz-mindlin\" with placed balls only ([[ball]] tables or pack.file; "
+                       "packing uses the linear law)",
+                       "\"hertz-mindlin\" with a packed specimen");
+    return;
+  }
+  const char* source = scene.pack.file.empty() ? "[[ball]] tables" : "pack.file";
+  if (scene.prepare.enabled)
+    throw SceneError(
+        file, "prepare.enabled",
+        fmt::format("false with placed balls ({}): SPEC 7 prepares a packed specimen", source),
+        "true");
 }
 
 // Triaxial creep needs both q and eta, eta >= 1/3 (P >= 0), a "top" platen and a "lateral"
@@ -438,6 +532,10 @@ void check_contact_combination(const std::string& file, const Scene& scene) {
                      "\"linear\" (only a bonded contact is in tension; the Burgers models "
                      "have their own tension set)",
                      fmt::format("{}", *scene.material.kt));
+  if (bonds && scene.contact.model == "hertz-mindlin")
+    throw SceneError(file, "bonds.enabled",
+                     "false for contact.model = \"hertz-mindlin\" (bonds are linear, SPEC 5.3)",
+                     "true");
   if (scene.contact.film.enabled && !bonds)
     throw SceneError(file, "contact.film.enabled",
                      "false unless [bonds] enabled = true (the film factor acts in tension, "
@@ -468,22 +566,24 @@ void apply_pack_scale(Scene& scene) {
   scene.pack.scale = 1.0;
 }
 
-Scene read_scene(const std::string& file, const toml::table& root) {
-  static constexpr std::string_view kTables[] = {"run",    "material", "contact",   "bonds",
-                                                 "motion", "timestep", "neighbour", "domain",
-                                                 "pack",   "prepare",  "clumps",    "wall"};
+Scene read_scene(const std::string& file, const toml::table& root,
+                 const std::filesystem::path& base) {
+  static constexpr std::string_view kTables[] = {
+      "run",    "material", "contact", "bonds",  "motion", "timestep", "neighbour",
+      "domain", "pack",     "prepare", "clumps", "wall",   "ball"};
   for (auto&& [k, v] : root) {
     if (std::find(std::begin(kTables), std::end(kTables), k.str()) == std::end(kTables))
       throw SceneError(file, std::string(k.str()),
                        "a top-level table ([run], [material], [contact], [bonds], [motion], "
-                       "[timestep], [neighbour], [domain], [pack], [prepare], [clumps]) or "
-                       "[[wall]]",
+                       "[timestep], [neighbour], [domain], [pack], [prepare], [clumps]), "
+                       "[[wall]] or [[ball]]",
                        "an unknown key");
   }
   Scene scene;
   scene.run = read_run(file, root);
-  scene.material = read_material(file, root);
   scene.contact = read_contact(file, root);
+  const bool hertz = scene.contact.model == "hertz-mindlin";
+  scene.material = read_material(file, root, hertz);
   scene.bonds = read_bonds(file, root);
   scene.motion = read_motion(file, root);
   scene.timestep = read_timestep(file, root);
@@ -492,7 +592,8 @@ Scene read_scene(const std::string& file, const toml::table& root) {
   scene.pack = read_pack(file, root, scene.domain);
   scene.prepare = read_prepare(file, root);
   scene.clumps = read_clumps(file, root);
-  scene.walls = read_walls(file, root);
+  scene.walls = read_walls(file, root, hertz);
+  read_placed_balls(file, root, base, scene);
   apply_pack_scale(scene);
   check_triaxial(file, scene);
   check_contact_combination(file, scene);
@@ -530,7 +631,7 @@ Scene read_scene(const std::string& file, const toml::table& root) {
 
 // Overrides, then validation, of a parsed (and, for files, extends-resolved) document.
 Scene load_document(toml::table root, const std::string& source_name,
-                    const std::vector<std::string>& overrides) {
+                    const std::vector<std::string>& overrides, const std::filesystem::path& base) {
   for (const std::string& o : overrides) {
     try {
       apply_override(root, source_name, o);
@@ -539,7 +640,7 @@ Scene load_document(toml::table root, const std::string& source_name,
     }
   }
   try {
-    Scene scene = read_scene(source_name, root);
+    Scene scene = read_scene(source_name, root, base);
     scene.source = source_name;
     return scene;
   } catch (const SceneError& e) {
@@ -557,7 +658,7 @@ Scene load_scene_text(std::string_view toml, const std::string& source_name,
                       const std::vector<std::string>& overrides) {
   toml::table root = scene_detail::parse_document(toml, source_name);
   scene_detail::reject_extends(root, source_name);
-  return load_document(std::move(root), source_name, overrides);
+  return load_document(std::move(root), source_name, overrides, {});
 }
 
 Scene load_scene_file(const std::string& path, const std::vector<std::string>& overrides) {
@@ -571,7 +672,7 @@ Scene load_scene_file(const std::string& path, const std::vector<std::string>& o
   text << in.rdbuf();
   toml::table root = scene_detail::parse_document(text.str(), path);
   scene_detail::resolve_extends(root, path);
-  return load_document(std::move(root), path, overrides);
+  return load_document(std::move(root), path, overrides, std::filesystem::path(path).parent_path());
 }
 
 Scene load_default_scene(const std::vector<std::string>& overrides) {

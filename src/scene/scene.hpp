@@ -56,6 +56,10 @@ struct MaterialSettings {
       kt;             // N/m, tensile normal stiffness Kt of bonded contacts (SPEC 5.2); unset: kn
   double ks = 1.0e7;  // N/m, ball shear stiffness (series) or contact value
   double friction = 0.5;  // Coulomb coefficient at ball-ball contacts
+  // contact.model = "hertz-mindlin" only (docs/contact-hertz-mindlin.md); kn, ks, kt unused.
+  double youngs_modulus = 0.0;  // Pa, E of the balls (required, > 0)
+  double poisson_ratio = 0.25;  // -, nu in [0, 0.5)
+  double restitution = 1.0;     // -, e in (0, 1] of ball-ball and ball-wall impacts (1: no damping)
 };
 
 // One Burgers parameter set (SPEC 5.4; the study's K0, C_inf, K1, C1), contact-level values.
@@ -83,7 +87,9 @@ struct FilmSettings {
 };
 
 struct ContactSettings {
-  std::string model = "linear";      // "linear" (SPEC 5.1-5.2), "burgers", "burgers-modified" (5.4)
+  // "linear" (SPEC 5.1-5.2), "burgers", "burgers-modified" (5.4), "hertz-mindlin"
+  // (docs/contact-hertz-mindlin.md)
+  std::string model = "linear";
   std::string stiffness = "series";  // "series": K = kA kB/(kA+kB); "contact": given values
   double normal_damping = 0.0;       // viscous dashpot, fraction of critical (0 = none)
   double shear_damping = 0.0;        // viscous dashpot, fraction of critical (0 = none)
@@ -144,6 +150,19 @@ struct PackSettings {
   // region, wall points, radii and heights, periodic box, pack.count by its cube) by it and
   // then sets it to 1, so a loaded (and a shown) scene always holds the scaled lengths.
   double scale = 1.0;
+  // Ball file (docs/ball-files.md): the balls are read from it instead of packed. Held as
+  // the absolute path (given relative to the scene file); empty: pack as above.
+  std::string file;
+};
+
+// One ball a user places (a [[ball]] table or a row of a ball file, docs/ball-files.md).
+// Its mass comes from material.density x material.density_scale, as for packed balls.
+struct BallSettings {
+  Vec3d position{0.0, 0.0, 0.0};  // m
+  double radius = 0.0;            // m
+  Vec3d velocity{0.0, 0.0, 0.0};  // m/s
+  Vec3d spin{0.0, 0.0, 0.0};      // rad/s, angular velocity
+  bool fixed = false;             // never moves (its velocity and spin must be 0)
 };
 
 // Specimen preparation after packing (SPEC 7, steps 4-8), run when enabled.
@@ -181,6 +200,9 @@ struct WallSettings {
   std::optional<double> servo_stress;  // Pa, compressive target
   double servo_relaxation = 0.5;       // alpha of G = alpha A / (kn Nc dt), (0, 1]
   double servo_max_speed = 0.5;        // m/s, cap on |v|
+  // contact.model = "hertz-mindlin": the wall's material (kn, ks unused); unset: the balls'.
+  std::optional<double> youngs_modulus;  // Pa
+  std::optional<double> poisson_ratio;   // -
 };
 
 // Protocol C1 (SPEC 9): the prepared spheres become two-ball clumps, which are compacted
@@ -212,6 +234,8 @@ struct Scene {
   PrepareSettings prepare;
   ClumpSettings clumps;
   std::vector<WallSettings> walls;
+  // Placed balls: the [[ball]] tables, or the rows of pack.file. Non-empty: no packing.
+  std::vector<BallSettings> balls;
 };
 
 }  // namespace dem

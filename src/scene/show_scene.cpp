@@ -70,7 +70,7 @@ class Printer {
   std::string out_;
 };
 
-void show_wall(Printer& p, const WallSettings& w) {
+void show_wall(Printer& p, const WallSettings& w, bool hertz) {
   const bool platen = w.type != "cylinder";  // the loader's key set for each type
   p.header("[[wall]]");
   p.key("name", text(w.name), "-, unique wall name");
@@ -80,8 +80,15 @@ void show_wall(Printer& p, const WallSettings& w) {
   p.key("radius", real(w.radius), platen ? "m, platen disc radius" : "m, cylinder radius");
   if (!platen)
     p.key("height", real(w.height), "m, cylinder length along z from point (0: unbounded)");
-  p.key("kn", real(w.kn), "N/m, wall normal stiffness");
-  p.key("ks", real(w.ks), "N/m, wall shear stiffness");
+  if (hertz) {
+    if (w.youngs_modulus)
+      p.key("youngs_modulus", real(*w.youngs_modulus), "Pa, wall Young's modulus (unset: balls')");
+    if (w.poisson_ratio)
+      p.key("poisson_ratio", real(*w.poisson_ratio), "-, wall Poisson's ratio (unset: balls')");
+  } else {
+    p.key("kn", real(w.kn), "N/m, wall normal stiffness");
+    p.key("ks", real(w.ks), "N/m, wall shear stiffness");
+  }
   p.key("friction", real(w.friction), "-, Coulomb coefficient at ball-wall contacts");
   if (platen) p.key("velocity", vec(w.velocity), "m/s, platen translation velocity (main stage)");
   if (!platen)
@@ -92,6 +99,32 @@ void show_wall(Printer& p, const WallSettings& w) {
     p.key("servo_stress", real(*w.servo_stress), "Pa, servo target stress (SPEC 6)");
   p.key("servo_relaxation", real(w.servo_relaxation), "-, servo relaxation factor alpha");
   p.key("servo_max_speed", real(w.servo_max_speed), "m/s, servo speed cap");
+}
+
+void show_pack(Printer& p, const PackSettings& pack) {
+  p.header("[pack]");
+  p.key("region", text(pack.region), "-, \"cylinder\" (between the platens) | \"box\" (domain)");
+  p.key("porosity", real(pack.porosity), "-, target porosity n");
+  p.key("count", pack.count, "balls, > 0 overrides the porosity-derived count");
+  p.key("height", real(pack.height), "m, cylinder region height");
+  p.key("diameter", real(pack.diameter), "m, cylinder region diameter");
+  p.key("initial_radius_fraction", real(pack.initial_radius_fraction),
+        "-, place balls at this fraction of their radius");
+  p.key("grow_steps", pack.grow_steps, "steps, to expand the radii to full size");
+  p.key("settle_steps", pack.settle_steps, "steps, frictionless settling after expansion");
+  p.key("local_damping", real(pack.local_damping), "-, local damping while growing and settling");
+  p.key("tile", counts(pack.tile), "-, replicate a periodic box pack nx, ny, nz times");
+  p.key("scale", real(pack.scale),
+        "-, specimen size factor on every length above and of the walls (already applied)");
+}
+
+void show_ball(Printer& p, const BallSettings& b) {
+  p.header("[[ball]]");
+  p.key("position", vec(b.position), "m, centre");
+  p.key("radius", real(b.radius), "m");
+  p.key("velocity", vec(b.velocity), "m/s");
+  p.key("spin", vec(b.spin), "rad/s, angular velocity");
+  p.key("fixed", fmt::format("{}", b.fixed), "-, never moves");
 }
 
 void show_burgers_set(Printer& p, std::string_view table, const BurgersSet& b) {
@@ -105,14 +138,15 @@ void show_burgers_set(Printer& p, std::string_view table, const BurgersSet& b) {
 void show_contact(Printer& p, const ContactSettings& c) {
   p.header("[contact]");
   p.key("model", text(c.model),
-        "-, contact law: \"linear\" | \"burgers\" | \"burgers-modified\" (SPEC 5)");
+        "-, contact law: \"linear\" | \"burgers\" | \"burgers-modified\" (SPEC 5) | "
+        "\"hertz-mindlin\"");
   p.key("stiffness", text(c.stiffness),
         "-, \"series\": K = kA kB/(kA+kB) | \"contact\": material values");
   p.key("normal_damping", real(c.normal_damping),
         "-, viscous dashpot, fraction of critical (0: none)");
   p.key("shear_damping", real(c.shear_damping),
         "-, viscous dashpot, fraction of critical (0: none)");
-  if (c.model != "linear") {
+  if (c.model == "burgers" || c.model == "burgers-modified") {
     p.header("[contact.burgers]");
     if (c.model == "burgers-modified")
       p.key("compression_stiffness", real(c.burgers.compression_stiffness),
@@ -199,6 +233,7 @@ std::string show_scene(const Scene& s) {
         "-, \"double\" | \"float\" state and forces (unset: this build's, " + own + ")");
   p.key("seed", s.run.seed, "-, random seed (packing)");
 
+  const bool hertz = s.contact.model == "hertz-mindlin";
   p.header("[material]");
   p.key("radius", real(s.material.radius), "m, ball radius (mean when radius_spread > 0)");
   p.key("radius_spread", real(s.material.radius_spread),
@@ -206,10 +241,17 @@ std::string show_scene(const Scene& s) {
   p.key("density", real(s.material.density), "kg/m^3, grain density before scaling");
   p.key("density_scale", real(s.material.density_scale),
         "-, mass multiplier (dt grows with its sqrt)");
-  p.key("kn", real(s.material.kn), "N/m, ball normal (compressive) stiffness");
-  if (s.material.kt)
-    p.key("kt", real(*s.material.kt), "N/m, tensile normal stiffness of bonded contacts");
-  p.key("ks", real(s.material.ks), "N/m, ball shear stiffness");
+  if (hertz) {
+    p.key("youngs_modulus", real(s.material.youngs_modulus), "Pa, Young's modulus E of the balls");
+    p.key("poisson_ratio", real(s.material.poisson_ratio), "-, Poisson's ratio nu");
+    p.key("restitution", real(s.material.restitution),
+          "-, restitution coefficient e of impacts (1: no damping)");
+  } else {
+    p.key("kn", real(s.material.kn), "N/m, ball normal (compressive) stiffness");
+    if (s.material.kt)
+      p.key("kt", real(*s.material.kt), "N/m, tensile normal stiffness of bonded contacts");
+    p.key("ks", real(s.material.ks), "N/m, ball shear stiffness");
+  }
   p.key("friction", real(s.material.friction), "-, Coulomb coefficient at ball-ball contacts");
 
   show_contact(p, s.contact);
@@ -234,20 +276,12 @@ std::string show_scene(const Scene& s) {
   p.key("hi", vec(s.domain.hi), "m, box upper corner (periodic axes only)");
   p.key("strain_rate", vec(s.domain.strain_rate), "1/s, affine deformation of periodic axes");
 
-  p.header("[pack]");
-  p.key("region", text(s.pack.region), "-, \"cylinder\" (between the platens) | \"box\" (domain)");
-  p.key("porosity", real(s.pack.porosity), "-, target porosity n");
-  p.key("count", s.pack.count, "balls, > 0 overrides the porosity-derived count");
-  p.key("height", real(s.pack.height), "m, cylinder region height");
-  p.key("diameter", real(s.pack.diameter), "m, cylinder region diameter");
-  p.key("initial_radius_fraction", real(s.pack.initial_radius_fraction),
-        "-, place balls at this fraction of their radius");
-  p.key("grow_steps", s.pack.grow_steps, "steps, to expand the radii to full size");
-  p.key("settle_steps", s.pack.settle_steps, "steps, frictionless settling after expansion");
-  p.key("local_damping", real(s.pack.local_damping), "-, local damping while growing and settling");
-  p.key("tile", counts(s.pack.tile), "-, replicate a periodic box pack nx, ny, nz times");
-  p.key("scale", real(s.pack.scale),
-        "-, specimen size factor on every length above and of the walls (already applied)");
+  if (!s.pack.file.empty()) {
+    p.header("[pack]");
+    p.key("file", text(s.pack.file), "-, ball file the balls are read from (docs/ball-files.md)");
+  } else if (s.balls.empty()) {
+    show_pack(p, s.pack);
+  }
 
   p.header("[prepare]");
   const PrepareSettings& q = s.prepare;
@@ -282,7 +316,9 @@ std::string show_scene(const Scene& s) {
   p.key("height_to_diameter", real(c.height_to_diameter), "-, trim target H:D (0: no trim)");
   p.key("top_wall", text(c.top_wall), "-, the servo-controlled platen");
 
-  for (const WallSettings& w : s.walls) show_wall(p, w);
+  for (const WallSettings& w : s.walls) show_wall(p, w, hertz);
+  if (s.pack.file.empty())
+    for (const BallSettings& b : s.balls) show_ball(p, b);
   return p.take();
 }
 

@@ -76,6 +76,16 @@ TEST(Determinism, PeriodicSmokeIsBitIdenticalAcrossBackendsAndThreads) {
   expect_bit_identical_across_backends(periodic_smoke(), test_dir());
 }
 
+// The Hertz-Mindlin law (friction, restitution damping, walls with their own modulus) on
+// 96 placed balls falling into a cylinder.
+TEST(Determinism, HertzMindlinPileIsBitIdenticalAcrossBackendsAndThreads) {
+  DEM_REQUIRE_OPENMP();
+  int balls = 0;
+  expect_bit_identical_across_backends((configs_dir() / "smoke" / "hertz_pile.toml").string(),
+                                       test_dir(), {}, &balls);
+  EXPECT_EQ(balls, 96);
+}
+
 // The periodic smoke's box tiled 3 x 3 x 3: enough balls for the per-step kernels to split
 // their work by stealing (kernels/schedule.hpp) instead of in static halves.
 TEST(Determinism, TiledPeriodicSmokeIsBitIdenticalAcrossBackendsAndThreads) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "support/physics_setup.hpp"
@@ -103,7 +104,7 @@ TEST(HertzMindlin, SphereWallImpactMatchesHertzTheory) {
 }
 
 // Damping proportional to sqrt(Sn m*) ~ U^(1/4) gives a restitution that does not depend on
-// the impact speed (Tsuji et al. 1992); the linear-spring beta(e) puts it near e.
+// the impact speed (Tsuji et al. 1992), and with the 2 sqrt(5/6) factor it is e to 1 %.
 TEST(HertzMindlin, RestitutionDampingIsIndependentOfImpactSpeed) {
   const double e_star = kE / (2 * (1 - kNu * kNu)), r_star = kR / 2, m_star = mass(kR) / 2;
   double cor[2];
@@ -117,8 +118,9 @@ TEST(HertzMindlin, RestitutionDampingIsIndependentOfImpactSpeed) {
     e.set_timestep(t_c / 2000);
     cor[k] = run_impact(e, false).rebound_speed / vr;
   }
+  std::printf("restitution for e = 0.5: %.5f at 1 m/s, %.5f at 20 m/s\n", cor[0], cor[1]);
   EXPECT_NEAR(cor[0] / cor[1], 1.0, 1e-3) << cor[0] << " vs " << cor[1];
-  EXPECT_NEAR(cor[1], 0.5, 0.1) << cor[1];
+  EXPECT_NEAR(cor[1], 0.5, 0.005) << cor[1];  // measured 0.49996
 }
 
 TEST(HertzMindlin, CriticalTimestepIsTheRayleighTime) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -53,6 +54,15 @@ Measured impact(const Scene& scene, Overlap overlap, int rebound_ball, int axis)
 struct Hertz {
   double d_max, t_c;
 };
+
+// The comparison as a table row (ctest -L verification -V shows it).
+void report(const char* test, const Measured& m, const Hertz& h, double v) {
+  std::printf(
+      "%s: max overlap %.6e m (Hertz %.6e, %+.3f %%), duration %.6e s (Hertz %.6e, "
+      "%+.3f %%), rebound / impact speed %.6f\n",
+      test, m.max_overlap, h.d_max, 100 * (m.max_overlap / h.d_max - 1), m.duration, h.t_c,
+      100 * (m.duration / h.t_c - 1), m.rebound / v);
+}
 Hertz hertz(double m_star, double r_star, double e_star, double v) {
   return {std::pow(15 * m_star * v * v / (16 * e_star * std::sqrt(r_star)), 0.4),
           2.8683 * std::pow(m_star * m_star / (r_star * e_star * e_star * v), 0.2)};
@@ -71,6 +81,7 @@ TEST(ChungOoi, Test1SphereSphereNormalImpactMatchesHertz) {
   const Hertz h = hertz(ball_mass(s, r) / 2, r / 2, e_star, v);
   const Measured m = impact(
       s, [&](const std::vector<Vec3>& x) { return 2 * r - (x[1][0] - x[0][0]); }, 1, 0);
+  report("Chung & Ooi test 1 (glass sphere-sphere)", m, h, v);
   EXPECT_NEAR(m.max_overlap / h.d_max, 1.0, 0.01) << m.max_overlap << " vs " << h.d_max;
   EXPECT_NEAR(m.duration / h.t_c, 1.0, 0.01) << m.duration << " vs " << h.t_c;
   EXPECT_NEAR(m.rebound / v, 1.0, 0.001);  // momentum goes over to the ball at rest
@@ -86,6 +97,7 @@ TEST(ChungOoi, Test2SphereWallNormalImpactMatchesHertz) {
   const Hertz h = hertz(ball_mass(s, r), r, e_star, v);
   const Measured m = impact(
       s, [&](const std::vector<Vec3>& x) { return r - x[0][2]; }, 0, 2);
+  report("Chung & Ooi test 2 (aluminium sphere-wall)", m, h, v);
   EXPECT_NEAR(m.max_overlap / h.d_max, 1.0, 0.01) << m.max_overlap << " vs " << h.d_max;
   EXPECT_NEAR(m.duration / h.t_c, 1.0, 0.01) << m.duration << " vs " << h.t_c;
   EXPECT_NEAR(m.rebound / v, 1.0, 0.001);

@@ -23,6 +23,8 @@ MemoryEstimate estimate_memory(const Scene& scene, std::int64_t specimen_balls) 
   MemoryEstimate m;
   if (specimen_balls > 0) {
     m.balls = specimen_balls;
+  } else if (!scene.balls.empty()) {  // placed balls ([[ball]] tables or pack.file)
+    m.balls = static_cast<std::int64_t>(scene.balls.size());
   } else {
     const double tiles =
         static_cast<double>(scene.pack.tile[0]) * scene.pack.tile[1] * scene.pack.tile[2];

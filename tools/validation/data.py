@@ -5,17 +5,20 @@ import os
 
 import numpy as np
 
+from . import windows
 from .store import read_history
 
 NAN = float("nan")
+STALE = "stale: its scene changed since it was stored (not run again yet)"
 
 
 class Run:
-    """One member's stored results (entry: its store manifest entry, None: not run yet);
-    missing values read as NaN."""
+    """One member's stored results (entry: its current store manifest entry, None: not run
+    yet, or stale: stored from a scene that changed since, store.split); missing values read
+    as NaN."""
 
-    def __init__(self, store, exp, name, entry=None):
-        self.exp, self.name, self.job = exp, name, entry or {}
+    def __init__(self, store, exp, name, entry=None, stale=False):
+        self.exp, self.name, self.job, self.stale = exp, name, entry or {}, stale
         self.dir = os.path.join(store, exp, name)
         self.summary = None
         try:
@@ -25,6 +28,7 @@ class Run:
         except (OSError, ValueError):
             pass
         self._hist = None
+        self._window = None
 
     @property
     def ok(self):
@@ -44,7 +48,20 @@ class Run:
         return float(v) if isinstance(v, (int, float)) else NAN
 
     @property
+    def window(self):
+        """s read at the window of its experiment from its comparable rows (windows.py)."""
+        if self._window is None:
+            self._window = windows.read(self)
+        return self._window
+
+    @property
     def s(self):
+        """The member's dilation gradient at its window (NaN: not comparable or missing)."""
+        return self.window.s
+
+    @property
+    def s_stored(self):
+        """The engine's own fit (summary.json: second half of the |E| record), reported only."""
         return self.res("dilation_gradient", "slope")
 
     @property
@@ -70,6 +87,8 @@ class Run:
 
     def status_text(self):
         if self.summary is None:
+            if self.stale:
+                return STALE
             rc = self.job.get("rc")
             return "not run yet" if rc is None else f"error (exit {rc})"
         reason = self.summary.get("stop_reason", "")

@@ -11,6 +11,14 @@ Usage: selftest.py WORK_DIR   (the e2e test Validation.ReportFromSyntheticRuns r
 3. The runner with a fake `dem` (V1: a specimen and a run): jobs go into a store, a second
    session skips them, a fresh run folder prepares the specimen again for a run still to do,
    --max-hours 0 starts nothing, --skip of a specimen drops the runs that need it.
+4. The windows and rules (selfcases.py): synthetic members with a known s inside each window
+   and a different one outside it, and per new or tightened rule a case where it holds, one
+   where it does not hold and one where a judged member is not comparable: a window read in
+   the wrong place or a moved threshold fails here.
+5. Scene fingerprints (scenes.py, store.split): with one V9 scene given another value (read
+   through a patched reader, configs untouched) its stored member reads "stale" in the report
+   and D1-V9 does not use it; with a comment and spacing only, no fingerprint changes and no
+   member is stale; a run's fingerprint changes with its specimen's.
 Exit status 0 when all holds, 1 with the failed checks printed.
 """
 import json
@@ -23,16 +31,22 @@ import zlib
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from validation import report, runner, store, studies  # noqa: E402
+from validation import changes, data, report, rules, runner, scenes, selfcases, store, studies  # noqa: E402
 
 
 def fake_run(path, rng):
-    """A stored job: summary.json and history.csv.gz."""
+    """A stored job: summary.json and history.csv.gz. Its creep record reaches |E| = 10 % with H
+    turning positive (every window of rules.py is reached); V4 accelerates in its last rows (a
+    failure point after progressive breakage)."""
     os.makedirs(path, exist_ok=True)
-    t = np.linspace(0, 4, 80)
-    e33 = -(1e-3 + 2e-4 * (1 - np.exp(-t)) + rng.uniform(1, 3) * 1e-4 * t)
-    e11 = -rng.uniform(0.3, 0.6) * e33
-    H, E = 2 * e11 + e33, 2 / 3 * (e33 - e11)
+    cols = selfcases.history(0.10, [(0.0, -0.3), (0.005, rng.uniform(0.2, 1.5))], n=80, t_end=4.0, h0=0.0)
+    t, e33, e11 = cols["time"], cols["axial_strain"], cols["radial_strain"]
+    H, E = cols["volumetric_strain"], cols["distortional_strain"]
+    broken = 3 * t
+    if os.sep + "V4" + os.sep in path:
+        for c in (e33, e11, H, E):
+            c[72:] = c[71] + 40 * (c[72:] - c[71])
+        broken = 300 * (np.abs(e33) / abs(e33[72])).clip(0, 1) ** 2
     z = rng.uniform(4.5, 6.0)
     sph = lambda: {"porosity": rng.uniform(0.35, 0.4), "coordination_number": z, "balls_inside": 30}  # noqa: E731
     kmf = rng.uniform(1e9, 3e9)
@@ -56,8 +70,8 @@ def fake_run(path, rng):
     with open(os.path.join(path, "summary.json"), "w") as f:
         json.dump(summary, f)
     cols = {"time": t, "axial_strain": e33, "radial_strain": e11, "volumetric_strain": H,
-            "distortional_strain": E, "coordination_number": z + 0 * t, "bonds/broken": 3 * t,
-            "walls/top/stress": -1e11 * e33}
+            "distortional_strain": E, "coordination_number": z + 0 * t, "bonds/broken": broken,
+            "walls/top/stress": -1e11 * e33, "radial_gauges_in_contact": 12 + 0 * t}
     for s in ("lower", "upper"):
         cols[f"spheres/{s}/porosity"] = 0.37 + 0.01 * t
         cols[f"spheres/{s}/coordination_number"] = z + 0.01 * t
@@ -125,6 +139,42 @@ def check_runner(work):
     return fails
 
 
+def check_fingerprints(st, out, jobs, full_text):
+    """Part 5: a changed value in v9_q400.toml makes its stored member stale; a comment and
+    spacing do not."""
+    scene = f"{studies.CONFIGS}/v9_q400.toml"
+
+    def patched(change):
+        return lambda rel: change(scenes.read_worktree(rel)) if rel == scene else scenes.read_worktree(rel)
+    value = patched(lambda b: b + b"\n[selftest]\nextra = 1\n")
+    comment = patched(lambda b: b.replace(b" = ", b"   =   ", 1) + b"\n# a comment only\n")
+    fails = []
+
+    def md(name, read):
+        path = os.path.join(out, name)
+        report.write(st, os.path.join(out, "runs"), jobs, "smoke", path, os.path.join(out, "img_" + name[:-3]),
+                     scenes.job_fingerprints(jobs, read))
+        return open(path).read()
+    text = md("validation_stale.md", value)
+    v9 = text.split("## V9:")[1].split("\n## ")[0]
+    row = next((line for line in v9.splitlines() if "| v9_q400 |" in line), "")
+    d1 = [line for line in text.splitlines() if "| D1-V9 |" in line]
+    if data.STALE not in row or f"Jobs done: {len(jobs) - 1} of {len(jobs)} in the store (0 failed, 1 stale" not in text:
+        fails.append("a changed value in v9_q400.toml did not make its stored member read stale")
+    # the stale member's s is not used: its place in the rule's list reads "-"
+    if not d1 or "**holds**" in d1[0] or "s = -, " not in d1[0]:
+        fails.append(f"D1-V9 judged with the stale member's results: {d1[:1]}")
+    if "s = -, " in next((line for line in full_text.splitlines() if "| D1-V9 |" in line), ""):
+        fails.append("D1-V9 lacks v9_q400's s in the complete report: the stale case proves nothing")
+    fp_comment = scenes.job_fingerprints(jobs, comment)
+    if fp_comment != scenes.job_fingerprints(jobs) or store.split(store.load(st), jobs, os.path.join(out, "runs"), fp_comment)[1]:
+        fails.append("a comment-only change in v9_q400.toml made a member stale")
+    run = next(j for j in jobs if j.startswith("run:V9/"))
+    if len({scenes.fingerprint(jobs[run]["cmd"], specimen_fp=x) for x in ("a", "b", None)}) != 3:
+        fails.append("a run's fingerprint does not change with its specimen's")
+    return fails
+
+
 def check_report(text, out, partial):
     fails = [f"no section {e.id}" for e in studies.EXPERIMENTS if f"## {e.id}:" not in text]
     fails += [f"missing figure {img}" for img in re.findall(r"!\[[^]]*\]\(([^)]+)\)", text)
@@ -137,7 +187,9 @@ def check_report(text, out, partial):
     fails += [f"decided on no numbers: {line[:120]}" for line in text.splitlines()
               if ("**holds**" in line or "**does not hold**" in line) and re.search(r":\s+\(rule", line)]
     if not partial:
-        fails += [f"undecided: {line[:120]}" for line in text.splitlines() if "undecided" in line]
+        fails += [f"undecided: {line[:120]}" for line in text.splitlines() if "**undecided**" in line]
+        fails += [f"not comparable: {line[:120]}" for line in text.splitlines() if "**not comparable**" in line]
+        fails += [f"rule {r} judges nothing in the smoke tier" for r in rules.RULES if f"| {r} |" not in text]
         fails += [f"no figure: {line[:100]}" for line in text.splitlines() if line.startswith("*(no figure")]
     return fails
 
@@ -149,6 +201,7 @@ def main(argv):
     out = argv[0]
     st = os.path.join(out, "store")
     jobs = runner.build_jobs("smoke", [], "dem", os.path.join(out, "runs"))
+    fps = scenes.job_fingerprints(jobs)
     manifest = {"tier": "smoke", "total_wall_s": 3.0, "jobs": {},
                 "sessions": [{"started": "start 1", "ended": "end 1", "wall_s": 1.0, "jobs_run": 60,
                               "command": "perf/validate --tier smoke --max-hours 1", "engine_version": "selftest"},
@@ -159,11 +212,15 @@ def main(argv):
         rng = np.random.default_rng(zlib.crc32(j.encode()))
         fake_run(store.job_dir(st, job, os.path.join(out, "runs")), rng)   # specimens too: their ball count
         manifest["jobs"][j] = dict(cmd=store.portable(job["cmd"], os.path.join(out, "runs")), rc=0,
-                                   wall_s=1.0, engine_version="selftest", session=2)
+                                   wall_s=1.0, engine_version="selftest", session=2, scene_fp=fps[j])
     manifest["jobs"]["prepare:v1_burgers_creep"]["earlier_wall_s"] = [1.0]
     v1 = manifest["jobs"]["run:V1/v1_burgers_creep"]   # a job run on two threads (--threads 2)
     v1["cmd"] = v1["cmd"].replace("--threads 1", "--threads 2")
     store.save(st, manifest)
+    with open(os.path.join(st, changes.FILE), "w") as f:   # a previous report to compare with
+        json.dump({"source": "selftest", "verdicts": [
+            {"key": "D1", "exp": "V9", "word": "undecided", "text": "-"},
+            {"key": "K4", "exp": "E3", "word": "holds", "text": "-"}]}, f)
     md = os.path.join(out, "validation.md")
     report.write(st, os.path.join(out, "runs"), jobs, "smoke", md, os.path.join(out, "img"))
     text = open(md).read()
@@ -174,6 +231,13 @@ def main(argv):
         fails.append("V1's wall time does not say that its run used 2 threads")
     if "62 jobs (1 at a time, 2 threads each), engine `selftest`" not in text:
         fails.append("session 2's line does not give its jobs and threads")
+    for want in ("| D1 / V9 | D1-V9 | undecided | ", "tightened rule: s read where H > 0",
+                 "| K4 / E3 | - | holds | removed | E1/E3 s is not a rule quantity",
+                 "| D4 / T2 | D4-T2 | - | ", "## Differences from the reference study, and why",
+                 "## Windows and comparable rows", "(rule D1-V9: ", "local_s.png"):
+        if want not in text:
+            fails.append(f"validation.md lacks {want!r} (verdict changes, windows, differences)")
+    fails += check_fingerprints(st, out, jobs, text)
     n_fig = len(re.findall(r"!\[", text))
     n_verdicts = text.count("**holds**") + text.count("**does not hold**")
     # Part 2: E3, V7 and C1 not run, one T1 member and its specimen not run.
@@ -196,6 +260,7 @@ def main(argv):
     if f"Jobs done: {len(jobs) - len(gone)} of {len(jobs)}" not in text or "**the study is partial**" not in text:
         fails.append("partial report: no count of the jobs done")
     fails += check_runner(out)
+    fails += selfcases.window_cases() + selfcases.rule_cases()
     for f in fails:
         print(f"selftest: {f}")
     print(f"selftest: {n_fig} figures, {n_verdicts} verdicts; partial report of {len(jobs) - len(gone)} of "

@@ -62,10 +62,14 @@ inline void check_resume_flags(const std::string& dir, const std::string& scene,
 
 // During the main stage: remember the signal (the run stops with a checkpoint). Before it
 // there is nothing to checkpoint, and a preparation can take an hour: end the process now,
-// with the signal's default action (async-signal-safe: signal, raise).
+// with the signal's default action (async-signal-safe: signal, raise). The first stop signal
+// of the main stage names the message and the exit status (128 + it); later ones, while the
+// run stops or after it, are ignored (a SIGTERM after a SIGINT killed the process as it wrote
+// the summary: exit 143 under a "SIGINT" message, issue 34.11).
 inline void on_stop_signal(int signal) {
-  if (stop_deferred().load()) {
-    stop_request().store(signal);
+  int none = 0;
+  if (stop_deferred().load() || stop_request().load() != 0) {
+    stop_request().compare_exchange_strong(none, signal);
     return;
   }
   std::signal(signal, SIG_DFL);

@@ -9,22 +9,60 @@
 namespace dem {
 
 struct BallSums {
-  double kinetic = 0;     // J, translational, from the half-step velocities
+  double kinetic = 0;     // J, translational, from the full-step velocities v(t)
   double rotational = 0;  // J
   double net_force = 0;   // N, sum of |F| (unbalanced force)
+  double potential = 0;   // J, -sum m g . x(t) (gravity)
+  double excess = 0;      // J, sum dt^2 |F|^2 / 8m + dt^2 |M|^2 / 8I (see full_step_velocity)
 };
 
+// The last step's motion: v(t) from v(t + dt/2) and the force F(t) that made it.
+struct LastStep {
+  Real dt = 0;  // s (0: v(t) is taken as v(t + dt/2))
+  Real alpha = 0;
+  Real gravity[3] = {0, 0, 0};
+};
+
+// One component of the full-step velocity (issue 33.3): the stored velocity is v(t + dt/2) =
+// v(t - dt/2) + (dt/m) damp(F, v(t - dt/2)) (kernels/integrate.hpp), so
+// v(t) = (v(t - dt/2) + v(t + dt/2))/2, the sign that damp() took solved for: positive if that
+// makes v(t - dt/2) positive, else negative if that makes it negative, else none. Energies from
+// v(t) and the overlaps U(t) are synchronised; the half-step kinetic energy with U(t) overshoots
+// the energy of an elastic impact by O(w dt); v(t) by exactly the `excess`
+// sum dt^2 |F(t)|^2 / 8m (+ rotation), which the leapfrog's conserved energy
+// 1/2 m v(t - dt/2) . v(t + dt/2) + V(x(t)) of linear (and constant) forces lacks.
+KOKKOS_INLINE_FUNCTION Real full_step_velocity(Real v_next, Real f, Real dt_over_m, Real alpha) {
+  const Real a = dabs(f) * alpha;
+  const Real up = v_next - dt_over_m * (f - a), down = v_next - dt_over_m * (f + a);
+  const Real before = up > 0 ? up : (down < 0 ? down : v_next - dt_over_m * f);
+  return Real(0.5) * (before + v_next);
+}
+
 // Free balls only: a clump member's motion and unbalanced force are its clump's (clump_sums).
+// p.f and p.m hold F(t) and M(t) of the last step (MotionParams::store_forces).
 template <class Exec>
-BallSums ball_sums(const Exec& exec, const ParticleViews& p) {
-  auto s = chunked_sum<3>(
+BallSums ball_sums(const Exec& exec, const ParticleViews& p, const LastStep& last) {
+  auto s = chunked_sum<5>(
       exec, p.n, KOKKOS_LAMBDA(const int b, double* acc) {
         if (p.body(b) >= 0) return;
-        acc[0] += 0.5 * p.mass(b) * norm2(load3(p.v, b));
-        acc[1] += 0.5 * p.inertia(b) * norm2(load3(p.w, b));
-        acc[2] += norm(load3(p.f, b));
+        const Real m = p.mass(b), inertia = p.inertia(b);
+        const V3 v = load3(p.v, b), w = load3(p.w, b), f = load3(p.f, b), mo = load3(p.m, b);
+        const Real tm = last.dt / m, ti = last.dt / inertia;
+        const V3 vt{full_step_velocity(v.x, f.x, tm, last.alpha),
+                    full_step_velocity(v.y, f.y, tm, last.alpha),
+                    full_step_velocity(v.z, f.z, tm, last.alpha)};
+        const V3 wt{full_step_velocity(w.x, mo.x, ti, last.alpha),
+                    full_step_velocity(w.y, mo.y, ti, last.alpha),
+                    full_step_velocity(w.z, mo.z, ti, last.alpha)};
+        acc[0] += 0.5 * m * norm2(vt);
+        acc[1] += 0.5 * inertia * norm2(wt);
+        acc[2] += norm(f);
+        // x(t) = x(t + dt) - dt v(t + dt/2).
+        const V3 x = load3(p.x, b) - last.dt * v;
+        acc[3] -= m * (last.gravity[0] * x.x + last.gravity[1] * x.y + last.gravity[2] * x.z);
+        acc[4] += 0.125 * last.dt * last.dt * (norm2(f) / m + norm2(mo) / inertia);
       });
-  return {s[0], s[1], s[2]};
+  return {s[0], s[1], s[2], s[3], s[4]};
 }
 
 // Kinetic energy (1/2 M V^2, 1/2 omega . L) and unbalanced force of the clumps.
@@ -125,9 +163,15 @@ struct WallSums {
 
 template <class Exec, class WallLaw>
 WallSums wall_sums(const Exec& exec, const ParticleViews& p, const WallParams& w,
-                   const WallLaw& law, const WallContactState<WallLaw>& state, int wall) {
+                   const WallLaw& law, const WallContactState<WallLaw>& state, int wall,
+                   Real dt = 0) {
   auto f = state.force[wall];
   auto hist = state.history[wall];
+  // The stored energy at the time of the forces (t, one step back): the ball at
+  // x(t + dt) - dt v(t + dt/2), the wall where it was before its last move.
+  WallParams before = w;
+  for (int a = 0; a < 3; ++a) before.p[a] -= dt * w.vel[a];
+  before.radius -= dt * w.radial_vel;
   auto s = chunked_sum<7>(
       exec, p.n, KOKKOS_LAMBDA(const int b, double* acc) {
         const V3 fw = load3(f, b);
@@ -139,7 +183,9 @@ WallSums wall_sums(const Exec& exec, const ParticleViews& p, const WallParams& w
         acc[3] +=
             w.type == kPlaten ? -(fw.x * w.n[0] + fw.y * w.n[1] + fw.z * w.n[2]) : dot(fw, c.n);
         acc[4] += 1.0;
-        acc[5] += law.stored_energy(hist, b, c.overlap);
+        const WallContact then =
+            wall_contact(before, load3(p.x, b) - dt * load3(p.v, b), p.radius(b));
+        acc[5] += law.stored_energy(hist, b, then.touching ? then.overlap : Real(0));
         acc[6] += norm(fw);
       });
   WallSums out;

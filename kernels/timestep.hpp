@@ -1,9 +1,13 @@
 // Critical timestep of a mass-spring system (SPEC 4, Eq. 3.10-3.11): per ball
 // t_crit = min( sqrt(m / k_tran), sqrt(I / k_rot) ) with k_tran the sum of normal + shear
 // stiffnesses of its contacts and k_rot the sum of Ks l^2; the minimum over balls.
-// A ball without contacts is counted as touching one ball like itself. The conservative
-// variant (used while a pack is being grown) assumes the kissing number of contacts,
-// since contacts appear faster than a periodic re-estimate would see them.
+// A ball without contacts is counted as touching one ball like itself. A wall counts for a
+// ball that touches it or can touch it before the next estimate: the ball's gap to the wall
+// is below the reach skin + (|v| + wall speed) T + |g| T^2 / 2 over the horizon T until the
+// next estimate (a ball in flight onto a stiff platen must not find dt too large for it when
+// it lands, issue 33.1); only a touching wall is one of its contacts. The conservative
+// variant (used while a pack is being grown) assumes the kissing number of contacts, since
+// contacts appear faster than a periodic re-estimate would see them.
 #pragma once
 
 #include "kernels/box.hpp"
@@ -19,10 +23,18 @@ struct CriticalStep {
 
 inline constexpr int kKissingNumber = 12;
 
+// How far ahead the estimate looks for ball-wall contacts (see the header comment).
+struct WallReach {
+  Real skin = 0;     // m, always counted (the neighbour skin)
+  Real horizon = 0;  // s, time until the next estimate
+  Real accel = 0;    // m/s^2, |gravity|
+};
+
 template <class Exec, class Law, class WallLaw>
 CriticalStep critical_timestep(const Exec& exec, const ParticleViews& p, const ContactSet<Law>& set,
                                const Law& law, const Box& box, const WallSet& walls,
-                               const WallLaws<WallLaw>& laws, bool conservative) {
+                               const WallLaws<WallLaw>& laws, bool conservative,
+                               const WallReach& reach = {}) {
   auto offset = set.pairs.offset;
   auto rev_offset = set.reverse.offset;
   auto rev_pairs = set.reverse.pairs;
@@ -64,17 +76,27 @@ CriticalStep critical_timestep(const Exec& exec, const ParticleViews& p, const C
             add(first(k), k);
           }
         }
-        for (int w = 0; w < walls.count; ++w)
-          if (wall_contact(walls.wall[w], xb, rb).touching) {
+        const Real th = reach.horizon;
+        const Real ahead =
+            reach.skin + norm(load3(p.v, b)) * th + Real(0.5) * reach.accel * th * th;
+        for (int w = 0; w < walls.count; ++w) {
+          const WallParams& wp = walls.wall[w];
+          const Real wall_speed = norm(V3{wp.vel[0], wp.vel[1], wp.vel[2]}) + dabs(wp.radial_vel);
+          // Touching, or within reach: the ball, grown by the reach, touches the wall. Only a
+          // touching wall is a contact (the ball's fresh ball-ball contact is added below).
+          const bool touching = wall_contact(wp, xb, rb).touching;
+          if (touching || wall_contact(wp, xb, rb + ahead + wall_speed * th).touching) {
             const Real wks = laws.l[w].shear_stiffness();
-            kt += laws.l[w].normal_stiffness() + wks, kr += wks * rb * rb, ++contacts;
+            kt += laws.l[w].normal_stiffness() + wks, kr += wks * rb * rb;
+            if (touching) ++contacts;
           }
+        }
         if (conservative) {
           kt = kKissingNumber * (kn + ks) + wall_k;
           kr = (kKissingNumber * ks + wall_ks) * rb * rb;
         } else if (contacts == 0) {
-          kt = kn + ks;
-          kr = ks * rb * rb;
+          kt += kn + ks;
+          kr += ks * rb * rb;
         }
         double t = kt > 0 ? dsqrt(p.mass(b) / kt) : 1e300;
         if (kr > 0) {

@@ -35,7 +35,7 @@ function(dem_test_suite label)
     DISCOVERY_TIMEOUT 60 DISCOVERY_MODE ${discovery_mode})
 endfunction()
 
-foreach(label unit analytic stability e2e)
+foreach(label unit analytic stability e2e verification robustness)
   dem_test_suite(${label})
 endforeach()
 

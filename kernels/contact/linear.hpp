@@ -80,7 +80,8 @@ struct LinearLaw {
     if (uses_mass()) {
       // Dashpot coefficients 2 zeta sqrt(m_eff K); sqrt(K) is loop invariant.
       const Real root_m = dsqrt(g.m_eff);
-      fn -= (2 * zeta_n * dsqrt(kn)) * root_m * vn;
+      const Real cn = (2 * zeta_n * dsqrt(kn)) * root_m;
+      fn -= cn * normal_velocity_now(vn, fn, cn, dt, g.m_eff);
       if (ks > 0) fs_total = fs - ((2 * zeta_s * dsqrt(ks)) * root_m) * vs;
     }
 
@@ -97,6 +98,19 @@ struct LinearLaw {
     }
     store3(h.shear, k, fs);
     return fn * n + fs_total;
+  }
+
+  // The normal dashpot needs vn(t); the kernels hold vn(t - dt/2) (issue 33.5: using it makes
+  // the damping first order in dt, 3 % too strong at t_c/50 for zeta = 0.5). Over the half
+  // step this contact alone changes vn by (dt/2) fn(t)/m_eff with fn(t) = Kn U - cn vn(t):
+  //   vn(t) = (vn(t - dt/2) + h Kn U) / (1 + h cn),  h = dt / (2 m_eff),
+  // the trapezoidal (second-order) damping of an isolated contact. In a ball with several
+  // contacts the others' forces are left out of the half step (first order in them).
+  // The shear dashpot keeps vs(t - dt/2) (first order).
+  KOKKOS_FORCEINLINE_FUNCTION static Real normal_velocity_now(Real vn, Real elastic, Real cn,
+                                                              Real dt, Real m_eff) {
+    const Real h = (Real(0.5) * dt) / m_eff;
+    return (vn + h * elastic) / (Real(1) + h * cn);
   }
 
   KOKKOS_INLINE_FUNCTION Real stored_energy(const History& h, int k, Real overlap) const {

@@ -64,8 +64,13 @@ void linear_pair_forces_avx512(const Exec& exec, const LinearLaw& law, const Par
     if (use_mass) {
       const __m512d mi = rows1(pb.ir, balls.mass, pb.vi);
       const __m512d mj = _mm512_i32gather_pd(pb.vj, balls.mass, 8);
-      const __m512d root_m = _mm512_sqrt_pd(_mm512_div_pd(mul(mi, mj), add(mi, mj)));
-      fn = sub(fn, mul(mul(set1(cn), root_m), vn));
+      const __m512d m_eff = _mm512_div_pd(mul(mi, mj), add(mi, mj));
+      const __m512d root_m = _mm512_sqrt_pd(m_eff);
+      // LinearLaw::normal_velocity_now, operation for operation.
+      const __m512d c = mul(set1(cn), root_m);
+      const __m512d h = _mm512_div_pd(set1(0.5 * dt), m_eff);
+      const __m512d vn_now = _mm512_div_pd(add(vn, mul(h, fn)), add(set1(1.0), mul(h, c)));
+      fn = sub(fn, mul(c, vn_now));
       if (shear_dashpot) ft = sub(fs, mul(mul(set1(cs), root_m), vs));
     }
     // dabs: x < 0 ? -x : x (keeps -0, unlike a sign-bit clear).

@@ -63,7 +63,8 @@ class BallContacts {
 
   void compute_forces(const ParticleViews& p, const Box& box, double dt, double time);
   CriticalStep critical_timestep(const ParticleViews& p, const Box& box, const WallSet& walls,
-                                 const WallLaws<LinearLaw>& wall_laws, bool conservative);
+                                 const WallLaws<LinearLaw>& wall_laws, bool conservative,
+                                 const WallReach& reach);
   PairSums sums();
   PairOverlapPeak overlap_peak(const ParticleViews& p) const;
   std::vector<ContactRecord> records(const ParticleViews& p) const;

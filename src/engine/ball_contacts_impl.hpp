@@ -280,10 +280,10 @@ template <class Law>
 CriticalStep BallContacts<Law>::critical_timestep(const ParticleViews& p, const Box& box,
                                                   const WallSet& walls,
                                                   const WallLaws<LinearLaw>& wall_laws,
-                                                  bool conservative) {
+                                                  bool conservative, const WallReach& reach) {
   CriticalStep out;
   with_backend(backend_, [&](auto exec) {
-    out = ::dem::critical_timestep(exec, p, set_, law_, box, walls, wall_laws, conservative);
+    out = ::dem::critical_timestep(exec, p, set_, law_, box, walls, wall_laws, conservative, reach);
   });
   return out;
 }

@@ -45,6 +45,22 @@ void scale_radii(const Exec& exec, const RealView& r, int n, double factor) {
   exec.fence();
 }
 
+// Balls with x . n - c < -r: behind the plane through c with unit normal n by more than r.
+template <class Exec>
+int count_behind(const Exec& exec, const ParticleViews& p, Vec3 c, Vec3 n) {
+  int count = 0;
+  const Real c0 = c[0], c1 = c[1], c2 = c[2], n0 = n[0], n1 = n[1], n2 = n[2];
+  Kokkos::parallel_reduce(
+      "balls_behind_platen", Kokkos::RangePolicy<Exec>(exec, 0, p.n),
+      KOKKOS_LAMBDA(const int b, int& acc) {
+        const Real d = (p.x(b, 0) - c0) * n0 + (p.x(b, 1) - c1) * n1 + (p.x(b, 2) - c2) * n2;
+        if (d < -p.radius(b)) ++acc;
+      },
+      count);
+  exec.fence();
+  return count;
+}
+
 }  // namespace engine_kernels
 
 using engine_detail::from_vec3;
@@ -407,13 +423,19 @@ std::size_t Engine::contact_bytes() const {
   return std::visit([](const auto& c) { return c.bytes(); }, contacts_);
 }
 
-CriticalStep Engine::critical_timestep(bool conservative) {
+CriticalStep Engine::critical_timestep(bool conservative, double horizon) {
   CriticalStep out;
+  const Vec3& g = settings_.gravity;
+  WallReach reach;
+  reach.skin = static_cast<Real>(settings_.skin);
+  reach.horizon = static_cast<Real>(horizon);
+  reach.accel = static_cast<Real>(std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]));
   with_backend(settings_.backend, [&](auto exec) {
     if (rebuild_pending_) rebuild(exec);
     out = std::visit(
         [&](auto& c) {
-          return c.critical_timestep(particles_, box_, device_walls(), wall_laws(), conservative);
+          return c.critical_timestep(particles_, box_, device_walls(), wall_laws(), conservative,
+                                     reach);
         },
         contacts_);
   });
@@ -495,7 +517,7 @@ std::vector<WallLoad> Engine::wall_loads() {
       WallLoad load;
       if (walls_[w].active) {
         const WallSums s = wall_sums(exec, particles_, ws.wall[w], walls_[w].law, wall_state_,
-                                     static_cast<int>(w));
+                                     static_cast<int>(w), static_cast<Real>(dt_));
         load.force = {s.force[0], s.force[1], s.force[2]};
         load.normal = s.radial;
         load.contacts = static_cast<int>(s.contacts);
@@ -520,7 +542,11 @@ std::vector<WallLoad> Engine::wall_loads() {
 Measurements Engine::measure() {
   Measurements m;
   with_backend(settings_.backend, [&](auto exec) {
-    BallSums bs = ball_sums(exec, particles_);
+    LastStep last;
+    last.dt = static_cast<Real>(dt_);
+    last.alpha = static_cast<Real>(settings_.local_damping);
+    for (int a = 0; a < 3; ++a) last.gravity[a] = static_cast<Real>(settings_.gravity[a]);
+    BallSums bs = ball_sums(exec, particles_, last);
     const BallSums cs = clump_sums(exec, clumps_);
     bs.kinetic += cs.kinetic, bs.rotational += cs.rotational, bs.net_force += cs.net_force;
     const PairSums ps = std::visit([](auto& c) { return c.sums(); }, contacts_);
@@ -528,6 +554,8 @@ Measurements Engine::measure() {
     m.removed_bonds = static_cast<int>(ps.removed);
     m.broken_bonds = static_cast<std::int64_t>(breaks_.size());
     m.kinetic_energy = bs.kinetic + bs.rotational;
+    m.potential_energy = bs.potential;
+    m.step_energy_excess = bs.excess;
     m.stored_energy = ps.stored;
     m.contacts = static_cast<int>(ps.touching);
     double force_sum = ps.force_sum, force_count = ps.touching;
@@ -545,6 +573,17 @@ Measurements Engine::measure() {
     m.coordination = n ? 2.0 * ps.touching / n : 0.0;
   });
   return m;
+}
+
+int Engine::balls_behind_platen(int wall) {
+  const WallState& w = walls_.at(static_cast<std::size_t>(wall));
+  if (!w.active || w.type != kPlaten) return 0;
+  int count = 0;
+  auto p = particles_;
+  with_backend(settings_.backend, [&](auto exec) {
+    count = engine_kernels::count_behind(exec, p, w.point, w.normal);
+  });
+  return count;
 }
 
 OverlapSite Engine::largest_overlap() {

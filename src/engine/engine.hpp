@@ -64,7 +64,13 @@ struct WallLoad {
 };
 
 struct Measurements {
-  double kinetic_energy = 0;      // J, translational + rotational
+  // Energies at the time t of the last step's forces: kinetic from the full-step velocities
+  // (v(t - dt/2) + v(t + dt/2))/2, stored from the overlaps U(t) (kernels/measure.hpp).
+  double kinetic_energy = 0;    // J, translational + rotational
+  double potential_energy = 0;  // J, -sum m g . x of the free balls (0 without gravity)
+  // J, what kinetic + stored + potential exceeds the leapfrog's conserved energy by
+  // (sum dt^2 |F|^2 / 8m + rotation; exact for linear contacts): the energy guard's allowance.
+  double step_energy_excess = 0;
   double stored_energy = 0;       // J, elastic energy in contacts (balls and walls)
   double mean_unbalanced = 0;     // N, mean |net force| per ball
   double mean_contact_force = 0;  // N, mean |contact force| (ball-ball and ball-wall)
@@ -134,7 +140,10 @@ class Engine {
   // Runs `steps` calculation cycles (SPEC 3).
   void cycle(std::int64_t steps);
 
-  CriticalStep critical_timestep(bool conservative);
+  // SPEC 4 estimate. Walls count for the balls that touch them or can reach them within
+  // `horizon` seconds (kernels/timestep.hpp: the neighbour skin, the ball's and the wall's
+  // speed and gravity over the horizon); horizon 0: the skin only.
+  CriticalStep critical_timestep(bool conservative, double horizon = 0);
   void set_timestep(double dt) { dt_ = dt; }
   double timestep() const { return dt_; }
 
@@ -183,6 +192,9 @@ class Engine {
 
   Measurements measure();
   OverlapSite largest_overlap();
+  // Free balls whose centre is more than their radius behind active platen `wall` (passed
+  // through it: the plane's side the normal points away from), the guard's fall-through check.
+  int balls_behind_platen(int wall);
   // Loads of the walls alone (cheaper than measure(); the servo's input).
   std::vector<WallLoad> wall_loads();
 

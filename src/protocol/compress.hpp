@@ -48,9 +48,12 @@ struct MainStageState {
   std::string failure;
   int guard_records = 0;  // kinetic energy guard
   std::vector<double> guard_recent;
-  double energy_start = 0;  // J, kinetic + stored at the first record
+  // J, kinetic + stored + potential - step excess at the first record (the leapfrog's
+  // conserved energy, src/protocol/compress.cpp)
+  double energy_start = 0;
   BoundaryWork::State work;
   TimestepChoice timestep;
+  double initial_dt = 0;  // s, the stage's first timestep (the collapse check)
   double servo_error = 0;
 };
 
@@ -77,6 +80,10 @@ double confining_stress(const RunSettings& run);
 // The scene's servo-controlled walls: wall.servo_stress, or the top platen (q + P) and the
 // lateral cylinder (P) of a triaxial creep scene.
 std::vector<ServoTarget> servo_targets(const Scene& scene);
+
+// How long the main stage's timestep must hold (choose_timestep): timestep.update_every steps,
+// else the rest of the stage after `done` of its steps and `elapsed` seconds.
+StepHorizon main_stage_horizon(const Scene& scene, std::int64_t done, double elapsed);
 
 using Recorder = std::function<void(Engine&, const Measurements&, double axial_strain)>;
 

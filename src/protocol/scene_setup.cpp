@@ -107,6 +107,11 @@ std::vector<WallState> scene_walls(const Scene& scene) {
     w.law.kn = series ? series_stiffness(scene.material.kn, s.kn) : s.kn;
     w.law.ks = series ? series_stiffness(scene.material.ks, s.ks) : s.ks;
     w.law.mu = s.friction;
+    // The walls take the ball-ball dashpots (contact.normal_damping, contact.shear_damping,
+    // fractions of critical with m_eff = the ball's mass): a damped ball bounces off a platen
+    // as off a ball (issue 33.4).
+    w.law.zeta_n = scene.contact.normal_damping;
+    w.law.zeta_s = scene.contact.shear_damping;
     walls.push_back(w);
   }
   return walls;

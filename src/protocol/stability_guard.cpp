@@ -10,8 +10,10 @@ namespace dem {
 
 namespace {
 
-std::string at_step(const Engine& e) {
-  return fmt::format("at step {} (t = {:.6g} s)", e.step_count(), e.time());
+// Steps and time of the main stage, as the summary counts them (issue 34.11).
+std::string at_step(const Engine& e, std::int64_t step0, double time0) {
+  return fmt::format("at main-stage step {} (t = {:.6g} s since its start)", e.step_count() - step0,
+                     e.time() - time0);
 }
 
 // Where a ball is, for messages: its index and position.
@@ -23,7 +25,7 @@ std::string ball_site(const Engine& e, int b) {
 
 // Non-finite state: the measurement that showed it and the first ball whose position or
 // velocity is not finite.
-void check_finite(const Engine& engine, const Measurements& m) {
+void check_finite(const Engine& engine, const Measurements& m, const std::string& when) {
   auto fail = [&](const std::string& what) {
     std::string where;
     const std::vector<Vec3> x = engine.positions(), v = engine.velocities();
@@ -37,7 +39,7 @@ void check_finite(const Engine& engine, const Measurements& m) {
         "numerical instability {}: {} is not finite{}; the timestep {:.6g} s is probably too "
         "large for the contact stiffness (lower timestep.safety or timestep.fixed, or raise "
         "material.density_scale)",
-        at_step(engine), what, where, engine.timestep()));
+        when, what, where, engine.timestep()));
   };
   if (!std::isfinite(m.kinetic_energy)) fail("the kinetic energy");
   if (!std::isfinite(m.stored_energy)) fail("the contact energy");
@@ -86,12 +88,13 @@ void StabilityGuard::check_start(const Engine& engine, const Scene& scene) {
                    "= {:.6g} s, above run.max_burgers_step = {} (error of the creep about "
                    "(dt K/C)^2/12 per retardation time); lower timestep.safety or "
                    "material.density_scale, or check the viscosity",
-                   at_step(engine), r.front().ratio, r.front().element, engine.timestep(),
-                   run_.max_burgers_step));
+                   at_step(engine, start_step_, start_time_), r.front().ratio, r.front().element,
+                   engine.timestep(), run_.max_burgers_step));
 }
 
-void StabilityGuard::check_record(Engine& engine, const Measurements& m) {
-  check_finite(engine, m);
+void StabilityGuard::check_record(Engine& engine, const Measurements& m, bool energy_created) {
+  const std::string when = at_step(engine, start_step_, start_time_);
+  check_finite(engine, m, when);
   if (run_.max_overlap > 0) {
     const OverlapSite o = engine.largest_overlap();
     if (o.ratio > run_.max_overlap) {
@@ -99,12 +102,28 @@ void StabilityGuard::check_record(Engine& engine, const Measurements& m) {
           o.wall >= 0 ? fmt::format("{} and wall '{}'", ball_site(engine, o.ball),
                                     engine.walls()[o.wall].name)
                       : fmt::format("{} and ball {}", ball_site(engine, o.ball), o.other);
-      trip("overlap",
-           fmt::format("overlap beyond run.max_overlap = {} {}: {:.4g} of the radius between "
-                       "{}; the contacts are too soft for the load or the walls move too fast "
-                       "(raise material.kn / the wall kn, lower timestep.safety or the wall "
-                       "velocity)",
-                       run_.max_overlap, at_step(engine), o.ratio, where));
+      // Energy nothing supplied, most of it kinetic: the balls were not pressed together by a
+      // load but thrown into each other, the pack itself exploded (issue 34.11).
+      const bool exploded = energy_created && m.kinetic_energy > m.stored_energy;
+      bool walls_move = false;
+      for (const WallState& w : engine.walls())
+        walls_move = walls_move || (w.active && (w.velocity[0] != 0 || w.velocity[1] != 0 ||
+                                                 w.velocity[2] != 0 || w.radial_velocity != 0));
+      const std::string hint =
+          exploded ? fmt::format(
+                         "the balls hold more energy than the initial state and the walls "
+                         "supplied, {:.4g} J of it kinetic against {:.4g} J stored: the pack "
+                         "exploded, a numerical instability (lower timestep.safety, set "
+                         "timestep.update_every)",
+                         m.kinetic_energy, m.stored_energy)
+          : walls_move ? "the contacts are too soft for the load or the walls move too fast "
+                         "(raise material.kn / the wall kn, lower timestep.safety or the wall "
+                         "velocity)"
+                       : "the contacts are too soft for the load (raise material.kn / the wall "
+                         "kn, lower the load or timestep.safety)";
+      trip("overlap", fmt::format("overlap beyond run.max_overlap = {} {}: {:.4g} of the radius "
+                                  "between {}; {}",
+                                  run_.max_overlap, when, o.ratio, where, hint));
     }
   }
   // SPEC 4's t_crit = sqrt(m / k) sums the stiffness of each ball's contacts. With the
@@ -119,8 +138,7 @@ void StabilityGuard::check_record(Engine& engine, const Measurements& m) {
                      "{:.6g} s of the current contacts (t_crit = {:.6g} s, limiting {}); set "
                      "timestep.update_every to re-estimate it during the stage, or lower "
                      "timestep.safety",
-                     at_step(engine), engine.timestep(), bound, c.t_crit,
-                     ball_site(engine, c.ball)));
+                     when, engine.timestep(), bound, c.t_crit, ball_site(engine, c.ball)));
 }
 
 }  // namespace dem

@@ -34,12 +34,15 @@ std::vector<BurgersStepRatio> burgers_step_ratios(const Scene& scene, double dt)
 class StabilityGuard {
  public:
   explicit StabilityGuard(const RunSettings& run) : run_(run) {}
+  // Messages count steps and time from here (the main stage's start; default: the engine's).
+  void count_from(std::int64_t step, double time) { start_step_ = step, start_time_ = time; }
 
   // Once the stage's timestep is chosen: the Burgers elements' dt K/C.
   void check_start(const Engine& engine, const Scene& scene);
-  // At every history record: non-finite measurements, the largest overlap and the timestep
-  // against the critical estimate of the current contacts.
-  void check_record(Engine& engine, const Measurements& m);
+  // At every guard check: non-finite measurements, the largest overlap and the timestep
+  // against the critical estimate of the current contacts. `energy_created`: the balls hold
+  // more energy than was supplied (the overlap's hint then names an instability).
+  void check_record(Engine& engine, const Measurements& m, bool energy_created = false);
   // A tripped check `name`: throws UnstableRun ("stop"), or warns once per name ("warn").
   void trip(const std::string& name, const std::string& message);
 
@@ -47,6 +50,8 @@ class StabilityGuard {
 
  private:
   const RunSettings& run_;
+  std::int64_t start_step_ = 0;
+  double start_time_ = 0;
   std::set<std::string> warned_;
   std::vector<std::string> warnings_;
 };

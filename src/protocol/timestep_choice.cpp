@@ -2,19 +2,32 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace dem {
 
-TimestepChoice choose_timestep(Engine& engine, const TimestepSettings& settings,
-                               bool conservative) {
-  const CriticalStep crit = engine.critical_timestep(conservative);
+TimestepChoice choose_timestep(Engine& engine, const TimestepSettings& settings, bool conservative,
+                               const StepHorizon& ahead) {
+  CriticalStep crit = engine.critical_timestep(conservative);
+  if (ahead.unbounded || ahead.steps > 0 || ahead.time > 0) {
+    // The walls only lower the estimate: the step without them bounds the horizon's length.
+    // 1e6 s stands for "the whole stage" (finite, so 0 x horizon stays 0 in the kernel).
+    constexpr double kLongest = 1e6;
+    const double dt0 = settings.fixed > 0 ? settings.fixed : settings.safety * crit.t_crit;
+    double horizon = kLongest;
+    if (!ahead.unbounded && ahead.steps > 0)
+      horizon = std::min(horizon, static_cast<double>(ahead.steps) * dt0);
+    if (!ahead.unbounded && ahead.time > 0) horizon = std::min(horizon, ahead.time);
+    crit = engine.critical_timestep(conservative, horizon);
+  }
   TimestepChoice c;
   c.t_crit = crit.t_crit;
   c.limiting_ball = crit.ball;
   const std::string basis =
       conservative ? "min over balls of sqrt(m/k) assuming 12 contacts per ball (pack growth)"
-                   : "min over balls of sqrt(m/k_tran), sqrt(I/k_rot) over current contacts";
+                   : "min over balls of sqrt(m/k_tran), sqrt(I/k_rot) over current contacts and "
+                     "the walls within reach until the next estimate";
   if (settings.fixed > 0) {
     c.dt = settings.fixed;
     c.method = fmt::format("fixed timestep.fixed = {:.6g} s; critical estimate {:.6g} s ({})",

@@ -17,6 +17,17 @@ struct TimestepChoice {
   int limiting_ball = -1;
 };
 
-TimestepChoice choose_timestep(Engine& engine, const TimestepSettings& settings, bool conservative);
+// How long the chosen step must hold (until the next estimate): walls the balls can reach in
+// that time count in the estimate (Engine::critical_timestep). `steps` ahead (the time follows
+// from the step before the walls are counted) and/or a `time` limit; `unbounded`: the rest of
+// a stage without a step or time limit. None of them: the walls within the neighbour skin.
+struct StepHorizon {
+  std::int64_t steps = 0;
+  double time = 0;  // s
+  bool unbounded = false;
+};
+
+TimestepChoice choose_timestep(Engine& engine, const TimestepSettings& settings, bool conservative,
+                               const StepHorizon& ahead = {});
 
 }  // namespace dem

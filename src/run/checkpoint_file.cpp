@@ -140,9 +140,10 @@ void write_checkpoint(const std::string& path, const RunCheckpoint& c) {
                                         e.rebuild_pending ? 1 : 0});
 
   const MainStageState& s = c.stage;
-  write_scalars(f, "stage/reals",
-                {s.start_time, s.length0, s.slowest, s.timestep.dt, s.timestep.t_crit,
-                 s.timestep.safety, s.servo_error, s.energy_start, s.work.net, s.work.absolute});
+  write_scalars(
+      f, "stage/reals",
+      {s.start_time, s.length0, s.slowest, s.timestep.dt, s.timestep.t_crit, s.timestep.safety,
+       s.servo_error, s.energy_start, s.work.net, s.work.absolute, s.initial_dt});
   f.write("stage/recent_time", "s", s.recent_time);
   f.write("stage/recent_strain", "1", s.recent_strain);
   f.write("stage/work_load", "N", s.work.load);
@@ -264,7 +265,11 @@ RunCheckpoint read_checkpoint(const std::string& path) {
   e.rebuild_pending = ei[3] != 0;
 
   MainStageState& s = c.stage;
-  const auto sr = fixed_reals("stage/reals", 10);
+  // Checkpoints written before the timestep-collapse check hold 10 values (no first step:
+  // the current one stands for it).
+  auto sr = real("stage/reals");
+  if (sr.size() == 10) sr.push_back(sr[3]);
+  sized(sr, "stage/reals", 11);
   // Checkpoints written before the load_on flag hold 5 values; their stages judged the
   // failure rate from the first record, as load_on = 1 does from here on.
   auto si = integer("stage/ints");
@@ -282,6 +287,7 @@ RunCheckpoint read_checkpoint(const std::string& path) {
   s.energy_start = sr[7];
   s.work.net = sr[8];
   s.work.absolute = sr[9];
+  s.initial_dt = sr[10];
   s.work.load = real("stage/work_load");
   s.work.coordinate = real("stage/work_coordinate");
   s.done = si[0];

@@ -260,15 +260,16 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
           "was changed in {}",
           opt.out_dir, checkpoint_path, e.what(), opt.out_dir));
     }
-    say(fmt::format("resuming {} at step {} of the main stage (t = {:.6g} s)", opt.out_dir,
-                    resumed->stage.done, resumed->engine.time));
+    // Step and time both of the main stage (the time since its start, as the summary's).
+    say(fmt::format("resuming {} at step {} of the main stage (t = {:.6g} s into it)", opt.out_dir,
+                    resumed->stage.done, resumed->engine.time - resumed->stage.start_time));
   }
   SpecimenBuild built = resumed                ? resume_specimen(scene, backend, *resumed)
                         : opt.specimen.empty() ? build_specimen(scene, backend, say)
                                                : load_specimen(scene, backend, opt.specimen, say);
   Engine& engine = *built.engine;
   // A fixed timestep above the critical one is bad input: refuse it before any output.
-  if (!resumed) choose_timestep(engine, scene.timestep, false);
+  if (!resumed) choose_timestep(engine, scene.timestep, false, main_stage_horizon(scene, 0, 0.0));
   // The gauges attach to the stage's first state (a resumed engine holds it until restored).
   const std::optional<SampleGauges> gauges =
       SampleGauges::attach(engine, scene.run.gauge_thickness);

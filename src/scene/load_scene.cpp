@@ -14,6 +14,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <numbers>
 #include <sstream>
 
 #include "scene/default_scene.hpp"
@@ -428,6 +429,33 @@ void check_triaxial(const std::string& file, const Scene& scene) {
         "\"remove-lateral\"");
 }
 
+// The pack's solid fraction, ball volume / region volume, cannot exceed 1 (issue 34.10: with
+// material.radius_spread = 0.9 the porosity-derived count, which takes every ball at the mean
+// radius, gave 1.13). A uniform radius on R (1 +- s) has the mean volume (4/3) pi R^3 (1 + s^2).
+void check_pack_fraction(const std::string& file, const Scene& scene) {
+  const PackSettings& p = scene.pack;
+  const double r = scene.material.radius, s = scene.material.radius_spread;
+  double volume = std::numbers::pi * 0.25 * p.diameter * p.diameter * p.height;
+  if (p.region == "box") {
+    volume = 1;
+    for (int a = 0; a < 3; ++a) volume *= scene.domain.hi[a] - scene.domain.lo[a];
+  }
+  if (!(volume > 0) || !(r > 0)) return;
+  const double ball = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const double count =
+      p.count > 0
+          ? static_cast<double>(p.count)
+          : std::round(3.0 * volume * (1.0 - p.porosity) / (4.0 * std::numbers::pi * r * r * r));
+  const double fraction = count * ball * (1.0 + s * s) / volume;
+  if (fraction <= 1.0) return;
+  throw SceneError(
+      file, s > 0 ? "material.radius_spread" : (p.count > 0 ? "pack.count" : "pack.porosity"),
+      fmt::format("a pack of solid fraction <= 1 (ball volume / region volume; {} balls of mean "
+                  "volume (4/3) pi R^3 (1 + spread^2) give {:.4g})",
+                  static_cast<std::int64_t>(count), fraction),
+      fmt::format("{}", s > 0 ? s : (p.count > 0 ? static_cast<double>(p.count) : p.porosity)));
+}
+
 // Settings that only mean something together (SPEC 5.2-5.5): refused rather than ignored.
 void check_contact_combination(const std::string& file, const Scene& scene) {
   const bool bonds = scene.bonds.enabled;
@@ -496,6 +524,7 @@ Scene read_scene(const std::string& file, const toml::table& root) {
   apply_pack_scale(scene);
   check_triaxial(file, scene);
   check_contact_combination(file, scene);
+  check_pack_fraction(file, scene);
   if (scene.clumps.enabled) {
     const ClumpSettings& c = scene.clumps;
     if (!scene.prepare.enabled)

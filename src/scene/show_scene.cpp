@@ -109,9 +109,9 @@ void show_contact(Printer& p, const ContactSettings& c) {
   p.key("stiffness", text(c.stiffness),
         "-, \"series\": K = kA kB/(kA+kB) | \"contact\": material values");
   p.key("normal_damping", real(c.normal_damping),
-        "-, viscous dashpot, fraction of critical (0: none)");
+        "-, viscous dashpot, fraction of critical (0: none; walls too)");
   p.key("shear_damping", real(c.shear_damping),
-        "-, viscous dashpot, fraction of critical (0: none)");
+        "-, viscous dashpot, fraction of critical (0: none; walls too)");
   if (c.model != "linear") {
     p.header("[contact.burgers]");
     if (c.model == "burgers-modified")

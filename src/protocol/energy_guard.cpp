@@ -13,9 +13,7 @@ std::optional<std::string> KineticEnergyGuard::check(double kinetic, double stor
   ++records_;
   std::optional<std::string> verdict;
   const bool created = !supplied || kinetic + stored > *supplied;
-  // With the balance known, created energy is judged from the first check (a blow-up early in
-  // a stage is stopped within a bounded number of steps, issue 33.2).
-  if ((supplied || records_ > 2 * window_) && !recent_.empty() && kinetic > stored && created) {
+  if (records_ > 2 * window_ && kinetic > stored && created) {
     const double low = *std::min_element(recent_.begin(), recent_.end());
     if (kinetic > max_growth_ * low)
       verdict = fmt::format(

@@ -2,9 +2,9 @@
 // quasi-static test keeps its kinetic energy far below the elastic energy stored in its
 // contacts; a numerical blow-up (energy created by the integration, e.g. a contact law stepped
 // beyond its stable range) shows as kinetic energy that both exceeds the stored energy and
-// has grown more than `max_growth` times within the last `window` checks. Without a known
-// balance the first 2 x `window` checks (the start-up transient of a test from rest) are not
-// judged.
+// has grown more than `max_growth` times within the last `window` checks (every history
+// record and every 100 steps between them, src/protocol/compress.cpp). The first 2 x `window`
+// checks (the start-up transient of a test from rest, at most 2,000 steps) are not judged.
 // Where the energy put in from outside is known (BoundaryWork), the guard also requires the
 // balls to hold more energy (kinetic + stored) than the initial state and all the work of the
 // walls can account for: a specimen that collapses (tertiary creep, failure) turns the

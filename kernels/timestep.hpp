@@ -5,7 +5,8 @@
 // ball that touches it or can touch it before the next estimate: the ball's gap to the wall
 // is below the reach skin + (|v| + wall speed) T + |g| T^2 / 2 over the horizon T until the
 // next estimate (a ball in flight onto a stiff platen must not find dt too large for it when
-// it lands, issue 33.1); only a touching wall is one of its contacts. The conservative
+// it lands, issue 33.1); of the walls within reach only the stiffest counts (one is met at a
+// time), and only a touching wall is one of its contacts. The conservative
 // variant (used while a pack is being grown) assumes the kissing number of contacts, since
 // contacts appear faster than a periodic re-estimate would see them.
 #pragma once
@@ -79,18 +80,20 @@ CriticalStep critical_timestep(const Exec& exec, const ParticleViews& p, const C
         const Real th = reach.horizon;
         const Real ahead =
             reach.skin + norm(load3(p.v, b)) * th + Real(0.5) * reach.accel * th * th;
+        Real reach_k = 0, reach_ks = 0;  // the stiffest wall within reach, not touching
         for (int w = 0; w < walls.count; ++w) {
           const WallParams& wp = walls.wall[w];
           const Real wall_speed = norm(V3{wp.vel[0], wp.vel[1], wp.vel[2]}) + dabs(wp.radial_vel);
           // Touching, or within reach: the ball, grown by the reach, touches the wall. Only a
           // touching wall is a contact (the ball's fresh ball-ball contact is added below).
-          const bool touching = wall_contact(wp, xb, rb).touching;
-          if (touching || wall_contact(wp, xb, rb + ahead + wall_speed * th).touching) {
-            const Real wks = laws.l[w].shear_stiffness();
-            kt += laws.l[w].normal_stiffness() + wks, kr += wks * rb * rb;
-            if (touching) ++contacts;
+          const Real wks = laws.l[w].shear_stiffness(), wk = laws.l[w].normal_stiffness() + wks;
+          if (wall_contact(wp, xb, rb).touching) {
+            kt += wk, kr += wks * rb * rb, ++contacts;
+          } else if (wk > reach_k && wall_contact(wp, xb, rb + ahead + wall_speed * th).touching) {
+            reach_k = wk, reach_ks = wks;
           }
         }
+        kt += reach_k, kr += reach_ks * rb * rb;
         if (conservative) {
           kt = kKissingNumber * (kn + ks) + wall_k;
           kr = (kKissingNumber * ks + wall_ks) * rb * rb;

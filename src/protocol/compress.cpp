@@ -124,9 +124,10 @@ StepHorizon main_stage_horizon(const Scene& scene, std::int64_t done, double ela
     h.steps = scene.timestep.update_every;
     return h;
   }
-  if (scene.run.steps > 0) h.steps = std::max<std::int64_t>(1, scene.run.steps - done);
-  if (scene.run.time > 0) h.time = std::max(0.0, scene.run.time - elapsed);
-  h.unbounded = h.steps == 0 && !(h.time > 0);
+  // Not the run's remaining length: a run extended with --resume must choose the step the
+  // longer run chose in one go.
+  (void)done, (void)elapsed;
+  h.unbounded = true;
   return h;
 }
 

@@ -82,7 +82,8 @@ double confining_stress(const RunSettings& run);
 std::vector<ServoTarget> servo_targets(const Scene& scene);
 
 // How long the main stage's timestep must hold (choose_timestep): timestep.update_every steps,
-// else the rest of the stage after `done` of its steps and `elapsed` seconds.
+// else the whole stage (unbounded, whatever its run.steps / run.time: the step does not depend
+// on the run's length). `done`, `elapsed`: the stage's steps and seconds so far.
 StepHorizon main_stage_horizon(const Scene& scene, std::int64_t done, double elapsed);
 
 using Recorder = std::function<void(Engine&, const Measurements&, double axial_strain)>;

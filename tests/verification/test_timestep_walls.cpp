@@ -41,10 +41,10 @@ TEST(TimestepWalls, AWallWithinReachLimitsTheStep) {
   auto e = scene_engine(s, bouncing_ball());
   StageRecords rec;
   const MainStageReport r = run_stage(*e, s, rec);
-  // Neither platen is touched at the start, both are within the 9 mm the ball can fly in the
-  // stage: t_crit = sqrt(m / (2 kw + kn + ks)), the walls with the fresh ball-ball contact of a
-  // ball without contacts (before: sqrt(I / (ks R^2)) of that contact alone).
-  EXPECT_NEAR(r.timestep.t_crit / std::sqrt(mass(s) / (2 * kWallKn + 2e7)), 1.0, 1e-9);
+  // Neither platen is touched at the start; both are within reach (no update_every: the whole
+  // stage), the stiffest of them counts with the fresh ball-ball contact of a ball without
+  // contacts: t_crit = sqrt(m / (kw + kn + ks)) (before: sqrt(I / (ks R^2)) of that contact).
+  EXPECT_NEAR(r.timestep.t_crit / std::sqrt(mass(s) / (kWallKn + 2e7)), 1.0, 1e-9);
 }
 
 TEST(TimestepWalls, ABallBouncingBetweenStiffPlatensKeepsItsEnergy) {

@@ -281,13 +281,14 @@ template <class Law>
 CriticalStep BallContacts<Law>::critical_timestep(const ParticleViews& p, const Box& box,
                                                   const WallSet& walls,
                                                   const WallLaws<WallLaw>& wall_laws,
-                                                  bool conservative) {
+                                                  bool conservative, const WallReach& reach) {
   CriticalStep out;
   with_backend(backend_, [&](auto exec) {
     if constexpr (requires { Law::kRayleighTimestep; })
       out = rayleigh_timestep(exec, p, law_.shear_modulus, law_.poisson);
     else
-      out = ::dem::critical_timestep(exec, p, set_, law_, box, walls, wall_laws, conservative);
+      out = ::dem::critical_timestep(exec, p, set_, law_, box, walls, wall_laws, conservative,
+                                     reach);
   });
   return out;
 }

@@ -5,6 +5,9 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
+
+#include <fmt/format.h>
 
 #include "robustness/robustness_common.hpp"
 #include "run/memory_budget.hpp"
@@ -15,6 +18,15 @@ namespace {
 
 Scene smoke(const std::vector<std::string>& overrides) {
   return load_scene_file(e2e::compress_smoke(), overrides);
+}
+
+// The radius that gives `balls` balls by Eq. 4.1 in the smoke cylinder (8 mm x 16 mm, n = 0.36):
+// a consistent pack (solid fraction 0.64), as the scene reader refuses a pack.count that
+// cannot fit its region.
+std::string radius_for(double balls) {
+  const double v = std::numbers::pi * 4e-3 * 4e-3 * 16e-3;
+  return fmt::format("material.radius={:.17g}",
+                     std::cbrt(3 * v * (1 - 0.36) / (4 * std::numbers::pi * balls)));
 }
 
 // Eq. 4.1: N = 3 V (1 - n) / (4 pi R^3) in the 8 mm x 16 mm cylinder at n = 0.36.
@@ -35,7 +47,7 @@ TEST(MemoryBudget, AboveTheAvailableMemoryIsRefusedUnlessAllowed) {
   // Twice the available memory, within the 32-bit ball ids.
   const double balls = std::ceil(2 * available / 592);
   if (balls > 2.1e9) GTEST_SKIP() << "this machine has more memory than 2e9 balls need";
-  const Scene big = smoke({"pack.count=" + std::to_string(static_cast<std::int64_t>(balls))});
+  const Scene big = smoke({radius_for(balls)});
   expect_refused([&] { check_memory_budget(big, 0, false); },
                  {e2e::compress_smoke(), "pack.count", "--allow-large", "GB"});
   EXPECT_NO_THROW(check_memory_budget(big, 0, true));
@@ -43,7 +55,7 @@ TEST(MemoryBudget, AboveTheAvailableMemoryIsRefusedUnlessAllowed) {
 }
 
 TEST(MemoryBudget, BeyondThirtyTwoBitBallIdsIsRefusedEvenWhenAllowed) {
-  expect_refused([] { check_memory_budget(smoke({"pack.count=10000000000"}), 0, true); },
+  expect_refused([] { check_memory_budget(smoke({radius_for(1e10)}), 0, true); },
                  {"32-bit ball ids"});
 }
 
@@ -63,7 +75,7 @@ TEST(MemoryBudget, SweepAboveTheBoundIsRefusedBeforeAnyMember) {
   if (available_memory_bytes() > 1e12) GTEST_SKIP() << "2e9 balls fit this machine";
   const fs::path out = e2e::test_dir() / "sweep";
   const DemResult r = run_dem({"sweep", e2e::compress_smoke(), "--out", out.string(), "--vary",
-                               "material.friction=0.3,0.5", "--set", "pack.count=2000000000"});
+                               "material.friction=0.3,0.5", "--set", radius_for(2e9)});
   EXPECT_EQ(r.status, 2) << r.describe();
   EXPECT_NE(r.err.find("--allow-large"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));

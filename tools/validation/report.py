@@ -171,7 +171,7 @@ def write(store_dir, out, jobs, tier, md_path, img_dir, fps=None):
                 if k == key:
                     lines.append(f"| {key} {text} | [{sec.id}](#{anchor(sec)}) | {rule_id} | "
                                  f"{word(holds) if ran else unran(ctx, sec)} | {cell(rule) if ran else '-'} |")
-    lines += [""] + changes.lines(sections, store_dir, md_path) + windows_text() + differences()
+    lines += [""] + changes.lines(sections, store_dir, md_path) + windows_text() + differences(md_dir)
     lines += ["## Wall time per experiment", "", "| experiment | jobs done | wall time, sum of its jobs (s) |",
               "|---|---|---|"]
     for sec in sections:
@@ -208,12 +208,17 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 DIFFERENCES = os.path.join(ROOT, "validation", "differences.md")
 
 
-def differences():
-    """validation/differences.md verbatim (the A/B evidence, issue 32 item 3), where it exists."""
+def differences(md_dir):
+    """validation/differences.md verbatim (the A/B evidence, issue 32 item 3), where it exists;
+    its figure links, relative to docs/, rewritten relative to the report's folder md_dir."""
     if not os.path.isfile(DIFFERENCES):
         return []
     with open(DIFFERENCES) as f:
         body = f.read().strip()
+    docs = os.path.join(ROOT, "docs")
+    body = re.sub(r"(!\[[^]]*\]\()([^)]+)(\))",
+                  lambda m: m.group(1) + os.path.relpath(os.path.join(docs, m.group(2)),
+                                                         os.path.abspath(md_dir)) + m.group(3), body)
     return ["## Differences from the reference study, and why", "",
             "*(from `validation/differences.md`, included verbatim)*", "", body, ""]
 

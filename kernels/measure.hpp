@@ -78,6 +78,20 @@ BallSums clump_sums(const Exec& exec, const ClumpViews& c) {
   return {s[0], s[1], s[2]};
 }
 
+// The largest unbalanced force |F| of a free ball or a clump (N); order independent, so the
+// maximum is deterministic.
+template <class Exec>
+double max_net_force(const Exec& exec, const ParticleViews& p, const ClumpViews& c) {
+  const double balls = parallel_max(
+      exec, p.n,
+      KOKKOS_LAMBDA(int b) { return p.body(b) >= 0 ? 0.0 : double(norm(load3(p.f, b))); });
+  const double clumps =
+      c.n > 0 ? parallel_max(
+                    exec, c.n, KOKKOS_LAMBDA(int k) { return double(norm(load3(c.f, k))); })
+              : 0.0;
+  return balls > clumps ? balls : clumps;
+}
+
 struct PairSums {
   double touching = 0;   // engaged ball-ball contacts
   double force_sum = 0;  // N, sum of |F| over them

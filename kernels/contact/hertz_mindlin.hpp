@@ -19,6 +19,7 @@
 #include <cmath>
 
 #include "kernels/contact/bond.hpp"
+#include "kernels/contact/coulomb_slip.hpp"
 #include "kernels/contact/geometry.hpp"
 
 namespace dem {
@@ -126,15 +127,7 @@ struct HertzMindlinLaw {
       fs_total = fs - (c * dsqrt(st) * root_m) * vs;
     }
 
-    const Real limit = mu * dabs(fn);
-    const Real ft2 = norm2(fs_total);
-    if (ft2 > limit * limit) {
-      // Slip: the total shear on the Coulomb limit, the elastic part consistent with it.
-      const Real scale = ft2 > 0 ? limit / dsqrt(ft2) : Real(0);
-      const V3 viscous = fs_total - fs;
-      fs_total = scale * fs_total;
-      fs = fs_total - viscous;
-    }
+    coulomb_slip(mu * dabs(fn), fs, fs_total);
     store3(shear, k, fs);
     return fn * n + fs_total;
   }

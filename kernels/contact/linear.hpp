@@ -21,6 +21,7 @@
 #pragma once
 
 #include "kernels/contact/bond.hpp"
+#include "kernels/contact/coulomb_slip.hpp"
 #include "kernels/contact/geometry.hpp"
 
 namespace dem {
@@ -85,17 +86,7 @@ struct LinearLaw {
       if (ks > 0) fs_total = fs - ((2 * zeta_s * dsqrt(ks)) * root_m) * vs;
     }
 
-    const Real limit = mu * dabs(fn);
-    const Real ft2 = norm2(fs_total);
-    if (ft2 > limit * limit) {
-      // Slip: scale the total shear onto the Coulomb limit and keep the elastic part
-      // consistent with it (as LAMMPS gran/hooke/history does).
-      const Real scale = ft2 > 0 ? limit / dsqrt(ft2) : Real(0);
-      const V3 viscous = fs_total - fs;
-      fs_total = scale * fs_total;
-      fs = fs_total - viscous;
-      if (zeta_s <= 0) fs = fs_total;
-    }
+    if (coulomb_slip(mu * dabs(fn), fs, fs_total) && zeta_s <= 0) fs = fs_total;
     store3(h.shear, k, fs);
     return fn * n + fs_total;
   }

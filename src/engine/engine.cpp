@@ -579,6 +579,7 @@ Measurements Engine::measure() {
     const int n = particles_.n;
     const int bodies = n - member_count() + clumps_.n;  // free balls and clumps
     m.mean_unbalanced = bodies ? bs.net_force / bodies : 0.0;
+    m.max_unbalanced = max_net_force(exec, particles_, clumps_);
     m.mean_contact_force = force_count > 0 ? force_sum / force_count : 0.0;
     m.unbalanced_ratio = m.mean_contact_force > 0 ? m.mean_unbalanced / m.mean_contact_force : 0.0;
     m.coordination = n ? 2.0 * ps.touching / n : 0.0;

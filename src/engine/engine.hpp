@@ -74,6 +74,7 @@ struct Measurements {
   double step_energy_excess = 0;
   double stored_energy = 0;       // J, elastic energy in contacts (balls and walls)
   double mean_unbalanced = 0;     // N, mean |net force| per ball
+  double max_unbalanced = 0;      // N, largest |net force| of a ball or clump
   double mean_contact_force = 0;  // N, mean |contact force| (ball-ball and ball-wall)
   double unbalanced_ratio = 0;    // mean_unbalanced / mean_contact_force
   int contacts = 0;               // touching (or bonded) ball-ball contacts

@@ -130,24 +130,30 @@ void write_string_attribute(hid_t obj, const std::string& name, const std::strin
   check(H5Awrite(attr.get(), type.get(), &text), "write attribute " + name, file);
 }
 
-void write_double_attribute(hid_t obj, const std::string& name, double value,
-                            const std::string& file) {
+namespace {
+
+// A scalar attribute `name` of file type `stored` from `value` of memory type `native`,
+// replacing one of that name.
+void write_scalar_attribute(hid_t obj, const std::string& name, hid_t stored, hid_t native,
+                            const void* value, const std::string& file) {
   delete_attribute_if_present(obj, name, file);
   const Handle space = check_id(H5Screate(H5S_SCALAR), Kind::dataspace, "H5Screate", file);
   const Handle attr =
-      check_id(H5Acreate2(obj, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+      check_id(H5Acreate2(obj, name.c_str(), stored, space.get(), H5P_DEFAULT, H5P_DEFAULT),
                Kind::attribute, "create attribute " + name, file);
-  check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value), "write attribute " + name, file);
+  check(H5Awrite(attr.get(), native, value), "write attribute " + name, file);
+}
+
+}  // namespace
+
+void write_double_attribute(hid_t obj, const std::string& name, double value,
+                            const std::string& file) {
+  write_scalar_attribute(obj, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value, file);
 }
 
 void write_int_attribute(hid_t obj, const std::string& name, std::int64_t value,
                          const std::string& file) {
-  delete_attribute_if_present(obj, name, file);
-  const Handle space = check_id(H5Screate(H5S_SCALAR), Kind::dataspace, "H5Screate", file);
-  const Handle attr =
-      check_id(H5Acreate2(obj, name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-               Kind::attribute, "create attribute " + name, file);
-  check(H5Awrite(attr.get(), H5T_NATIVE_INT64, &value), "write attribute " + name, file);
+  write_scalar_attribute(obj, name, H5T_STD_I64LE, H5T_NATIVE_INT64, &value, file);
 }
 
 // Parent groups of "a/b/c" are created as needed (link creation property).

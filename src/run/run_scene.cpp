@@ -78,6 +78,7 @@ void declare_columns(HistoryWriter& h, const Engine& e) {
   h.add_column("stored_energy", "J");
   h.add_column("unbalanced_force_ratio", "1");
   h.add_column("mean_unbalanced_force", "N");
+  h.add_column("max_unbalanced_force", "N");
   h.add_int_column("contact_count", "1");
   h.add_column("coordination_number", "1");
   h.add_column("axial_strain", "1");
@@ -106,6 +107,7 @@ void write_row(HistoryWriter& h, const Engine& e, const Measurements& m, double 
   h.set("stored_energy", m.stored_energy);
   h.set("unbalanced_force_ratio", m.unbalanced_ratio);
   h.set("mean_unbalanced_force", m.mean_unbalanced);
+  h.set("max_unbalanced_force", m.max_unbalanced);
   h.set_int("contact_count", m.contacts);
   h.set("coordination_number", m.coordination);
   h.set("axial_strain", strain);
@@ -525,6 +527,8 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   results["coordination_number"] = m.coordination;
   results["contact_count"] = m.contacts;
   results["unbalanced_force_ratio"] = m.unbalanced_ratio;
+  results["mean_unbalanced_force_N"] = m.mean_unbalanced;
+  results["max_unbalanced_force_N"] = m.max_unbalanced;
   results["kinetic_energy_J"] = m.kinetic_energy;
   results["bonds_intact"] = m.bonds;
   results["bonds_broken"] = m.broken_bonds;

@@ -57,6 +57,20 @@ TEST(TwoBall, CriticalTimestepOfAChainOfContacts) {
   EXPECT_EQ(c.ball, 1);
 }
 
+// The unbalanced force in newtons (issue 32 item 4): a chain of three balls overlapping by
+// U and 2U at rest: the outer balls carry k U and 2 k U, the middle one k U; mean 4/3 k U, max
+// 2 k U (linear law, contact stiffness k).
+TEST(TwoBall, UnbalancedForceInNewtonsMeanAndMax) {
+  const double r = 1e-3, k = 1e6, u = 1e-7;
+  Engine e(plain_settings(k, 0.0, 0.0),
+           BallInput{{{-2 * r + u, 0, 0}, {0, 0, 0}, {2 * r - 2 * u, 0, 0}}, {r, r, r}}, {});
+  e.set_timestep(1e-9);
+  e.cycle(1);
+  const Measurements m = e.measure();
+  EXPECT_NEAR(m.max_unbalanced / (2 * k * u), 1.0, 1e-6);
+  EXPECT_NEAR(m.mean_unbalanced / (4.0 / 3.0 * k * u), 1.0, 1e-6);
+}
+
 TEST(TwoBall, DensityScalingGrowsTheStepWithItsSquareRoot) {
   const double r = 1e-3, k = 2e6;
   EngineSettings s = plain_settings(k, 0.0, 0.5);

@@ -17,6 +17,8 @@ FILE = "previous_verdicts.json"
 WORDS = {"**holds**": "holds", "**does not hold**": "does not hold", "**not comparable**": "not comparable",
          "**undecided** (numbers missing)": "undecided", "not run yet": "not run yet",
          "stale (scene changed)": "stale"}
+UNRAN_WORD = {"stale (scene changed)": "stale", "not run yet": "not run yet"}
+STALE_WHY = "its members are stale: their scene (or specimen scene) changed since they were stored; not run again yet"
 
 
 def parse(md):
@@ -82,7 +84,9 @@ def cause(rule_id, holds, text):
     return "the numbers changed (rule unchanged)"
 
 
-def lines(sections, store_dir, md_path):
+def lines(sections, store_dir, md_path, unran=lambda sec: None):
+    """unran(sec): the verdict word of a section with no current job ("stale (scene changed)",
+    "not run yet"), None where it has one."""
     prev, source = previous(store_dir, md_path)
     out = ["## Verdicts changed since the previous report and why", ""]
     if not prev:
@@ -90,6 +94,9 @@ def lines(sections, store_dir, md_path):
     new_rows = [dict(key=k, exp=sec.id, word=word(h).strip("*").split("**")[0], rule=rid, holds=h, text=t)
                 for sec in sections for k, h, t, rid in sec.verdicts]
     new_rows = [dict(r, word=r["word"].replace(" (numbers missing)", "")) for r in new_rows]
+    for r, sec in zip(new_rows, [sec for sec in sections for _ in sec.verdicts]):
+        if unran(sec):
+            r["word"], r["unran"] = UNRAN_WORD.get(unran(sec), unran(sec)), unran(sec)
     old, new = numbered(prev), numbered(new_rows)
     table = []
     for k, r in new.items():
@@ -98,13 +105,17 @@ def lines(sections, store_dir, md_path):
             table.append([f"{k[0]} / {k[1]}", r["rule"], "-", r["word"],
                           "new rule" + ("; " + cause(r["rule"], r["holds"], r["text"]) if r["holds"] == NC else "")])
         elif o["word"] != r["word"]:
-            table.append([f"{k[0]} / {k[1]}", r["rule"], o["word"], r["word"], cause(r["rule"], r["holds"], r["text"])])
+            why = (STALE_WHY if r["unran"].startswith("stale") else "not run yet") if r.get("unran") \
+                else cause(r["rule"], r["holds"], r["text"])
+            table.append([f"{k[0]} / {k[1]}", r["rule"], o["word"], r["word"], why])
     for k, o in old.items():
         if k not in new:
             why = REMOVED.get(f"{k[0]}-{k[1]}", "no rule of rules.py gives it")
             table.append([f"{k[0]} / {k[1]}", "-", o["word"], "removed", why])
+    removed = sum(1 for row in table if row[3] == "removed")
     out += [f"Compared with the verdicts of {source} (kept in `{os.path.join(store_dir, FILE)}`): "
-            f"{len(table)} of {len(new)} verdicts changed, were added or removed; the others read as before.", ""]
+            f"{len(table) - removed} of {len(new)} verdicts changed or were added, {removed} removed; "
+            f"the others read as before.", ""]
     if table:
         out += ["| behaviour / experiment | rule | before | now | why |", "|---|---|---|---|---|"]
         out += ["| " + " | ".join(c.replace("|", "\\|").rstrip("; ") for c in row) + " |" for row in table]

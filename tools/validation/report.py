@@ -171,7 +171,8 @@ def write(store_dir, out, jobs, tier, md_path, img_dir, fps=None):
                 if k == key:
                     lines.append(f"| {key} {text} | [{sec.id}](#{anchor(sec)}) | {rule_id} | "
                                  f"{word(holds) if ran else unran(ctx, sec)} | {cell(rule) if ran else '-'} |")
-    lines += [""] + changes.lines(sections, store_dir, md_path) + windows_text() + differences(md_dir)
+    lines += [""] + changes.lines(sections, store_dir, md_path,
+                                      lambda sec: None if progress(ctx, sec)[0] > 0 else unran(ctx, sec)) + windows_text() + differences(md_dir)
     lines += ["## Wall time per experiment", "", "| experiment | jobs done | wall time, sum of its jobs (s) |",
               "|---|---|---|"]
     for sec in sections:

@@ -287,8 +287,8 @@ CriticalStep BallContacts<Law>::critical_timestep(const ParticleViews& p, const 
     if constexpr (requires { Law::kRayleighTimestep; })
       out = rayleigh_timestep(exec, p, law_.shear_modulus, law_.poisson);
     else
-      out = ::dem::critical_timestep(exec, p, set_, law_, box, walls, wall_laws, conservative,
-                                     reach);
+      out =
+          ::dem::critical_timestep(exec, p, set_, law_, box, walls, wall_laws, conservative, reach);
   });
   return out;
 }

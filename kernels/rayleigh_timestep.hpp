@@ -14,22 +14,13 @@ namespace dem {
 template <class Exec>
 CriticalStep rayleigh_timestep(const Exec& exec, const ParticleViews& p, double shear_modulus,
                                double poisson) {
-  using Loc = Kokkos::MinLoc<double, int>;
-  typename Loc::value_type best;
-  Kokkos::parallel_reduce(
-      "rayleigh_timestep", Kokkos::RangePolicy<Exec>(exec, 0, p.n),
-      KOKKOS_LAMBDA(const int b, typename Loc::value_type& acc) {
+  const MinAt best = parallel_min_at(
+      exec, p.n, KOKKOS_LAMBDA(const int b) {
         const double r = p.radius(b);
         const double rho = p.mass(b) / (4.0 / 3.0 * 3.141592653589793 * r * r * r);
-        const double t = rayleigh_time(r, rho, shear_modulus, poisson);
-        if (t < acc.val || (t == acc.val && b < acc.loc)) {
-          acc.val = t;
-          acc.loc = b;
-        }
-      },
-      Loc(best));
-  exec.fence();
-  return {best.val, best.loc};
+        return rayleigh_time(r, rho, shear_modulus, poisson);
+      });
+  return {best.value, best.index};
 }
 
 }  // namespace dem

@@ -32,6 +32,30 @@ std::array<double, M> chunked_sum(const Exec& exec, int n, const Term& term) {
   return total;
 }
 
+// The smallest value(k) over k < n and an index that has it (the lower of two tied
+// candidates within a thread; Kokkos' MinLoc joins the threads'). {value, index}.
+struct MinAt {
+  double value;
+  int index;
+};
+template <class Exec, class Value>
+MinAt parallel_min_at(const Exec& exec, int n, const Value& value) {
+  using Loc = Kokkos::MinLoc<double, int>;
+  typename Loc::value_type best;
+  Kokkos::parallel_reduce(
+      "parallel_min_at", Kokkos::RangePolicy<Exec>(exec, 0, n),
+      KOKKOS_LAMBDA(const int k, typename Loc::value_type& acc) {
+        const double x = value(k);
+        if (x < acc.val || (x == acc.val && k < acc.loc)) {
+          acc.val = x;
+          acc.loc = k;
+        }
+      },
+      Loc(best));
+  exec.fence();
+  return {best.val, best.loc};
+}
+
 // Maximum is order independent, so Kokkos' own reduction is deterministic here.
 template <class Exec, class Value>
 double parallel_max(const Exec& exec, int n, const Value& value) {

@@ -14,6 +14,7 @@
 #include "kernels/box.hpp"
 #include "kernels/contact_set.hpp"
 #include "kernels/integrate.hpp"
+#include "kernels/reduce.hpp"
 
 namespace dem {
 
@@ -52,11 +53,8 @@ CriticalStep critical_timestep(const Exec& exec, const ParticleViews& p, const C
     wall_ks += laws.l[w].shear_stiffness();
   }
   const bool have_pairs = set.pairs.count > 0;
-  using Loc = Kokkos::MinLoc<double, int>;
-  typename Loc::value_type best;
-  Kokkos::parallel_reduce(
-      "critical_timestep", Kokkos::RangePolicy<Exec>(exec, 0, p.n),
-      KOKKOS_LAMBDA(const int b, typename Loc::value_type& acc) {
+  const MinAt best = parallel_min_at(
+      exec, p.n, KOKKOS_LAMBDA(const int b) {
         const Real rb = p.radius(b);
         const V3 xb = load3(p.x, b);
         double kt = 0, kr = 0;
@@ -106,16 +104,9 @@ CriticalStep critical_timestep(const Exec& exec, const ParticleViews& p, const C
           const double tr = dsqrt(p.inertia(b) / kr);
           if (tr < t) t = tr;
         }
-        if (t < acc.val || (t == acc.val && b < acc.loc)) {
-          acc.val = t;
-          acc.loc = b;
-        }
-      },
-      Loc(best));
-  CriticalStep out;
-  out.t_crit = best.val;
-  out.ball = best.loc;
-  return out;
+        return t;
+      });
+  return {best.value, best.index};
 }
 
 }  // namespace dem

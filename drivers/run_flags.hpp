@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "run/resume_scene_check.hpp"
 #include "run/run_scene.hpp"
 
 namespace dem::driver {
@@ -60,7 +61,7 @@ inline void check_resume_flags(const std::string& dir, const std::string& scene,
     throw std::invalid_argument("--resume " + dir + " writes into " + dir + ", not --out " + out);
   for (const std::string& o : overrides) {
     const std::string key = o.substr(0, o.find('='));
-    if (key != "run.steps" && key != "run.time" && key != "run.max_axial_strain")
+    if (!resume_may_extend(key))
       throw std::invalid_argument("--resume: --set " + key +
                                   " is not allowed; only run.steps, run.time and "
                                   "run.max_axial_strain may change when a run goes on");

@@ -118,16 +118,12 @@ void check_timestep_collapse(StabilityGuard& guard, const Engine& engine,
 
 }  // namespace
 
-StepHorizon main_stage_horizon(const Scene& scene, std::int64_t done, double elapsed) {
+StepHorizon main_stage_horizon(const Scene& scene) {
   StepHorizon h;
-  if (scene.timestep.update_every > 0) {
+  if (scene.timestep.update_every > 0)
     h.steps = scene.timestep.update_every;
-    return h;
-  }
-  // Not the run's remaining length: a run extended with --resume must choose the step the
-  // longer run chose in one go.
-  (void)done, (void)elapsed;
-  h.unbounded = true;
+  else
+    h.unbounded = true;
   return h;
 }
 
@@ -162,9 +158,7 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
     st.length0 = AxialStrainGauge(engine).length0();
     st.start_step = engine.step_count();
     st.start_time = engine.time();
-    st.timestep =
-        choose_timestep(engine, scene.timestep, false,
-                        main_stage_horizon(scene, st.done, engine.time() - st.start_time));
+    st.timestep = choose_timestep(engine, scene.timestep, false, main_stage_horizon(scene));
     st.initial_dt = st.timestep.dt;
   }
   guard.count_from(st.start_step, st.start_time);
@@ -309,9 +303,7 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
       st.servo_error = servo.relative_error();
     }
     if (scene.timestep.update_every > 0 && done % scene.timestep.update_every == 0) {
-      st.timestep =
-          choose_timestep(engine, scene.timestep, false,
-                          main_stage_horizon(scene, st.done, engine.time() - st.start_time));
+      st.timestep = choose_timestep(engine, scene.timestep, false, main_stage_horizon(scene));
       guard.check_start(engine, scene);
       check_timestep_collapse(guard, engine, st);
     }

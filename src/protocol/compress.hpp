@@ -83,8 +83,8 @@ std::vector<ServoTarget> servo_targets(const Scene& scene);
 
 // How long the main stage's timestep must hold (choose_timestep): timestep.update_every steps,
 // else the whole stage (unbounded, whatever its run.steps / run.time: the step does not depend
-// on the run's length). `done`, `elapsed`: the stage's steps and seconds so far.
-StepHorizon main_stage_horizon(const Scene& scene, std::int64_t done, double elapsed);
+// on the run's length: a run extended with --resume chooses the step of the longer run in one go).
+StepHorizon main_stage_horizon(const Scene& scene);
 
 using Recorder = std::function<void(Engine&, const Measurements&, double axial_strain)>;
 

@@ -10,7 +10,7 @@ namespace dem {
 TimestepChoice choose_timestep(Engine& engine, const TimestepSettings& settings, bool conservative,
                                const StepHorizon& ahead) {
   CriticalStep crit = engine.critical_timestep(conservative);
-  if (ahead.unbounded || ahead.steps > 0 || ahead.time > 0) {
+  if (ahead.unbounded || ahead.steps > 0) {
     // The walls only lower the estimate: the step without them bounds the horizon's length.
     // 1e6 s stands for "the whole stage" (finite, so 0 x horizon stays 0 in the kernel).
     constexpr double kLongest = 1e6;
@@ -18,7 +18,6 @@ TimestepChoice choose_timestep(Engine& engine, const TimestepSettings& settings,
     double horizon = kLongest;
     if (!ahead.unbounded && ahead.steps > 0)
       horizon = std::min(horizon, static_cast<double>(ahead.steps) * dt0);
-    if (!ahead.unbounded && ahead.time > 0) horizon = std::min(horizon, ahead.time);
     crit = engine.critical_timestep(conservative, horizon);
   }
   TimestepChoice c;

@@ -19,11 +19,10 @@ struct TimestepChoice {
 
 // How long the chosen step must hold (until the next estimate): walls the balls can reach in
 // that time count in the estimate (Engine::critical_timestep). `steps` ahead (the time follows
-// from the step before the walls are counted) and/or a `time` limit; `unbounded`: the rest of
-// a stage without a step or time limit. None of them: the walls within the neighbour skin.
+// from the step before the walls are counted); `unbounded`: the rest of a stage without a step
+// or time limit. Neither: the walls within the neighbour skin.
 struct StepHorizon {
   std::int64_t steps = 0;
-  double time = 0;  // s
   bool unbounded = false;
 };
 

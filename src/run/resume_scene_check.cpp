@@ -52,9 +52,12 @@ std::string value(const std::string& line) {
 
 }  // namespace
 
+bool resume_may_extend(const std::string& key_path) {
+  return key_path == "run.steps" || key_path == "run.time" || key_path == "run.max_axial_strain";
+}
+
 bool resume_may_change(const std::string& section, const std::string& key) {
-  return section == "run" &&
-         (key == "steps" || key == "time" || key == "max_axial_strain" || key == "backend");
+  return resume_may_extend(section + "." + key) || (section == "run" && key == "backend");
 }
 
 void check_resume_scene(const std::string& recorded, const std::string& current,

@@ -8,8 +8,12 @@
 
 namespace dem {
 
-// The [run] keys a resumed run may change: its length (run.steps, run.time,
-// run.max_axial_strain) and run.backend (results are bit-identical across backends).
+// The keys (table.key) that give a run's length, the only ones `--set` may change when a run
+// goes on: run.steps, run.time, run.max_axial_strain.
+bool resume_may_extend(const std::string& key_path);
+
+// The keys a resumed scene may differ in: its length (resume_may_extend) and run.backend
+// (`--backend`; results are bit-identical across backends).
 bool resume_may_change(const std::string& section, const std::string& key);
 
 // Compares two show_scene texts key by key (comments aside); throws std::invalid_argument

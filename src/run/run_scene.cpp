@@ -285,7 +285,7 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
                                    : build_specimen(scene, backend, say);
   Engine& engine = *built.engine;
   // A fixed timestep above the critical one is bad input: refuse it before any output.
-  if (!resumed) choose_timestep(engine, scene.timestep, false, main_stage_horizon(scene, 0, 0.0));
+  if (!resumed) choose_timestep(engine, scene.timestep, false, main_stage_horizon(scene));
   // The gauges attach to the stage's first state (a resumed engine holds it until restored).
   const std::optional<SampleGauges> gauges =
       SampleGauges::attach(engine, scene.run.gauge_thickness);

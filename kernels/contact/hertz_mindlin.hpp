@@ -6,14 +6,15 @@
 //   tangential  dFs = -St Vs dt, St = 8 G* a            (Mindlin no-slip, incremental, kept
 //               in the current contact plane as in the linear law), |Fs| <= mu |Fn|
 //   damping     Fn,d = -2 sqrt(5/6) beta sqrt(Sn m*) Vn, Fs,d = -2 sqrt(5/6) beta sqrt(St m*) Vs
-//               beta = ln e / sqrt(ln^2 e + pi^2) (< 0 for e < 1, 0 for e = 1): the
-//               restitution-based coefficients of Tsuji, Tanaka & Ishida (Powder Technol.
-//               71, 1992) in the form used by LIGGGHTS (pair gran model hertz/tangential
-//               history) and by Antypov & Elliott (EPL 94, 2011).
+//               (Tsuji, Tanaka & Ishida, Powder Technol. 71, 1992, in the form of LIGGGHTS
+//               pair gran model hertz), beta < 0 from the restitution e by
+//               kernels/contact/hertz_restitution.hpp (0 for e = 1).
+//   no pull     Fn + Fn,d >= 0: the dashpot does not pull the surfaces together at
+//               separation (LIGGGHTS limitForce), so friction never acts on a pull and a
+//               contact that slides throughout takes the tangential impulse mu x the normal
+//               one (Chung & Ooi 2011, tests 4-8).
 // E* and G* are the pair's effective moduli (1/E* = (1-nu1^2)/E1 + (1-nu2^2)/E2,
 // 1/G* = 2(2-nu1)(1+nu1)/E1 + 2(2-nu2)(1+nu2)/E2), set on the host (src/protocol/scene_setup).
-// The damped normal force may pull briefly at separation (as in LIGGGHTS without
-// limitForce); the Coulomb limit uses its magnitude.
 #pragma once
 
 #include <cmath>
@@ -21,15 +22,9 @@
 #include "kernels/contact/bond.hpp"
 #include "kernels/contact/coulomb_slip.hpp"
 #include "kernels/contact/geometry.hpp"
+#include "kernels/contact/hertz_restitution.hpp"
 
 namespace dem {
-
-// Damping coefficient beta of the restitution coefficient e in (0, 1] (see above).
-inline double restitution_beta(double e) {
-  if (e >= 1) return 0;
-  const double l = std::log(e);
-  return l / std::sqrt(l * l + 9.869604401089358);  // pi^2
-}
 
 // Rayleigh timestep of a ball (Li, Xu & Thornton, Powder Technol. 160, 2005; Thornton 2015):
 // dt_R = pi R sqrt(rho / G) / (0.1631 nu + 0.8766), with G the shear modulus.
@@ -124,10 +119,11 @@ struct HertzMindlinLaw {
       const Real c = Real(-2 * 0.9128709291752769) * beta;  // -2 sqrt(5/6) beta >= 0
       const Real root_m = dsqrt(g.m_eff);
       fn -= c * dsqrt(sn) * root_m * vn;
+      if (fn < 0) fn = 0;  // no pull
       fs_total = fs - (c * dsqrt(st) * root_m) * vs;
     }
 
-    coulomb_slip(mu * dabs(fn), fs, fs_total);
+    coulomb_slip(mu * fn, fs, fs_total);
     store3(shear, k, fs);
     return fn * n + fs_total;
   }

@@ -45,3 +45,15 @@ foreach(name Clumps.BitIdenticalAcrossBackends)
   set_tests_properties(${name}.TwoThreads PROPERTIES LABELS analytic
     ENVIRONMENT "OMP_PROC_BIND=false;OMP_WAIT_POLICY=passive;OMP_NUM_THREADS=2")
 endforeach()
+
+# Seeded mutation fuzzer of the scene and specimen readers (tests/fuzz/fuzz_readers.cpp,
+# issue 34): a 20 s pass in CI under the robustness label; the long pass under the sanitizers
+# is scripts/sanitize.sh (nightly).
+add_executable(dem_fuzz_readers ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_readers.cpp)
+target_link_libraries(dem_fuzz_readers PRIVATE dem_core)
+add_test(NAME FuzzReaders.TwentySecondsOfMutatedScenesAndSpecimensFindNothing
+  COMMAND dem_fuzz_readers --corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus
+    --corpus ${CMAKE_SOURCE_DIR}/configs/smoke --corpus ${CMAKE_SOURCE_DIR}/configs/verification
+    --seconds 20 --work ${CMAKE_BINARY_DIR}/test-tmp/fuzz)
+set_tests_properties(FuzzReaders.TwentySecondsOfMutatedScenesAndSpecimensFindNothing
+  PROPERTIES LABELS robustness)

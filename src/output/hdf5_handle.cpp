@@ -90,9 +90,21 @@ Handle file_access_plist(std::string_view file) {
   return fapl;
 }
 
+// Files are written in the HDF5 1.8 format (not the library's oldest default), whose object
+// headers and superblock carry checksums: a damaged header is refused by the library instead
+// of being parsed (a flipped byte of an attribute message in the default format crashed
+// H5Aread; issue 34 fuzz pass). Not the 1.10 format: its superblock marks a file open for
+// writing and readers are refused while a run writes (dem plot of a running run).
 Handle create_file(const std::string& path) {
   silence_error_printing();
   const Handle fapl = file_access_plist(path);
+#if H5_VERSION_GE(1, 10, 2)
+  check(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_V18), "H5Pset_libver_bounds",
+        path);
+#else
+  check(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_LATEST, H5F_LIBVER_LATEST),
+        "H5Pset_libver_bounds", path);
+#endif
   return check_id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), Kind::file,
                   "create file", path);
 }
@@ -115,19 +127,23 @@ static void delete_attribute_if_present(hid_t obj, const std::string& name,
     check(H5Adelete(obj, name.c_str()), "H5Adelete " + name, file);
 }
 
-// Variable-length UTF-8: h5py reads it back as str rather than bytes.
+// Fixed-length UTF-8, NULLPAD: stored in the object header, which the 1.8 format
+// checksums (create_file). A variable-length string lives in the global heap, which has no
+// checksum: one flipped byte there sent H5Aread into an endless loop (issue 34 fuzz pass).
+// h5py reads these as bytes (.decode() gives str).
 void write_string_attribute(hid_t obj, const std::string& name, const std::string& value,
                             const std::string& file) {
   delete_attribute_if_present(obj, name, file);
+  const std::string stored = value.empty() ? std::string(1, '\0') : value;
   const Handle type = check_id(H5Tcopy(H5T_C_S1), Kind::datatype, "H5Tcopy", file);
-  check(H5Tset_size(type.get(), H5T_VARIABLE), "H5Tset_size", file);
+  check(H5Tset_size(type.get(), stored.size()), "H5Tset_size", file);
+  check(H5Tset_strpad(type.get(), H5T_STR_NULLPAD), "H5Tset_strpad", file);
   check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "H5Tset_cset", file);
   const Handle space = check_id(H5Screate(H5S_SCALAR), Kind::dataspace, "H5Screate", file);
   const Handle attr =
       check_id(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
                Kind::attribute, "create attribute " + name, file);
-  const char* text = value.c_str();
-  check(H5Awrite(attr.get(), type.get(), &text), "write attribute " + name, file);
+  check(H5Awrite(attr.get(), type.get(), stored.data()), "write attribute " + name, file);
 }
 
 namespace {

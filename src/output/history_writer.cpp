@@ -57,6 +57,7 @@ std::string read_string_attribute_at(hid_t file_id, const std::string& object,
   // One more byte than stored so a NULLPAD string filling its width keeps its last char.
   const std::size_t size = H5Tget_size(ftype.get()) + 1;
   check(H5Tset_size(mtype.get(), size), "H5Tset_size", file);
+  check(H5Tset_cset(mtype.get(), H5Tget_cset(ftype.get())), "H5Tset_cset", file);
   std::string value(size, '\0');
   check(H5Aread(attr.get(), mtype.get(), value.data()), what, file);
   value.resize(std::strlen(value.c_str()));

@@ -176,10 +176,7 @@ void verify_content_hash(SpecimenReader& in, const std::string& path) {
   }
 }
 
-}  // namespace
-
-Specimen read_specimen(const std::string& path) {
-  h5::silence_error_printing();
+Specimen read_checked(const std::string& path) {
   SpecimenReader in(path);
   Specimen s;
   s.balls.x = in.vec3s("balls/position");
@@ -235,6 +232,21 @@ Specimen read_specimen(const std::string& path) {
   validate_specimen(s, path);
   verify_content_hash(in, path);
   return s;
+}
+
+}  // namespace
+
+// Every refusal is std::invalid_argument naming the specimen (exit 2), HDF5's own errors on
+// a damaged file included.
+Specimen read_specimen(const std::string& path) {
+  h5::silence_error_printing();
+  try {
+    return read_checked(path);
+  } catch (const std::invalid_argument&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument("specimen '" + path + "': " + e.what());
+  }
 }
 
 }  // namespace dem

@@ -4,6 +4,8 @@
 // (exit status 2) naming the file and the dataset.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 #include <limits>
 
@@ -159,6 +161,37 @@ TEST(SpecimenReader, MissingDatasetAndNonHdf5FileAreRefused) {
   const fs::path text = p.parent_path() / "not.h5";
   dem::test::write_text_file(text, "not an HDF5 file");
   expect_refused([&] { read_specimen(text.string()); }, {text.string(), "not a readable HDF5"});
+}
+
+// Fuzz-pass findings: HDF5's own errors on a damaged file reached the caller as
+// std::runtime_error (exit 1, not a specimen error), and a flipped byte of a variable-length
+// string attribute or of an unchecksummed header crashed or hung libhdf5. A truncated file is
+// refused as a specimen error; every 41st byte flipped in turn is refused (or, where it hit
+// an unused byte, read back unchanged), never a crash or another error.
+TEST(SpecimenReader, TruncatedAndByteFlippedFilesAreSpecimenErrors) {
+  const fs::path p = specimen_copy();
+  const std::string good = dem::test::read_text_file(p);
+  const Specimen seed = read_specimen(p.string());
+  dem::test::write_text_file(p, good.substr(0, good.size() / 2));
+  expect_refused([&] { read_specimen(p.string()); }, {"specimen '" + p.string() + "'"});
+  int refused = 0, unchanged = 0;
+  for (std::size_t at = 0; at < good.size(); at += 41) {
+    std::string bad = good;
+    bad[at] = static_cast<char>(bad[at] ^ 0x5a);
+    dem::test::write_text_file(p, bad);
+    try {
+      const Specimen s = read_specimen(p.string());
+      EXPECT_EQ(s.balls.x, seed.balls.x) << "byte " << at;
+      EXPECT_EQ(s.scene, seed.scene) << "byte " << at;
+      ++unchanged;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("specimen '", 0), 0u)
+          << "byte " << at << ": " << e.what();
+      ++refused;
+    }
+  }
+  EXPECT_GT(refused, 0);
+  std::printf("byte flips: %d refused, %d read back unchanged\n", refused, unchanged);
 }
 
 // Defect 3: a bad specimen given to an existing run directory exits 2 and leaves every

@@ -1,9 +1,8 @@
 // dem_bench_sync: what two threads pay to work on one pack, the floor under the 2-thread step
-// of a small specimen (docs/performance.md, "2026-12-21, 12:00-13:35 UTC: another CPU under
-// the VM"). Each step of the engine is two parallel dispatches (the pair kernel, then the
-// per-ball step with its maximum), and between them the cache lines that one core wrote and
-// the other reads change cores: the interface balls' states and the pair results of the pairs
-// that cross between the threads' halves.
+// of a small specimen (docs/performance.md, "The second core"). Each step of the engine is two
+// parallel dispatches (the pair kernel, then the per-ball step with its maximum), and between them
+// the cache lines that one core wrote and the other reads change cores: the interface balls' states
+// and the pair results of the pairs that cross between the threads' halves.
 //
 //   BM_LineRoundTrip          one cache line bounced between two threads, one per core;
 //                             counter round_trip_ns.

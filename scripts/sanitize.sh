@@ -10,7 +10,11 @@
 # directories: build/debug/sanitize/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-DEM_PRESET=debug ./build.sh build
+kokkos_line="$(scripts/bootstrap.sh | tail -n 1)"
+cmake --preset debug -DKokkos_ROOT="${kokkos_line#KOKKOS_ROOT=}" > build-configure-debug.log 2>&1 ||
+  { cat build-configure-debug.log; exit 1; }
+# Only what the three steps run (the whole debug build takes hours on two cores).
+cmake --build --preset debug --target dem dem_robustness_tests dem_fuzz_readers
 b=build/debug
 out="$b/sanitize"
 rm -rf "$out" && mkdir -p "$out"
@@ -27,7 +31,7 @@ for scene in configs/smoke/*.toml; do
 done
 echo "sanitize: smoke scenes clean in $((SECONDS - t0)) s"
 s=$SECONDS
-(cd "$b" && ctest -L robustness -j2 --output-on-failure) > "$out/robustness.log" 2>&1 ||
+(cd "$b" && ctest -L robustness -j2 --output-on-failure -E FuzzReaders) > "$out/robustness.log" 2>&1 ||
   { tail -40 "$out/robustness.log" >&2; exit 1; }
 echo "sanitize: robustness label clean in $((SECONDS - s)) s ($(grep -o '[0-9]* tests passed' "$out/robustness.log" || true))"
 s=$SECONDS

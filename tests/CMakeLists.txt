@@ -15,7 +15,7 @@ function(dem_test_suite label)
     DEM_BINARY="$<TARGET_FILE:dem>" DEM_CONFIGS_DIR="${CMAKE_SOURCE_DIR}/configs"
     DEM_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp")
   add_dependencies(dem_${label}_tests dem)
-  if(TARGET dem-float)
+  if(TARGET dem-float AND label STREQUAL "e2e")
     add_dependencies(dem_${label}_tests dem-float)  # run.precision = "float" members
   endif()
   # One OpenMP thread per test: ctest -j2 then fills the two cores exactly. Two threads per

@@ -1,4 +1,4 @@
-// Host copy of a contact set for checkpoints (src/output/checkpoint_file.hpp): the pair
+// Host copy of a contact set for checkpoints (src/run/checkpoint_file.hpp): the pair
 // list, the overlaps and every per-pair array of the law's history by name (the
 // History::each visitors of kernels/contact/). Restoring it reproduces the set exactly, so
 // a resumed run continues bit for bit.

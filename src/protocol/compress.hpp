@@ -32,7 +32,7 @@ class AxialStrainGauge {
 };
 
 // Everything of a main stage in progress that is not engine state: with the engine's
-// checkpoint it lets the stage resume exactly where it was (src/output/checkpoint_file.hpp).
+// checkpoint it lets the stage resume exactly where it was (src/run/checkpoint_file.hpp).
 struct MainStageState {
   std::int64_t done = 0;          // steps of this stage so far
   std::int64_t recorded_at = -1;  // `done` at the last history record

@@ -12,9 +12,7 @@
 #include "drivers/plot_tool.hpp"
 #include "drivers/precision_exec.hpp"
 #include "drivers/run_flags.hpp"
-#include "engine/backend.hpp"
-#include "engine/kokkos_runtime.hpp"
-#include "kernels/types.hpp"
+#include "run/process.hpp"
 #include "run/run_scene.hpp"
 #include "run/sweep.hpp"
 #include "run/tradeoff.hpp"
@@ -26,19 +24,6 @@ namespace {
 
 dem::Scene load(const std::string& path, const std::vector<std::string>& overrides) {
   return path.empty() ? dem::load_default_scene(overrides) : dem::load_scene_file(path, overrides);
-}
-
-int info() {
-  fmt::print("asphalt-dem {}\n", dem::engine_version());
-  fmt::print("Kokkos {}\n", dem::kokkos_version());
-  std::string names;
-  for (dem::Backend b : dem::enabled_backends())
-    names += (names.empty() ? "" : ", ") + dem::backend_name(b);
-  fmt::print("backends: {} (default {})\n", names, dem::backend_name(dem::default_backend()));
-  for (dem::Backend b : dem::enabled_backends())
-    fmt::print("  {}: {} thread(s)\n", dem::backend_name(b), dem::backend_concurrency(b));
-  fmt::print("precision: {}\n", sizeof(dem::Real) == 8 ? "double" : "float");
-  return 0;
 }
 
 }  // namespace
@@ -212,8 +197,11 @@ int main(int argc, char** argv) {
     }
     if (dem::needs_other_precision(wanted_precision))
       dem::driver::exec_precision(wanted_precision, argv);
-    dem::KokkosRuntime runtime(threads);
-    if (*cmd_info) return info();
+    dem::ProcessRuntime runtime(threads);
+    if (*cmd_info) {
+      fmt::print("{}", dem::engine_info());
+      return 0;
+    }
     if (tradeoff) {
       const int status = dem::run_tradeoff(*tradeoff);
       const std::string& dir = tradeoff->sweep.out_dir;

@@ -7,9 +7,9 @@
 #include <algorithm>
 
 #include "engine/host_views.hpp"
+#include "engine/spatial_order.hpp"
 #include "kernels/binning.hpp"
 #include "kernels/measure.hpp"
-#include "pack/spatial_order.hpp"
 
 namespace dem {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <unordered_map>
 
+#include "engine/spatial_order.hpp"
 #include "pack/rng.hpp"
-#include "pack/spatial_order.hpp"
 
 namespace dem {
 

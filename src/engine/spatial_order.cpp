@@ -1,4 +1,4 @@
-#include "pack/spatial_order.hpp"
+#include "engine/spatial_order.hpp"
 
 #include <algorithm>
 #include <array>

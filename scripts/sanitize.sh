@@ -10,9 +10,10 @@
 # directories: build/debug/sanitize/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+mkdir -p build
 kokkos_line="$(scripts/bootstrap.sh | tail -n 1)"
-cmake --preset debug -DKokkos_ROOT="${kokkos_line#KOKKOS_ROOT=}" > build-configure-debug.log 2>&1 ||
-  { cat build-configure-debug.log; exit 1; }
+cmake --preset debug -DKokkos_ROOT="${kokkos_line#KOKKOS_ROOT=}" > build/configure-debug.log 2>&1 ||
+  { cat build/configure-debug.log; exit 1; }
 # Only what the three steps run (the whole debug build takes hours on two cores).
 cmake --build --preset debug --target dem dem_robustness_tests dem_fuzz_readers
 b=build/debug

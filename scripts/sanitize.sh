@@ -21,6 +21,7 @@ out="$b/sanitize"
 rm -rf "$out" && mkdir -p "$out"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:halt_on_error=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp"   # libhdf5's own leaks, see there
 export OMP_WAIT_POLICY=passive OMP_PROC_BIND=false
 t0=$SECONDS
 for scene in configs/smoke/*.toml; do

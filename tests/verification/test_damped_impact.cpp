@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "support/scene_engine.hpp"
+#include "verification/verification_table.hpp"
 
 namespace dem {
 namespace {
@@ -72,7 +73,8 @@ double pair_restitution(double zeta, int steps_per_contact) {
 // walls, the ball rebounded at 0.49991 m/s).
 TEST(DampedImpact, PlatenReboundAtTheDampedOscillatorsRestitution) {
   const double e = platen_rebound(0.5, 50);
-  EXPECT_NEAR(e / restitution(0.5), 1.0, 0.005) << "rebound " << e << " x 0.5 m/s";
+  record({"damped_impact", "linear", "platen, zeta 0.5", 0.5, "rebound speed / impact speed", e,
+          restitution(0.5), 0.005 * restitution(0.5)});
 }
 
 // Issue 33.5: the dashpot's normal velocity at the force's time makes the restitution second
@@ -80,7 +82,8 @@ TEST(DampedImpact, PlatenReboundAtTheDampedOscillatorsRestitution) {
 TEST(DampedImpact, PairRestitutionWithinHalfAPercentAtFiftyStepsPerContact) {
   for (double zeta : {0.1, 0.3, 0.5}) {
     const double e = pair_restitution(zeta, 50);
-    EXPECT_NEAR(e / restitution(zeta), 1.0, 0.005) << "zeta " << zeta << ": e = " << e;
+    record({"damped_impact", "linear", "pair, t_c/50", zeta, "rebound speed / impact speed", e,
+            restitution(zeta), 0.005 * restitution(zeta)});
   }
 }
 

@@ -59,6 +59,11 @@ TESTS = {
     "linear_restitution": ("Linear law: restitution of the normal dashpot (test 3's)",
                            "linear_sphere_wall.toml", "contact.normal_damping zeta",
                            "e = exp(-zeta pi / sqrt(1 - zeta^2)) to 0.5 %"),
+    "damped_impact": ("Linear law: restitution of the second-order normal dashpot at 50 steps "
+                      "per contact, platen and pair (issue 33, defects 4 and 5)",
+                      "(in the test: tests/verification/test_damped_impact.cpp)",
+                      "contact.normal_damping zeta",
+                      "e = exp(-zeta pi / sqrt(1 - zeta^2)) to 0.5 %"),
     "linear_oblique_wall": ("Linear law, ks = 2/7 kn: oblique impact on a plane (tests 4, 5)",
                             "linear_sphere_wall.toml", "slip s0 / (mu vn)",
                             "sticking (s0 <= 3.5 mu vn: slip reverses) and sliding closed forms"),
@@ -200,7 +205,8 @@ def main():
         if not rs:
             md += [f"## {title}", "", f"No rows recorded (scene `{scene}`).", ""]
             continue
-        md += [f"## {title}", "", f"Scene `configs/verification/{scene}`; swept: {xlabel}; "
+        where = scene if scene.startswith("(") else f"Scene `configs/verification/{scene}`"
+        md += [f"## {title}", "", f"{where}; swept: {xlabel}; "
                f"compared with: {closed}.", ""]
         if len({r['x'] for r in rs}) > 2:
             path = figure(test, rs, img_dir, xlabel)

@@ -146,7 +146,8 @@ def mean_field(ctx):
     sec.text("K = 2 Ns C R^2 kn / 9 with Ns = (1 - n) / (4/3 pi R^3) (SPEC 8, Eq. 5.13-5.15), from each "
              "specimen's measured coordination number C and porosity n (mean of the two measurement "
              "spheres at the end of the test; `results.moduli.mean_field_bulk_Pa`), kn the contact "
-             "normal stiffness (per-ball Kn in series: Kn/2).")
+             "normal stiffness the law uses (`contact.stiffness`: the per-ball Kn in series, Kn/2, or "
+             "the contact value itself, which the E scenes give since a9a8ae9, SPEC 11).")
     rows, series = [], {}
     for exp, members in (("E3", [(r, f"Ks/Kn {fmt(a)}, Kn {fmt(kn)}") for r, _, kn, a in e3_members(ctx)]),
                          ("E1", [(r, r.name) for r in sorted(ctx.runs("E1"), key=lambda r: r.balls)])):

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "verification/two_ball_impact.hpp"
+#include "verification/verification_table.hpp"
 
 namespace dem {
 namespace {
@@ -38,8 +39,11 @@ TEST(ConservedEnergy, ConstantToRoundingWhileInContactAndWithinTheKinkBoundOvera
   }
   ASSERT_GE(in_contact, 20);
   EXPECT_GT(excess / impact.e0, 1e-3);  // (w dt)^2 / 4 = 0.4 % at the deepest overlap
-  EXPECT_LT((inside_hi - inside_lo) / impact.e0, 1e-9);
-  EXPECT_LT(worst / impact.e0, 2 * 0.25 * w_dt * w_dt);
+  record({"conserved_energy", "linear", "pair, t_c/25", 0, "conserved energy range in contact / E0",
+          (inside_hi - inside_lo) / impact.e0, 0.0, 1e-9});
+  record({"conserved_energy", "linear", "pair, t_c/25", 0,
+          "largest departure / E0 (bound 2 (w dt)^2 / 4)", worst / impact.e0, 0.0,
+          2 * 0.25 * w_dt * w_dt});
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "verification/two_ball_impact.hpp"
+#include "verification/verification_table.hpp"
 
 namespace dem {
 namespace {
@@ -34,7 +35,8 @@ TEST(EnergyGuardSteps, AStableElasticImpactAtAQuarterOfContactTimeIsNotStopped) 
   }
   ASSERT_GE(in_contact, 20);  // the records cover the whole contact (25 steps)
   // Full-step velocities: within (w dt)^2 / 4 = 0.4 % of the stored energy (before: 6 %).
-  EXPECT_LT(worst / impact.e0, 0.005);
+  record({"energy_guard_steps", "linear", "pair, t_c/25", 0, "largest |kinetic + stored - E0| / E0",
+          worst / impact.e0, 0.0, 0.005});
 }
 
 // Issue 33.2: with run.history_every beyond the run no record is taken between the first and
@@ -63,7 +65,9 @@ TEST(EnergyGuardSteps, ABlowUpIsStoppedWithinAHundredStepsWhateverTheHistoryInte
     FAIL() << "the blow-up ran to the end of the stage";
   } catch (const UnstableRun& err) {
     ASSERT_EQ(raised_at, 1000);
-    EXPECT_LE(last_seen, raised_at + 100) << err.what();
+    record({"energy_guard_steps", "linear", "squeezed ball, dt x 2.75", 0,
+            "steps from the blow-up to the stop (at most 100)", double(last_seen - raised_at), 0.0,
+            100.0});
   }
   EXPECT_EQ(rec.m.size(), 1u);  // no history record in between: the guard ran on its own
 }

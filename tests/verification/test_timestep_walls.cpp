@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "support/scene_engine.hpp"
+#include "verification/verification_table.hpp"
 
 namespace dem {
 namespace {
@@ -44,7 +45,9 @@ TEST(TimestepWalls, AWallWithinReachLimitsTheStep) {
   // Neither platen is touched at the start; both are within reach (no update_every: the whole
   // stage), the stiffest of them counts with the fresh ball-ball contact of a ball without
   // contacts: t_crit = sqrt(m / (kw + kn + ks)) (before: sqrt(I / (ks R^2)) of that contact).
-  EXPECT_NEAR(r.timestep.t_crit / std::sqrt(mass(s) / (kWallKn + 2e7)), 1.0, 1e-9);
+  record({"timestep_walls", "linear", "platens kn 1e9", 0,
+          "t_crit / sqrt(m / (kw + kn + ks)), wall within reach",
+          r.timestep.t_crit / std::sqrt(mass(s) / (kWallKn + 2e7)), 1.0, 1e-9});
 }
 
 TEST(TimestepWalls, ABallBouncingBetweenStiffPlatensKeepsItsEnergy) {
@@ -62,8 +65,11 @@ TEST(TimestepWalls, ABallBouncingBetweenStiffPlatensKeepsItsEnergy) {
   double top = 0;
   for (const Measurements& m : rec.m) top = std::max(top, m.kinetic_energy);
   EXPECT_LT(top, 1.05 * e0) << "initial energy " << e0 << " J";
-  EXPECT_NEAR(rec.m.back().kinetic_energy / e0, 1.0, 0.05);
-  EXPECT_NEAR(std::abs(e->velocities()[0][2]), kSpeed, 0.025 * kSpeed);
+  record({"timestep_walls", "linear", "platens kn 1e9", kSpeed,
+          "kinetic energy after two impacts / before", rec.m.back().kinetic_energy / e0, 1.0,
+          0.05});
+  record({"timestep_walls", "linear", "platens kn 1e9", kSpeed, "speed after two impacts / before",
+          std::abs(e->velocities()[0][2]) / kSpeed, 1.0, 0.025});
 }
 
 // Far from every wall and slow: the walls are out of reach and the ball-ball law sets the step
@@ -77,7 +83,9 @@ TEST(TimestepWalls, AWallOutOfReachDoesNotCount) {
   StageRecords rec;
   const MainStageReport r = run_stage(*e, s, rec);
   // The ball-ball law's sqrt(m / (kn + ks)) and sqrt(I / (ks R^2)) = sqrt(0.4 m / ks).
-  EXPECT_NEAR(r.timestep.t_crit / std::sqrt(0.4 * mass(s) / 1e7), 1.0, 1e-9);
+  record({"timestep_walls", "linear", "platens kn 1e9", 0,
+          "t_crit / sqrt(0.4 m / ks), walls out of reach",
+          r.timestep.t_crit / std::sqrt(0.4 * mass(s) / 1e7), 1.0, 1e-9});
 }
 
 }  // namespace

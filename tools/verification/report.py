@@ -64,6 +64,18 @@ TESTS = {
                       "(in the test: tests/verification/test_damped_impact.cpp)",
                       "contact.normal_damping zeta",
                       "e = exp(-zeta pi / sqrt(1 - zeta^2)) to 0.5 %"),
+    "conserved_energy": ("Linear law: the leapfrog's conserved energy of a two-ball impact "
+                         "(issue 33, defect 3)", "(in the test: tests/verification/"
+                         "test_conserved_energy.cpp)", "-",
+                         "constant to rounding in contact; within 2 (w dt)^2 / 4 overall"),
+    "energy_guard_steps": ("Linear law: the energy guard on a stable impact and on a blow-up "
+                           "(issue 33, defects 2 and 3)", "(in the test: tests/verification/"
+                           "test_energy_guard_steps.cpp)", "-",
+                           "stable: within 0.5 % of E0; blow-up stopped within 100 steps"),
+    "timestep_walls": ("Linear law: the timestep covers walls within reach (issue 33, defect 1)",
+                       "(in the test: tests/verification/test_timestep_walls.cpp)", "-",
+                       "t_crit of the closed form to 1e-9; an elastic ball between stiff platens "
+                       "keeps its energy to 5 %"),
     "linear_oblique_wall": ("Linear law, ks = 2/7 kn: oblique impact on a plane (tests 4, 5)",
                             "linear_sphere_wall.toml", "slip s0 / (mu vn)",
                             "sticking (s0 <= 3.5 mu vn: slip reverses) and sliding closed forms"),

@@ -8,7 +8,7 @@
 //   damping     Fn,d = -2 sqrt(5/6) beta sqrt(Sn m*) Vn, Fs,d = -2 sqrt(5/6) beta sqrt(St m*) Vs
 //               (Tsuji, Tanaka & Ishida, Powder Technol. 71, 1992, in the form of LIGGGHTS
 //               pair gran model hertz), beta < 0 from the restitution e by
-//               kernels/contact/hertz_restitution.hpp (0 for e = 1).
+//               src/protocol/hertz_restitution.hpp (host set-up, 0 for e = 1).
 //   no pull     Fn + Fn,d >= 0: the dashpot does not pull the surfaces together at
 //               separation (LIGGGHTS limitForce), so friction never acts on a pull and a
 //               contact that slides throughout takes the tangential impulse mu x the normal
@@ -22,7 +22,6 @@
 #include "kernels/contact/bond.hpp"
 #include "kernels/contact/coulomb_slip.hpp"
 #include "kernels/contact/geometry.hpp"
-#include "kernels/contact/hertz_restitution.hpp"
 
 namespace dem {
 

@@ -1,4 +1,5 @@
 #include "protocol/scene_setup.hpp"
+#include "protocol/hertz_restitution.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "protocol/hertz_restitution.hpp"
 #include "support/physics_setup.hpp"
 
 namespace dem {

@@ -7,7 +7,7 @@
 // U0 = (m* v^2 / K)^(2/5) and U0 / v, the impact is s'' = -max(0, s^(3/2) + k s^(1/4) s'),
 // s(0) = 0, s'(0) = 1, k = -2 sqrt(5/6) sqrt(3/2) beta: its rebound speed depends on beta
 // only (not on speed, size or material), and restitution_beta solves it for beta.
-// Host code, run once per law set-up.
+// Host code, run once per law set-up (src/protocol/scene_setup.cpp), kept out of kernels/.
 #pragma once
 
 #include <algorithm>

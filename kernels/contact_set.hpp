@@ -1,7 +1,9 @@
 // Persistent ball-ball contact set: the Verlet pair list plus per-pair results and the
-// contact law's history. History survives a rebuild by matching each new pair (i, j)
-// against the previous list (sorted, so a binary search in i's old segment), never by
-// recomputing it (ARCHITECTURE.md, Storage). Arrays are allocated for the list they hold.
+// contact law's history. History survives a rebuild by matching each new pair by the global
+// ids of its balls against the previous list (their local indices in the order that list was
+// built for, then a binary search in the first ball's sorted segment), never by recomputing
+// it (ARCHITECTURE.md, Storage): it survives a reordering of the balls between the two lists.
+// Arrays are allocated for the list they hold.
 #pragma once
 
 #include <cstddef>
@@ -82,6 +84,10 @@ struct ContactSet {
   PairResults results;
   typename Law::History history;
   int capacity = 0;
+  // The balls' global ids and id -> local map of the order the pair indices refer to (the
+  // particles' views at the build: a reordering allocates new ones).
+  GidView gid;
+  IntView local_of;
 
   // Sized exactly: every rebuild allocates a fresh set (BallContacts::adopt).
   void reserve(int count, bool per_bond_strengths = true) {
@@ -113,20 +119,44 @@ struct ContactSet {
 // (A function, not an `if constexpr` in the kernel: device lambdas cannot first-capture
 // variables inside one.)
 template <class Law>
-KOKKOS_INLINE_FUNCTION void restore_bond_state(
-    [[maybe_unused]] const typename Law::History& h, [[maybe_unused]] int k,
-    [[maybe_unused]] const BondMemory& memory,
-    [[maybe_unused]] const Kokkos::View<int*, MemSpace>& gid, [[maybe_unused]] int i,
-    [[maybe_unused]] int j) {
+KOKKOS_INLINE_FUNCTION void restore_bond_state([[maybe_unused]] const typename Law::History& h,
+                                               [[maybe_unused]] int k,
+                                               [[maybe_unused]] const BondMemory& memory,
+                                               [[maybe_unused]] const GidView& gid,
+                                               [[maybe_unused]] int i, [[maybe_unused]] int j) {
   if constexpr (Law::kBonds)
     if (memory.count > 0) h.b.state(k) = remembered_state(memory, pair_key(gid(i), gid(j)));
 }
 
-// Copies history from `old_set` into `fresh` for the pairs present in both; new pairs start
-// from the law's reset state (with the bond state `memory` holds for them, laws with bonds).
+// The pair of `set` that holds balls {ga, gb} (global ids), -1 when it has none: local
+// indices in the set's own order, then a binary search in the first one's segment.
+template <class Law>
+KOKKOS_INLINE_FUNCTION int find_pair(const ContactSet<Law>& set, GlobalId ga, GlobalId gb) {
+  const GlobalId held = static_cast<GlobalId>(set.local_of.extent(0));
+  if (set.pairs.count == 0 || ga >= held || gb >= held) return -1;
+  const int a = set.local_of(ga), b = set.local_of(gb);
+  if (a < 0 || b < 0) return -1;
+  const int i = ga < gb ? a : b, j = ga < gb ? b : a;  // held by the smaller id
+  int lo = set.pairs.offset(i), hi = set.pairs.offset(i + 1) - 1;
+  while (lo <= hi) {
+    const int mid = (lo + hi) / 2;
+    const int s = set.pairs.second(mid);
+    if (s == j) return mid;
+    if (s < j)
+      lo = mid + 1;
+    else
+      hi = mid - 1;
+  }
+  return -1;
+}
+
+// Copies history from `old_set` into `fresh` for the pairs present in both (matched by the
+// balls' global ids, `p` the particles `fresh` was built for), and the last step's pair forces
+// where `old_set` still holds them; new pairs start from the law's reset state (with the bond
+// state `memory` holds for them, laws with bonds) and no force.
 template <class Exec, class Law>
 void carry_history(const Exec& exec, const ContactSet<Law>& old_set, ContactSet<Law>& fresh,
-                   const Kokkos::View<int*, MemSpace>& gid = {}, const BondMemory& memory = {}) {
+                   const ParticleViews& p, const BondMemory& memory = {}) {
   const int count = fresh.pairs.count;
   auto first = fresh.pairs.first;
   auto second = fresh.pairs.second;
@@ -134,30 +164,15 @@ void carry_history(const Exec& exec, const ContactSet<Law>& old_set, ContactSet<
   auto new_overlap = fresh.results.overlap;
   auto old_hist = old_set.history;
   auto old_overlap = old_set.results.overlap;
-  auto old_offset = old_set.pairs.offset;
-  auto old_second = old_set.pairs.second;
-  const bool have_old = old_set.pairs.count > 0;
-  const int old_n = have_old ? static_cast<int>(old_offset.extent(0)) - 1 : 0;
+  const PairResults old_results = old_set.results, new_results = fresh.results;
+  const bool results = old_set.results.force.extent(0) > 0;
+  auto gid = p.gid;
+  const ContactSet<Law> old = old_set;
   Kokkos::parallel_for(
       "carry_history", Kokkos::RangePolicy<Exec>(exec, 0, count), KOKKOS_LAMBDA(const int k) {
         const int i = first(k);
         const int j = second(k);
-        int found = -1;
-        if (have_old && i < old_n) {
-          int lo = old_offset(i), hi = old_offset(i + 1) - 1;
-          while (lo <= hi) {
-            const int mid = (lo + hi) / 2;
-            const int s = old_second(mid);
-            if (s == j) {
-              found = mid;
-              break;
-            }
-            if (s < j)
-              lo = mid + 1;
-            else
-              hi = mid - 1;
-          }
-        }
+        const int found = find_pair(old, gid(i), gid(j));
         if (found >= 0) {
           Law::copy(old_hist, found, new_hist, k);
           new_overlap(k) = old_overlap(found);
@@ -165,6 +180,11 @@ void carry_history(const Exec& exec, const ContactSet<Law>& old_set, ContactSet<
           Law::reset(new_hist, k);
           new_overlap(k) = 0;
           restore_bond_state<Law>(new_hist, k, memory, gid, i, j);
+        }
+        if (results) {
+          const V3 zero{0, 0, 0};
+          store3(new_results.force, k, found >= 0 ? load3(old_results.force, found) : zero);
+          store3(new_results.torque, k, found >= 0 ? load3(old_results.torque, found) : zero);
         }
       });
   exec.fence();

@@ -1,6 +1,8 @@
-// Verlet half list (i < j) over the 27 neighbouring cells: all pairs closer than
-// r_i + r_j + skin. Pairs come out sorted by (i, j): per-ball segments in ball order, each
-// segment sorted by j. Two passes (count, fill) keep it deterministic and atomic-free.
+// Verlet half list over the 27 neighbouring cells: all pairs closer than r_i + r_j + skin,
+// each held once, by the ball of the smaller global id (gid(i) < gid(j)): a pair keeps its
+// orientation, and so the sign of its stored vectors, when the balls are reordered. Pairs
+// come out sorted by (i, j): per-ball segments in local order, each segment sorted by j. Two
+// passes (count, fill) keep it deterministic and atomic-free.
 #pragma once
 
 #include <algorithm>
@@ -14,8 +16,8 @@ namespace dem {
 struct PairList {
   int count = 0;
   IntView offset;  // CSR by first ball, size n + 1
-  IntView first;   // i of each pair
-  IntView second;  // j of each pair (j > i)
+  IntView first;   // i of each pair (local index)
+  IntView second;  // j of each pair (gid(j) > gid(i))
 };
 
 // Distinct neighbour cells along one axis (fewer than 3 when the grid is that small).
@@ -40,8 +42,8 @@ KOKKOS_INLINE_FUNCTION AxisStencil axis_stencil(const CellGrid& g, int axis, int
   return s;
 }
 
-// Calls visit(j) for every j > i within the list cut-off of i, except members of i's clump
-// (they never touch: SPEC 2).
+// Calls visit(j) for every j with gid(j) > gid(i) within the list cut-off of i, except
+// members of i's clump (they never touch: SPEC 2).
 template <class Visit>
 KOKKOS_INLINE_FUNCTION void for_each_neighbour(const ParticleViews& p, const Box& box,
                                                const CellGrid& g, const Bins& bins, Real skin,
@@ -49,6 +51,7 @@ KOKKOS_INLINE_FUNCTION void for_each_neighbour(const ParticleViews& p, const Box
   const V3 xi = load3(p.x, i);
   const Real ri = p.radius(i);
   const int body = p.body(i);
+  const GlobalId gi = p.gid(i);
   const int c0 = bins.cell_of(i);
   const int cx = c0 % g.n[0], cy = (c0 / g.n[0]) % g.n[1], cz = c0 / (g.n[0] * g.n[1]);
   const AxisStencil sx = axis_stencil(g, 0, cx), sy = axis_stencil(g, 1, cy),
@@ -59,7 +62,7 @@ KOKKOS_INLINE_FUNCTION void for_each_neighbour(const ParticleViews& p, const Box
         const int cell = g.index(sx.c[c], sy.c[b], sz.c[a]);
         for (int k = bins.offset(cell); k < bins.offset(cell + 1); ++k) {
           const int j = bins.balls(k);
-          if (j <= i || (body >= 0 && p.body(j) == body)) continue;
+          if (p.gid(j) <= gi || (body >= 0 && p.body(j) == body)) continue;
           const Real cut = ri + p.radius(j) + skin;
           if (norm2(box.delta(xi, load3(p.x, j))) < cut * cut) visit(j);
         }
@@ -100,7 +103,7 @@ PairList build_pair_list(const Exec& exec, const ParticleViews& p, const Box& bo
   return list;
 }
 
-// Adds pairs (i < j, not already present) to a list, keeping it sorted by (i, j). Host
+// Adds pairs (gid(i) < gid(j), not already present) to a list, keeping it sorted by (i, j). Host
 // work: used only for the rare bonded pairs that drift beyond the list cut-off.
 inline PairList add_pairs(const PairList& list, int n, std::vector<std::pair<int, int>> extra) {
   std::sort(extra.begin(), extra.end());

@@ -1,8 +1,10 @@
-// Structure-of-arrays ball storage (ARCHITECTURE.md, Storage). Arrays are indexed by ball
-// index; `gid` holds the global id that contacts are keyed by.
+// Structure-of-arrays ball storage (ARCHITECTURE.md, Storage). Arrays are indexed by the
+// ball's local index; `gid` holds its global id, which contacts are keyed by, and `local_of`
+// maps a global id back to the local index.
 #pragma once
 
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 
 #include "kernels/types.hpp"
@@ -13,7 +15,8 @@ inline constexpr int kFixedBody = -2;
 
 struct ParticleViews {
   int n = 0;
-  Kokkos::View<int*, MemSpace> gid;
+  GidView gid;       // global id of each ball
+  IntView local_of;  // local index of each global id, -1 where none (map_global_ids)
   Vec3View x;        // m, position (whole steps)
   Vec3View v;        // m/s, velocity (half steps)
   Vec3View w;        // rad/s, angular velocity (half steps)
@@ -26,9 +29,18 @@ struct ParticleViews {
   IntView body;      // clump of the ball (kernels/clump_motion.hpp), -1 for a free ball,
                      // kFixedBody for a ball that never moves (docs/ball-files.md)
 
+  // Global ids 0..count-1 in local order (map_global_ids gives the map of any other ids).
   void allocate(int count) {
     n = count;
-    gid = Kokkos::View<int*, MemSpace>("gid", count);
+    gid = GidView("gid", count);
+    local_of = IntView("local_of_gid", count);
+    {
+      auto g = Kokkos::create_mirror_view(gid);
+      auto l = Kokkos::create_mirror_view(local_of);
+      for (int i = 0; i < count; ++i) g(i) = i, l(i) = i;
+      Kokkos::deep_copy(gid, g);
+      Kokkos::deep_copy(local_of, l);
+    }
     x = Vec3View("x", count);
     v = Vec3View("v", count);
     w = Vec3View("w", count);
@@ -43,11 +55,35 @@ struct ParticleViews {
   }
   // Bytes of the per-ball arrays above.
   std::size_t bytes() const {
-    return gid.span() * sizeof(int) + body.span() * sizeof(int) +
+    return gid.span() * sizeof(GlobalId) + (local_of.span() + body.span()) * sizeof(int) +
            (x.span() + v.span() + w.span() + f.span() + m.span() + x_ref.span() + radius.span() +
             mass.span() + inertia.span()) *
                sizeof(Real);
   }
 };
+
+// The map from global id to local index for `gid`: a dense array over [0, largest id] (the
+// ids of one process are 0..n-1, whatever their order), -1 for an id not held. Host work, at
+// set-up, restore and reordering. Throws on a negative or repeated id.
+inline IntView map_global_ids(const GidView& gid) {
+  auto ids = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), gid);
+  GlobalId top = -1;
+  for (std::size_t i = 0; i < ids.extent(0); ++i) {
+    if (ids(i) < 0)
+      throw std::invalid_argument("ball " + std::to_string(i) + ": negative global id");
+    top = ids(i) > top ? ids(i) : top;
+  }
+  IntView map("local_of_gid", static_cast<std::size_t>(top + 1));
+  auto h = Kokkos::create_mirror_view(map);
+  Kokkos::deep_copy(h, -1);
+  for (std::size_t i = 0; i < ids.extent(0); ++i) {
+    if (h(ids(i)) >= 0)
+      throw std::invalid_argument("global id " + std::to_string(ids(i)) + " held by balls " +
+                                  std::to_string(h(ids(i))) + " and " + std::to_string(i));
+    h(ids(i)) = static_cast<int>(i);
+  }
+  Kokkos::deep_copy(map, h);
+  return map;
+}
 
 }  // namespace dem

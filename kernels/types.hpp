@@ -4,6 +4,8 @@
 
 #include <Kokkos_Core.hpp>
 
+#include <cstdint>
+
 namespace dem {
 
 #ifdef DEM_SINGLE_PRECISION
@@ -28,5 +30,11 @@ using RealView = Kokkos::View<Real*, MemSpace>;
 using Vec3View = Kokkos::View<Real* [3], Vec3Layout, MemSpace>;
 using IntView = Kokkos::View<int*, MemSpace>;
 using DoubleView = Kokkos::View<double*, MemSpace>;
+
+// A ball's global id: 64-bit and separate from its local index (the place of its data in this
+// process's arrays, which a reordering or a migration changes). Contacts, bonds and break
+// records are keyed by global ids (kernels/contact_set.hpp).
+using GlobalId = std::int64_t;
+using GidView = Kokkos::View<GlobalId*, MemSpace>;
 
 }  // namespace dem

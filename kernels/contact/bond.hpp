@@ -23,10 +23,10 @@ enum BondState : int {
 enum BreakMode : int { kTensileBreak = 1, kShearBreak = 2 };
 
 struct BreakEvent {
-  double time = 0;  // s, simulated time of the step
-  int gi = -1, gj = -1;
-  Real x = 0, y = 0, z = 0;  // m, contact point
-  int mode = 0;              // BreakMode
+  double time = 0;            // s, simulated time of the step
+  GlobalId gi = -1, gj = -1;  // the pair's global ids, gi < gj
+  Real x = 0, y = 0, z = 0;   // m, contact point
+  int mode = 0;               // BreakMode
 };
 
 // Device log of breaks: a counter and a buffer with room for every bond that can break
@@ -87,26 +87,35 @@ inline BondHistory allocate_bonds(int cap, bool per_bond_strengths) {
   return {IntView("bond_state", cap), RealView("bond_phi_n", cap), RealView("bond_phi_s", cap)};
 }
 
-// Key of the unordered pair {gi, gj} of global ids.
-KOKKOS_INLINE_FUNCTION std::uint64_t pair_key(int gi, int gj) {
-  const std::uint64_t lo = static_cast<std::uint64_t>(gi < gj ? gi : gj);
-  const std::uint64_t hi = static_cast<std::uint64_t>(gi < gj ? gj : gi);
-  return lo << 32 | hi;
+// Key of the unordered pair {gi, gj} of global ids: the smaller id, then the larger (both
+// 64-bit, so every pair of ids has its own key), ordered lexicographically.
+struct PairKey {
+  std::uint64_t lo = 0, hi = 0;
+  KOKKOS_INLINE_FUNCTION bool operator==(const PairKey& o) const {
+    return lo == o.lo && hi == o.hi;
+  }
+  KOKKOS_INLINE_FUNCTION bool operator<(const PairKey& o) const {
+    return lo < o.lo || (lo == o.lo && hi < o.hi);
+  }
+};
+KOKKOS_INLINE_FUNCTION PairKey pair_key(GlobalId gi, GlobalId gj) {
+  return {static_cast<std::uint64_t>(gi < gj ? gi : gj),
+          static_cast<std::uint64_t>(gi < gj ? gj : gi)};
 }
 
 // Pairs whose bond broke or was removed, sorted by key: they never bond again, also after
 // leaving the neighbour list and touching again.
 struct BondMemory {
-  Kokkos::View<std::uint64_t*, MemSpace> keys;
+  Kokkos::View<PairKey*, MemSpace> keys;
   IntView state;  // kBroken or kRemoved
   int count = 0;
 };
 
-KOKKOS_INLINE_FUNCTION int remembered_state(const BondMemory& m, std::uint64_t key) {
+KOKKOS_INLINE_FUNCTION int remembered_state(const BondMemory& m, const PairKey& key) {
   int lo = 0, hi = m.count - 1;
   while (lo <= hi) {
     const int mid = (lo + hi) / 2;
-    const std::uint64_t k = m.keys(mid);
+    const PairKey k = m.keys(mid);
     if (k == key) return m.state(mid);
     if (k < key)
       lo = mid + 1;
@@ -124,7 +133,7 @@ KOKKOS_INLINE_FUNCTION std::uint64_t mix64(std::uint64_t z) {
 }
 
 // Uniform in (0, 1) for the unordered pair {gi, gj}, stream `s` of `seed`.
-KOKKOS_INLINE_FUNCTION double pair_uniform(std::uint64_t seed, int gi, int gj, int s) {
+KOKKOS_INLINE_FUNCTION double pair_uniform(std::uint64_t seed, GlobalId gi, GlobalId gj, int s) {
   const std::uint64_t lo = static_cast<std::uint64_t>(gi < gj ? gi : gj);
   const std::uint64_t hi = static_cast<std::uint64_t>(gi < gj ? gj : gi);
   const std::uint64_t h = mix64(mix64(mix64(seed) ^ lo) ^ (hi << 1 | 1) ^ mix64(s + 7));
@@ -132,7 +141,7 @@ KOKKOS_INLINE_FUNCTION double pair_uniform(std::uint64_t seed, int gi, int gj, i
 }
 
 // Standard normal draw for the pair (Box-Muller on two pair_uniform streams).
-KOKKOS_INLINE_FUNCTION double pair_normal(std::uint64_t seed, int gi, int gj, int s) {
+KOKKOS_INLINE_FUNCTION double pair_normal(std::uint64_t seed, GlobalId gi, GlobalId gj, int s) {
   const double u1 = pair_uniform(seed, gi, gj, 2 * s);
   const double u2 = pair_uniform(seed, gi, gj, 2 * s + 1);
   return dsqrt(-2.0 * dlog(u1)) * dcos(6.283185307179586 * u2);
@@ -143,7 +152,8 @@ KOKKOS_INLINE_FUNCTION double pair_normal(std::uint64_t seed, int gi, int gj, in
 struct BondStrengthPair {
   Real normal = 0, shear = 0;  // N
 };
-KOKKOS_INLINE_FUNCTION BondStrengthPair draw_bond_strengths(const BondStrength& s, int gi, int gj) {
+KOKKOS_INLINE_FUNCTION BondStrengthPair draw_bond_strengths(const BondStrength& s, GlobalId gi,
+                                                            GlobalId gj) {
   // The sums are double (pair_normal); a float engine rounds them once, here.
   return {
       static_cast<Real>(s.normal_sd > 0
@@ -154,8 +164,8 @@ KOKKOS_INLINE_FUNCTION BondStrengthPair draw_bond_strengths(const BondStrength& 
 }
 
 // Bonds the contact, holding its strengths where the history stores them.
-KOKKOS_INLINE_FUNCTION void make_bond(const BondStrength& s, const BondHistory& h, int k, int gi,
-                                      int gj) {
+KOKKOS_INLINE_FUNCTION void make_bond(const BondStrength& s, const BondHistory& h, int k,
+                                      GlobalId gi, GlobalId gj) {
   h.state(k) = kBonded;
   if (!h.stores_strengths()) return;
   const BondStrengthPair drawn = draw_bond_strengths(s, gi, gj);
@@ -163,8 +173,8 @@ KOKKOS_INLINE_FUNCTION void make_bond(const BondStrength& s, const BondHistory& 
   h.phi_s(k) = drawn.shear;
 }
 
-KOKKOS_INLINE_FUNCTION void record_break(const BondParams& b, int gi, int gj, Real x, Real y,
-                                         Real z, int mode) {
+KOKKOS_INLINE_FUNCTION void record_break(const BondParams& b, GlobalId gi, GlobalId gj, Real x,
+                                         Real y, Real z, int mode) {
   const int slot = Kokkos::atomic_fetch_add(&b.log.count(), 1);
   if (slot < static_cast<int>(b.log.events.extent(0))) {
     BreakEvent e;

@@ -8,14 +8,14 @@
 namespace dem {
 
 struct ContactGeometry {
-  V3 n;          // unit normal, first -> second
-  Real overlap;  // m, U > 0 when touching, < 0 for a gap
-  Real li, lj;   // m, centre-to-contact-point distances
-  V3 vrel;       // m/s, v_second - v_first at the contact point (rotations included)
-  V3 spin;       // rad/s, mean angular velocity (rotates the shear force about n)
-  Real m_eff;    // kg, reduced mass (viscous dashpots)
-  V3 point;      // m, contact point x_first + l_i n (break records)
-  int gi, gj;    // global ids of the two entities (per-bond random draws, break records)
+  V3 n;             // unit normal, first -> second
+  Real overlap;     // m, U > 0 when touching, < 0 for a gap
+  Real li, lj;      // m, centre-to-contact-point distances
+  V3 vrel;          // m/s, v_second - v_first at the contact point (rotations included)
+  V3 spin;          // rad/s, mean angular velocity (rotates the shear force about n)
+  Real m_eff;       // kg, reduced mass (viscous dashpots)
+  V3 point;         // m, contact point x_first + l_i n (break records)
+  GlobalId gi, gj;  // global ids of the two balls (per-bond random draws, break records)
 };
 
 // v_rel = v_j - v_i - (l_i w_i + l_j w_j) x n  for contact point x_c = x_i + l_i n.

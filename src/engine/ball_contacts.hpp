@@ -21,10 +21,10 @@ namespace dem {
 struct ContactRecord {
   int i, j;
   std::array<double, 3> force, shear;
-  double overlap;  // m
-  int bond;        // BondState
-  int gi, gj;      // global ids
-  int pair;        // index in the current pair list
+  double overlap;   // m
+  int bond;         // BondState
+  GlobalId gi, gj;  // global ids
+  int pair;         // index in the current pair list
 };
 
 // The law-independent part of a contact set, handed to the next law when it changes.
@@ -53,9 +53,13 @@ class BallContacts {
   // Bytes held: the contact set and the break log (one event per pair, bonded laws).
   std::size_t bytes() const { return set_.bytes() + log_.events.span() * sizeof(BreakEvent); }
 
-  // Takes a new pair list, carrying history over the pairs it shares with the current one;
-  // bonded pairs beyond the list's cut-off are kept in it. Returns how many were.
-  int adopt(PairList pairs, ReverseIndex reverse, const ParticleViews& p, const BondMemory& memory);
+  // Takes a new pair list for the balls `p`, carrying history over the pairs it shares with
+  // the current one (matched by global ids); bonded pairs beyond the list's cut-off are kept in
+  // it. With `keep_results` the last step's pair forces are carried too (a rebuild between
+  // steps, Engine::reorder_balls), else they are released first and the next step computes
+  // them. Returns how many bonded pairs were kept beyond the cut-off.
+  int adopt(PairList pairs, ReverseIndex reverse, const ParticleViews& p, const BondMemory& memory,
+            bool keep_results = false);
   // Starts from the contacts of another law: bond states are carried when both laws have
   // bonds, all other state starts fresh (a contact handed over with an overlap is loaded
   // by it in the first step).
@@ -79,9 +83,10 @@ class BallContacts {
   std::vector<BreakEvent> drain_breaks();
 
   // The whole contact set as host arrays, and back (a checkpoint of the same law's set for
-  // `n` balls); the restored set is the saved one pair for pair, history included.
+  // the balls `p`, in the order it was saved in); the restored set is the saved one pair for
+  // pair, history included.
   ContactArrays save() const;
-  void restore(const ContactArrays& arrays, int n);
+  void restore(const ContactArrays& arrays, const ParticleViews& p);
 
  private:
   bool bonds_unbreakable() const;

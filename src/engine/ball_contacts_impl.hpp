@@ -16,13 +16,16 @@ namespace dem {
 // may not be defined inside the generic lambdas that with_backend() calls.
 namespace ball_contacts_detail {
 
-// Marks the bonded pairs of `set` that `pairs` lacks; returns how many.
+// Marks the bonded pairs of `set` that `pairs` (a list for the balls `p`, matched by global
+// ids) lacks; returns how many.
 template <class Exec, class Law>
 int mark_missing_bonds(const Exec& exec, const ContactSet<Law>& set, const PairList& pairs,
-                       const IntView& missing) {
+                       const ParticleViews& p, const IntView& missing) {
   int kept = 0;
   auto state = set.history.b.state;
   auto first = set.pairs.first, second = set.pairs.second;
+  auto old_gid = set.gid;
+  auto local_of = p.local_of;
   auto offset = pairs.offset, next_second = pairs.second;
   const bool have_new = pairs.count > 0;
   Kokkos::parallel_reduce(
@@ -30,7 +33,8 @@ int mark_missing_bonds(const Exec& exec, const ContactSet<Law>& set, const PairL
       KOKKOS_LAMBDA(const int k, int& acc) {
         missing(k) = 0;
         if (state(k) != kBonded) return;
-        const int i = first(k), j = second(k);
+        // The same balls in the new order, held by the smaller global id (as in the old list).
+        const int i = local_of(old_gid(first(k))), j = local_of(old_gid(second(k)));
         bool found = false;
         if (have_new)
           for (int q = offset(i); q < offset(i + 1) && !found; ++q) found = next_second(q) == j;
@@ -58,7 +62,7 @@ KOKKOS_INLINE_FUNCTION void adopt_bond_state(
     [[maybe_unused]] const typename Law::History& hist, [[maybe_unused]] int k,
     [[maybe_unused]] bool carry_bonds, [[maybe_unused]] const BondHistory& old_bonds,
     [[maybe_unused]] const BondStrength& old_strength, [[maybe_unused]] const BondMemory& memory,
-    [[maybe_unused]] const IntView& gid, [[maybe_unused]] int i, [[maybe_unused]] int j) {
+    [[maybe_unused]] const GidView& gid, [[maybe_unused]] int i, [[maybe_unused]] int j) {
   if constexpr (Law::kBonds) {
     if (carry_bonds) {
       hist.b.state(k) = old_bonds.state(k);
@@ -75,7 +79,7 @@ KOKKOS_INLINE_FUNCTION void adopt_bond_state(
 // Fresh history for the pairs of `set` (the list of `from`), bond states carried over.
 template <class Exec, class Law>
 void adopt_contacts(const Exec& exec, const ContactSet<Law>& set, const ContactCarry& from,
-                    const IntView& gid, const BondMemory& memory) {
+                    const GidView& gid, const BondMemory& memory) {
   auto hist = set.history;
   auto overlap = set.results.overlap;
   auto old_overlap = from.overlap;
@@ -192,7 +196,7 @@ void BallContacts<Law>::size_log() {
 
 template <class Law>
 int BallContacts<Law>::adopt(PairList pairs, ReverseIndex reverse, const ParticleViews& p,
-                             const BondMemory& memory) {
+                             const BondMemory& memory, bool keep_results) {
   int kept = 0;
   with_backend(backend_, [&](auto exec) {
     if constexpr (Law::kBonds) {
@@ -201,14 +205,18 @@ int BallContacts<Law>::adopt(PairList pairs, ReverseIndex reverse, const Particl
       const int old_count = set_.pairs.count;
       IntView missing("bonds_missing", old_count);
       auto first = set_.pairs.first, second = set_.pairs.second;
-      kept = ball_contacts_detail::mark_missing_bonds(exec, set_, pairs, missing);
+      kept = ball_contacts_detail::mark_missing_bonds(exec, set_, pairs, p, missing);
       if (kept > 0) {
-        auto h_missing = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), missing);
-        auto h_first = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), first);
-        auto h_second = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), second);
-        std::vector<std::pair<int, int>> extra;
+        auto host = [](const auto& v) {
+          return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+        };
+        auto h_missing = host(missing), h_first = host(first), h_second = host(second);
+        auto old_gid = host(set_.gid);
+        auto local_of = host(p.local_of);
+        std::vector<std::pair<int, int>> extra;  // local indices of `p`
         for (int k = 0; k < old_count; ++k)
-          if (h_missing(k)) extra.emplace_back(h_first(k), h_second(k));
+          if (h_missing(k))
+            extra.emplace_back(local_of(old_gid(h_first(k))), local_of(old_gid(h_second(k))));
         pairs = add_pairs(pairs, p.n, std::move(extra));
         reverse = build_reverse_index(exec, p.n, pairs);
       }
@@ -219,10 +227,14 @@ int BallContacts<Law>::adopt(PairList pairs, ReverseIndex reverse, const Particl
     ContactSet<Law> fresh;
     fresh.pairs = pairs;
     fresh.reverse = reverse;
-    set_.results.force = Vec3View{};
-    set_.results.torque = Vec3View{};
+    fresh.gid = p.gid;
+    fresh.local_of = p.local_of;
+    if (!keep_results) {
+      set_.results.force = Vec3View{};
+      set_.results.torque = Vec3View{};
+    }
     fresh.reserve(pairs.count, per_bond_strengths_);
-    carry_history(exec, set_, fresh, p.gid, memory);
+    carry_history(exec, set_, fresh, p, memory);
     set_ = std::move(fresh);
   });
   size_log();
@@ -254,6 +266,8 @@ void BallContacts<Law>::adopt_from(const ContactCarry& from, const ParticleViews
   set_ = ContactSet<Law>{};
   set_.pairs = from.pairs;
   set_.reverse = from.reverse;
+  set_.gid = p.gid;
+  set_.local_of = p.local_of;
   set_.reserve(from.pairs.count, per_bond_strengths_);
   with_backend(backend_, [&](auto exec) {
     ball_contacts_detail::adopt_contacts(exec, set_, from, p.gid, memory);
@@ -449,7 +463,8 @@ ContactArrays BallContacts<Law>::save() const {
 }
 
 template <class Law>
-void BallContacts<Law>::restore(const ContactArrays& a, int n) {
+void BallContacts<Law>::restore(const ContactArrays& a, const ParticleViews& p) {
+  const int n = p.n;
   const int count = static_cast<int>(a.first.size());
   if (a.second.size() != a.first.size() || a.overlap.size() != a.first.size() ||
       (a.offset.size() != static_cast<std::size_t>(n) + 1 && !(a.offset.empty() && count == 0)))
@@ -475,6 +490,8 @@ void BallContacts<Law>::restore(const ContactArrays& a, int n) {
   set_ = ContactSet<Law>{};
   set_.reserve(count, per_bond_strengths_);
   set_.pairs = pairs;
+  set_.gid = p.gid;
+  set_.local_of = p.local_of;
   with_backend(backend_, [&](auto exec) { set_.reverse = build_reverse_index(exec, n, pairs); });
   NamedArray overlap{"overlap", 1, false, a.overlap, {}};
   engine_detail::from_named(overlap, set_.results.overlap, count);

@@ -92,14 +92,9 @@ Engine::Engine(const EngineSettings& settings, const BallInput& balls, std::vect
     if (box_.periodic[a] && !(box_.len[a] > 0))
       throw std::invalid_argument("periodic axis " + std::to_string(a) + " needs hi > lo");
   }
-  particles_.allocate(n);
-  auto gid = Kokkos::create_mirror_view(particles_.gid);
+  particles_.allocate(n);  // global ids 0..n-1 in input order
   auto rad = Kokkos::create_mirror_view(particles_.radius);
-  for (int i = 0; i < n; ++i) {
-    gid(i) = i;
-    rad(i) = balls.r[i];
-  }
-  Kokkos::deep_copy(particles_.gid, gid);
+  for (int i = 0; i < n; ++i) rad(i) = balls.r[i];
   Kokkos::deep_copy(particles_.radius, rad);
   std::vector<Vec3> x = balls.x;
   for (auto& p : x)
@@ -129,6 +124,9 @@ void Engine::update_masses() {
   auto p = particles_;
   with_backend(settings_.backend,
                [&](auto exec) { max_radius_ = engine_kernels::update_masses(exec, p, density); });
+  double largest[] = {max_radius_};
+  comm_->max(largest);
+  max_radius_ = largest[0];
   if (clumps_.n > 0) apply_member_masses();
 }
 
@@ -184,7 +182,7 @@ Vec3 Engine::box_lo() const { return {box_.lo[0], box_.lo[1], box_.lo[2]}; }
 Vec3 Engine::box_length() const { return {box_.len[0], box_.len[1], box_.len[2]}; }
 
 template <class Exec>
-void Engine::rebuild(const Exec& exec) {
+void Engine::rebuild(const Exec& exec, bool keep_results) {
   const int n = particles_.n;
   const Real skin = settings_.skin;
   const double cut = 2.0 * max_radius_ + skin;
@@ -221,13 +219,32 @@ void Engine::rebuild(const Exec& exec) {
   PairList pairs = build_pair_list(exec, particles_, box_, grid, bins, skin);
   ReverseIndex reverse = build_reverse_index(exec, n, pairs);
   drain_breaks();
-  bonds_beyond_cutoff_ =
-      std::visit([&](auto& c) { return c.adopt(pairs, reverse, particles_, memory_); }, contacts_);
+  bonds_beyond_cutoff_ = std::visit(
+      [&](auto& c) { return c.adopt(pairs, reverse, particles_, memory_, keep_results); },
+      contacts_);
   Kokkos::deep_copy(exec, particles_.x_ref, particles_.x);
   exec.fence();
   growth_since_build_ = 0;
   ++builds_;
   rebuild_pending_ = false;
+}
+
+GlobalId Engine::global_id(int ball) const {
+  if (ball < 0 || ball >= particles_.n) return -1;
+  auto one = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
+                                                 Kokkos::subview(particles_.gid, ball));
+  return one();
+}
+
+int Engine::local_index(GlobalId id) const {
+  if (id < 0 || id >= static_cast<GlobalId>(particles_.local_of.extent(0))) return -1;
+  auto one = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
+                                                 Kokkos::subview(particles_.local_of, id));
+  return one();
+}
+
+void Engine::rebuild_between_steps() {
+  with_backend(settings_.backend, [&](auto exec) { rebuild(exec, true); });
 }
 
 Box Engine::deformed_box(MotionParams& mp) const {
@@ -292,17 +309,17 @@ void Engine::cycle(std::int64_t steps) {
 void Engine::drain_breaks() {
   std::vector<BreakEvent> fresh = std::visit([](auto& c) { return c.drain_breaks(); }, contacts_);
   if (fresh.empty()) return;
-  std::vector<std::uint64_t> keys;
+  std::vector<PairKey> keys;
   for (const BreakEvent& e : fresh) keys.push_back(pair_key(e.gi, e.gj));
   breaks_.insert(breaks_.end(), fresh.begin(), fresh.end());
   remember_bonds(keys, kBroken);
 }
 
-void Engine::remember_bonds(const std::vector<std::uint64_t>& keys, int state) {
-  for (std::uint64_t k : keys) memory_host_.emplace_back(k, state);
+void Engine::remember_bonds(const std::vector<PairKey>& keys, int state) {
+  for (const PairKey& k : keys) memory_host_.emplace_back(k, state);
   std::sort(memory_host_.begin(), memory_host_.end());
   const int m = static_cast<int>(memory_host_.size());
-  memory_.keys = Kokkos::View<std::uint64_t*, MemSpace>("bond_memory_keys", m);
+  memory_.keys = Kokkos::View<PairKey*, MemSpace>("bond_memory_keys", m);
   memory_.state = IntView("bond_memory_state", m);
   auto hk = Kokkos::create_mirror_view(memory_.keys);
   auto hs = Kokkos::create_mirror_view(memory_.state);
@@ -348,7 +365,7 @@ int Engine::remove_bonds(double fraction, std::uint64_t seed) {
                                 std::to_string(fraction));
   if (!has_bonds(ball_law()))
     throw std::invalid_argument("bond removal needs a contact model with bonds");
-  std::vector<std::tuple<double, std::uint64_t, int>> bonded;  // (draw, key, pair index)
+  std::vector<std::tuple<double, PairKey, int>> bonded;  // (draw, key, pair index)
   const auto records = std::visit([&](const auto& c) { return c.records(particles_); }, contacts_);
   // records() lists engaged contacts, bonded ones always among them.
   for (const ContactRecord& r : records)
@@ -358,7 +375,7 @@ int Engine::remove_bonds(double fraction, std::uint64_t seed) {
       static_cast<std::size_t>(std::llround(fraction * static_cast<double>(bonded.size())));
   std::sort(bonded.begin(), bonded.end());
   std::vector<int> chosen;
-  std::vector<std::uint64_t> keys;
+  std::vector<PairKey> keys;
   for (std::size_t q = 0; q < m; ++q) {
     chosen.push_back(std::get<2>(bonded[q]));
     keys.push_back(std::get<1>(bonded[q]));
@@ -373,7 +390,7 @@ std::vector<BondRecord> Engine::bond_list() const {
   for (const ContactRecord& r : contacts())
     if (r.bond == kBonded) out.push_back({r.gi, r.gj, kBonded});
   for (const auto& [key, state] : memory_host_)
-    out.push_back({static_cast<int>(key >> 32), static_cast<int>(key & 0xffffffffu), state});
+    out.push_back({static_cast<GlobalId>(key.lo), static_cast<GlobalId>(key.hi), state});
   return out;
 }
 
@@ -383,19 +400,23 @@ void Engine::restore_bonds(const std::vector<BondRecord>& bonds) {
   with_backend(settings_.backend, [&](auto exec) {
     if (rebuild_pending_) rebuild(exec);
   });
-  // Pair index of every (gi, gj) of the current list (gid = index in this engine).
+  // Pair index of every (gi, gj) of the current list: the pair is held by the ball of the
+  // smaller global id (kernels/neighbour_list.hpp).
   const PairList pairs = std::visit([](const auto& c) { return c.set().pairs; }, contacts_);
   auto offset = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), pairs.offset);
   auto second = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), pairs.second);
-  auto find = [&](int a, int b) {
-    const int i = std::min(a, b), j = std::max(a, b);
-    if (pairs.count == 0 || i < 0 || j >= particles_.n) return -1;
+  auto local_of = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.local_of);
+  const auto held = static_cast<GlobalId>(local_of.extent(0));
+  auto find = [&](GlobalId a, GlobalId b) {
+    const GlobalId lo = std::min(a, b), hi = std::max(a, b);
+    if (pairs.count == 0 || lo < 0 || hi >= held || local_of(lo) < 0 || local_of(hi) < 0) return -1;
+    const int i = local_of(lo), j = local_of(hi);
     for (int q = offset(i); q < offset(i + 1); ++q)
       if (second(q) == j) return q;
     return -1;
   };
   std::vector<int> bonded;
-  std::vector<std::uint64_t> broken, removed;
+  std::vector<PairKey> broken, removed;
   for (const BondRecord& b : bonds) {
     if (b.state == kBonded) {
       const int k = find(b.gi, b.gj);
@@ -450,6 +471,10 @@ CriticalStep Engine::critical_timestep(bool conservative, double horizon) {
         },
         contacts_);
   });
+  // The smallest over every process, and its ball if this process holds it.
+  const ValueAt least = comm_->min_at({out.t_crit, global_id(out.ball)});
+  out.t_crit = least.value;
+  out.ball = local_index(least.id);
   return out;
 }
 
@@ -529,11 +554,15 @@ std::vector<WallLoad> Engine::wall_loads() {
       if (walls_[w].active) {
         const WallSums s = wall_sums(exec, particles_, ws.wall[w], walls_[w].law, wall_state_,
                                      static_cast<int>(w), static_cast<Real>(dt_));
-        load.force = {s.force[0], s.force[1], s.force[2]};
-        load.normal = s.radial;
-        load.contacts = static_cast<int>(s.contacts);
-        load.stored_energy = s.stored;
-        load.force_magnitude_sum = s.magnitude_sum;
+        // This process's part of the wall's load, combined over every process.
+        double part[] = {s.force[0], s.force[1], s.force[2],     s.radial,
+                         s.contacts, s.stored,   s.magnitude_sum};
+        comm_->sum(part);
+        load.force = {part[0], part[1], part[2]};
+        load.normal = part[3];
+        load.contacts = static_cast<int>(part[4]);
+        load.stored_energy = part[5];
+        load.force_magnitude_sum = part[6];
         // SPEC 6: platen area = current sample cross-section; cylinder 2 pi R H.
         if (walls_[w].type == kPlaten) {
           const double r = cylinder_radius > 0 ? cylinder_radius : walls_[w].radius;
@@ -560,7 +589,25 @@ Measurements Engine::measure() {
     BallSums bs = ball_sums(exec, particles_, last);
     const BallSums cs = clump_sums(exec, clumps_);
     bs.kinetic += cs.kinetic, bs.rotational += cs.rotational, bs.net_force += cs.net_force;
-    const PairSums ps = std::visit([](auto& c) { return c.sums(); }, contacts_);
+    PairSums ps = std::visit([](auto& c) { return c.sums(); }, contacts_);
+    // This process's parts, combined over every process (engine/comm.hpp).
+    const int local_bodies = particles_.n - member_count() + clumps_.n;  // free balls, clumps
+    double part[] = {bs.kinetic,
+                     bs.rotational,
+                     bs.net_force,
+                     bs.potential,
+                     bs.excess,
+                     ps.touching,
+                     ps.force_sum,
+                     ps.stored,
+                     ps.bonded,
+                     ps.removed,
+                     static_cast<double>(particles_.n),
+                     static_cast<double>(local_bodies)};
+    comm_->sum(part);
+    bs = {part[0], part[1], part[2], part[3], part[4]};
+    ps = {part[5], part[6], part[7], part[8], part[9]};
+    const double n = part[10], bodies = part[11];
     m.bonds = static_cast<int>(ps.bonded);
     m.removed_bonds = static_cast<int>(ps.removed);
     m.broken_bonds = static_cast<std::int64_t>(breaks_.size());
@@ -576,13 +623,13 @@ Measurements Engine::measure() {
       force_sum += load.force_magnitude_sum;
       force_count += load.contacts;
     }
-    const int n = particles_.n;
-    const int bodies = n - member_count() + clumps_.n;  // free balls and clumps
-    m.mean_unbalanced = bodies ? bs.net_force / bodies : 0.0;
-    m.max_unbalanced = max_net_force(exec, particles_, clumps_);
+    m.mean_unbalanced = bodies > 0 ? bs.net_force / bodies : 0.0;
+    double largest[] = {max_net_force(exec, particles_, clumps_)};
+    comm_->max(largest);
+    m.max_unbalanced = largest[0];
     m.mean_contact_force = force_count > 0 ? force_sum / force_count : 0.0;
     m.unbalanced_ratio = m.mean_contact_force > 0 ? m.mean_unbalanced / m.mean_contact_force : 0.0;
-    m.coordination = n ? 2.0 * ps.touching / n : 0.0;
+    m.coordination = n > 0 ? 2.0 * ps.touching / n : 0.0;
   });
   return m;
 }
@@ -595,7 +642,7 @@ int Engine::balls_behind_platen(int wall) {
   with_backend(settings_.backend, [&](auto exec) {
     count = engine_kernels::count_behind(exec, p, w.point, w.normal);
   });
-  return count;
+  return static_cast<int>(comm_->sum(static_cast<std::int64_t>(count)));
 }
 
 OverlapSite Engine::largest_overlap() {
@@ -613,6 +660,11 @@ OverlapSite Engine::largest_overlap() {
       }
     }
   });
+  // The largest over every process; where it is, if this process holds that ball.
+  const GlobalId here = global_id(site.ball);
+  const ValueAt largest = comm_->max_at({site.ratio, here});
+  if (largest.id != here) site = {largest.value, local_index(largest.id), -1, -1};
+  site.ratio = largest.value;
   return site;
 }
 

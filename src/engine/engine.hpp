@@ -4,12 +4,14 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "engine/backend.hpp"
 #include "engine/ball_contacts.hpp"
 #include "engine/ball_law.hpp"
+#include "engine/comm.hpp"
 #include "kernels/clump_motion.hpp"
 
 namespace dem {
@@ -50,8 +52,8 @@ struct EngineSettings {
 };
 
 struct BondRecord {
-  int gi = -1, gj = -1;  // global ball ids
-  int state = 0;         // BondState
+  GlobalId gi = -1, gj = -1;  // global ball ids
+  int state = 0;              // BondState
 };
 
 struct WallLoad {
@@ -121,7 +123,7 @@ struct EngineCheckpoint {
   std::vector<std::vector<Vec3>> wall_shear;  // N, per wall: each ball's shear force on it
   std::vector<std::vector<Vec3>> wall_force;  // N, per wall: each ball's force on it (last step)
   ContactArrays contacts;
-  std::vector<std::pair<std::uint64_t, int>> bond_memory;  // (pair key, BondState)
+  std::vector<std::pair<PairKey, int>> bond_memory;  // (pair of global ids, BondState)
   std::vector<BreakEvent> breaks;
   std::vector<NamedArray> clumps;             // every ClumpViews array by name (none: no clumps)
   std::vector<double> member_mass_share;      // per ball (clumps)
@@ -213,7 +215,21 @@ class Engine {
   Vec3 box_lo() const;
   Vec3 box_length() const;
 
-  // Host copies for output and tests.
+  // Puts the balls in a new local order: ball k of the result is the ball at local index
+  // order[k] now (order is a permutation of 0..n-1). Global ids go with their balls, and so
+  // does every contact's history (matched by global ids at the neighbour rebuild this does,
+  // kernels/contact_set.hpp). The order of the per-ball sums changes, so later results
+  // agree with an engine not reordered to rounding, not bit for bit.
+  void reorder_balls(const std::vector<int>& order);
+  // Global id of each ball, in local order; one ball's (-1 for no ball), and the local index
+  // of an id (-1 where this process holds no such ball).
+  std::vector<GlobalId> global_ids() const;
+  GlobalId global_id(int ball) const;
+  int local_index(GlobalId id) const;
+  // The processes this engine's reductions combine over (engine/comm.hpp): serial, one.
+  const Comm& comm() const { return *comm_; }
+
+  // Host copies for output and tests, in local order.
   std::vector<Vec3> positions() const;
   std::vector<Vec3> velocities() const;
   std::vector<Vec3> angular_velocities() const;
@@ -255,8 +271,11 @@ class Engine {
  private:
   template <class Exec>
   void cycle_impl(const Exec& exec, std::int64_t steps);
+  // The neighbour list and contact set for the balls as they are; with `keep_results` the
+  // last step's pair forces are carried (a rebuild between steps: reorder_balls).
   template <class Exec>
-  void rebuild(const Exec& exec);
+  void rebuild(const Exec& exec, bool keep_results = false);
+  void rebuild_between_steps();
   // The box after this step's affine deformation; fills mp.remap.
   Box deformed_box(MotionParams& mp) const;
   void update_masses();
@@ -264,7 +283,7 @@ class Engine {
   WallLaws<WallLaw> wall_laws() const;
   Box box() const { return box_; }
   void drain_breaks();
-  void remember_bonds(const std::vector<std::uint64_t>& keys, int state);
+  void remember_bonds(const std::vector<PairKey>& keys, int state);
 
   template <class V>
   struct RuntimeOf;
@@ -278,6 +297,7 @@ class Engine {
   void apply_member_masses();
 
   EngineSettings settings_;
+  std::shared_ptr<const Comm> comm_ = std::make_shared<SerialComm>();
   ParticleViews particles_;
   ClumpViews clumps_;
   bool has_fixed_ = false;                 // some ball never moves (body kFixedBody)
@@ -285,7 +305,7 @@ class Engine {
   BallRuntime contacts_;
   std::vector<BreakEvent> breaks_;
   // Broken or removed pairs (sorted keys, kernels/contact/bond.hpp), host and device copies.
-  std::vector<std::pair<std::uint64_t, int>> memory_host_;
+  std::vector<std::pair<PairKey, int>> memory_host_;
   BondMemory memory_;
   WallContactState<WallLaw> wall_state_;
   std::vector<WallState> walls_;

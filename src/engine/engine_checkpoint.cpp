@@ -117,15 +117,17 @@ void Engine::restore(const EngineCheckpoint& s) {
   from_vec3(particles_.x_ref, s.x_ref);
   from_vec3(particles_.f, s.f);
   from_vec3(particles_.m, s.m);
+  particles_.gid = GidView("gid", n);  // new views: a contact set keeps the old ones
   auto gid = Kokkos::create_mirror_view(particles_.gid);
   auto rad = Kokkos::create_mirror_view(particles_.radius);
   auto body = Kokkos::create_mirror_view(particles_.body);
   for (int i = 0; i < n; ++i) {
-    gid(i) = static_cast<int>(s.gid[i]);
+    gid(i) = s.gid[i];
     rad(i) = static_cast<Real>(s.radius[i]);
     body(i) = static_cast<int>(s.body[i]);
   }
   Kokkos::deep_copy(particles_.gid, gid);
+  particles_.local_of = map_global_ids(particles_.gid);
   Kokkos::deep_copy(particles_.radius, rad);
   Kokkos::deep_copy(particles_.body, body);
   has_fixed_ = std::find(s.body.begin(), s.body.end(), kFixedBody) != s.body.end();
@@ -153,7 +155,7 @@ void Engine::restore(const EngineCheckpoint& s) {
   }
   update_masses();
 
-  std::visit([&](auto& c) { c.restore(s.contacts, n); }, contacts_);
+  std::visit([&](auto& c) { c.restore(s.contacts, particles_); }, contacts_);
   memory_host_ = s.bond_memory;
   remember_bonds({}, 0);  // uploads the restored memory
   breaks_ = s.breaks;

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
 #include <utility>
 
 #include "output/hdf5_handle.hpp"
@@ -47,10 +48,15 @@ void write_specimen(const std::string& path, const Engine& engine, const std::st
   f.write("walls/radius", "m", radius);
   f.write("walls/height", "m", height);
   f.write_int("walls/active", "1", active);
+  // Bonds name their balls by index in the file's ball arrays (local order), not by global
+  // id: a specimen read back numbers its balls 0..n-1 in that order.
+  const std::vector<GlobalId> ids = engine.global_ids();
+  std::unordered_map<GlobalId, std::int64_t> index_of;
+  for (std::size_t k = 0; k < ids.size(); ++k) index_of.emplace(ids[k], k);
   std::vector<std::int64_t> bi, bj, state;
   for (const BondRecord& b : engine.bond_list()) {
-    bi.push_back(b.gi);
-    bj.push_back(b.gj);
+    bi.push_back(index_of.at(b.gi));
+    bj.push_back(index_of.at(b.gj));
     state.push_back(b.state);
   }
   f.write_int("bonds/ball_i", "1", bi);

@@ -111,10 +111,14 @@ void write_checkpoint(const std::string& path, const RunCheckpoint& c) {
   f.write("contacts/pairs/overlap", "m", e.contacts.overlap);
   write_named(f, "contacts/history/", "contact_history", e.contacts.history);
   write_named(f, "clumps/", "clump_arrays", e.clumps);
-  std::vector<std::int64_t> keys, states;
-  for (const auto& [k, s] : e.bond_memory)
-    keys.push_back(static_cast<std::int64_t>(k)), states.push_back(s);
-  f.write_int("bonds/memory_key", "1", keys);
+  std::vector<std::int64_t> key_i, key_j, states;
+  for (const auto& [k, s] : e.bond_memory) {
+    key_i.push_back(static_cast<std::int64_t>(k.lo));
+    key_j.push_back(static_cast<std::int64_t>(k.hi));
+    states.push_back(s);
+  }
+  f.write_int("bonds/memory_ball_i", "1", key_i);
+  f.write_int("bonds/memory_ball_j", "1", key_j);
   f.write_int("bonds/memory_state", "1", states);
   std::vector<double> btime, bpos;
   std::vector<std::int64_t> bi, bj, bmode;
@@ -232,9 +236,14 @@ RunCheckpoint read_checkpoint(const std::string& path) {
   e.contacts.overlap = real("contacts/pairs/overlap");
   e.contacts.history = read_named(path, "contacts/history/", "contact_history");
   e.clumps = read_named(path, "clumps/", "clump_arrays");
-  const auto keys = integer("bonds/memory_key"), states = integer("bonds/memory_state");
-  for (std::size_t k = 0; k < keys.size() && k < states.size(); ++k)
-    e.bond_memory.emplace_back(static_cast<std::uint64_t>(keys[k]), static_cast<int>(states[k]));
+  const auto key_i = integer("bonds/memory_ball_i"), key_j = integer("bonds/memory_ball_j"),
+             states = integer("bonds/memory_state");
+  if (key_i.size() != key_j.size() || key_i.size() != states.size())
+    throw std::runtime_error("checkpoint '" + path +
+                             "': bonds/memory_ball_i, memory_ball_j and memory_state differ in "
+                             "length");
+  for (std::size_t k = 0; k < states.size(); ++k)
+    e.bond_memory.emplace_back(pair_key(key_i[k], key_j[k]), static_cast<int>(states[k]));
   const auto btime = real("breaks/time");
   const auto bi = integer("breaks/ball_i"), bj = integer("breaks/ball_j"),
              bmode = integer("breaks/mode");
@@ -242,8 +251,8 @@ RunCheckpoint read_checkpoint(const std::string& path) {
   for (std::size_t k = 0; k < btime.size(); ++k) {
     BreakEvent b;
     b.time = btime[k];
-    b.gi = static_cast<int>(bi[k]);
-    b.gj = static_cast<int>(bj[k]);
+    b.gi = bi[k];
+    b.gj = bj[k];
     b.mode = static_cast<int>(bmode[k]);
     b.x = static_cast<Real>(bpos[3 * k]);
     b.y = static_cast<Real>(bpos[3 * k + 1]);

@@ -428,8 +428,7 @@ TEST(Bonds, RandomStrengthsAreSeededAndMatchTheRequestedDistribution) {
 // A cubic lattice of touching balls: 10 x 10 x 4 balls, 3 x 10 x 10 x 4 - (10 x 4 x 2 + 10 x 10)
 // = 1020 bonds. Removing 20 % removes round(0.2 x 1020) = 204 of them; the same seed picks the
 // same bonds, another seed others.
-std::vector<std::uint64_t> removed_after(double fraction, std::uint64_t seed, int& bonds,
-                                         int& removed) {
+std::vector<PairKey> removed_after(double fraction, std::uint64_t seed, int& bonds, int& removed) {
   const double r = 1e-3, u = 1e-7;
   BallInput in;
   for (int k = 0; k < 4; ++k)
@@ -445,7 +444,7 @@ std::vector<std::uint64_t> removed_after(double fraction, std::uint64_t seed, in
   bonds = e.bond_contacts();
   removed = e.remove_bonds(fraction, seed);
   e.cycle(1);
-  std::vector<std::uint64_t> keys;
+  std::vector<PairKey> keys;
   for (const auto& c : e.contacts())
     if (c.bond == kRemoved) keys.push_back(pair_key(c.gi, c.gj));
   std::sort(keys.begin(), keys.end());

@@ -54,13 +54,14 @@ TEST(DemRun, SmokeSceneWritesTheSummary) {
   const double pps = json_number(s, "particle_steps_per_s");
   EXPECT_NEAR(pps, n * 600 / json_number(s, "wall_time_s"), 1e-6 * pps);
   EXPECT_NE(s.find("\"lateral\":"), std::string::npos) << s;
-  // Memory: 2 int and 21 double arrays per ball (kernels/particles.hpp), and a contact set
-  // of a few pairs per ball at a few tens of bytes each.
-  EXPECT_EQ(json_number(s, "ball_arrays_bytes"), n * (2 * 4 + 21 * 8)) << s;
+  // Memory: 2 int arrays (clump, id -> local map), the 64-bit global id and 21 double arrays
+  // per ball (kernels/particles.hpp), and a contact set of a few pairs per ball at a few tens
+  // of bytes each.
+  EXPECT_EQ(json_number(s, "ball_arrays_bytes"), n * (2 * 4 + 8 + 21 * 8)) << s;
   const double contact_bytes = json_number(s, "contact_bytes");
   EXPECT_GT(contact_bytes, n * 50) << s;
   EXPECT_LT(contact_bytes, n * 2000) << s;
-  EXPECT_NEAR(json_number(s, "bytes_per_ball"), (n * 176 + contact_bytes) / n,
+  EXPECT_NEAR(json_number(s, "bytes_per_ball"), (n * 184 + contact_bytes) / n,
               1e-9 * contact_bytes);
   EXPECT_NE(json_string(s, "engine_version"), "");
   EXPECT_NE(r.out.find("summary.json"), std::string::npos) << r.out;

@@ -94,29 +94,37 @@ TEST(Neighbours, BinsKeepBallOrderInsideACell) {
   EXPECT_EQ(b.offset(g.count()), 2000);
 }
 
+using LinearSet = ContactSet<LinearLaw>;
+
+// A contact set of `pairs` (local indices, sorted by first ball) for the balls `p`.
+LinearSet contact_set(const std::vector<std::pair<int, int>>& pairs, const ParticleViews& p) {
+  LinearSet s;
+  const int n = p.n;
+  s.pairs.count = static_cast<int>(pairs.size());
+  s.pairs.offset = IntView("o", n + 1);
+  s.pairs.first = IntView("f", pairs.size());
+  s.pairs.second = IntView("s", pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    s.pairs.first(k) = pairs[k].first;
+    s.pairs.second(k) = pairs[k].second;
+    s.pairs.offset(pairs[k].first + 1) = static_cast<int>(k + 1);
+  }
+  for (int i = 1; i <= n; ++i)
+    s.pairs.offset(i) = std::max(s.pairs.offset(i), s.pairs.offset(i - 1));
+  s.gid = p.gid;
+  s.local_of = p.local_of;
+  s.reserve(s.pairs.count);
+  return s;
+}
+
 TEST(ContactSet, HistoryCarriedOverByPairMatchingAndCapacityGrows) {
-  using Set = ContactSet<LinearLaw>;
-  auto make = [](std::vector<std::pair<int, int>> pairs, int n) {
-    Set s;
-    s.pairs.count = static_cast<int>(pairs.size());
-    s.pairs.offset = IntView("o", n + 1);
-    s.pairs.first = IntView("f", pairs.size());
-    s.pairs.second = IntView("s", pairs.size());
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-      s.pairs.first(k) = pairs[k].first;
-      s.pairs.second(k) = pairs[k].second;
-      s.pairs.offset(pairs[k].first + 1) = static_cast<int>(k + 1);
-    }
-    for (int i = 1; i <= n; ++i)
-      s.pairs.offset(i) = std::max(s.pairs.offset(i), s.pairs.offset(i - 1));
-    s.reserve(s.pairs.count);
-    return s;
-  };
-  Set old_set = make({{0, 1}, {0, 3}, {1, 2}, {2, 3}}, 4);
+  ParticleViews p;
+  p.allocate(4);  // global ids 0..3 in local order
+  LinearSet old_set = contact_set({{0, 1}, {0, 3}, {1, 2}, {2, 3}}, p);
   for (int k = 0; k < 4; ++k) old_set.history.shear(k, 1) = 10.0 + k;
-  Set fresh = make({{0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}, 4);
+  LinearSet fresh = contact_set({{0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}, p);
   const int cap = fresh.capacity;
-  carry_history(Kokkos::DefaultExecutionSpace(), old_set, fresh);
+  carry_history(Kokkos::DefaultExecutionSpace(), old_set, fresh, p);
   EXPECT_EQ(fresh.history.shear(0, 1), 0.0);   // (0,2) new
   EXPECT_EQ(fresh.history.shear(1, 1), 11.0);  // (0,3)
   EXPECT_EQ(fresh.history.shear(2, 1), 12.0);  // (1,2)
@@ -124,6 +132,31 @@ TEST(ContactSet, HistoryCarriedOverByPairMatchingAndCapacityGrows) {
   EXPECT_EQ(fresh.history.shear(4, 1), 13.0);  // (2,3)
   fresh.reserve(cap + 1);
   EXPECT_GT(fresh.capacity, cap);
+}
+
+// The balls reordered between the two lists: history is found by the balls' global ids, and
+// each pair is held by its smaller id in both (so its stored vectors keep their sign).
+TEST(ContactSet, HistoryFollowsGlobalIdsWhenTheBallsAreReordered) {
+  ParticleViews before;
+  before.allocate(4);
+  LinearSet old_set = contact_set({{0, 1}, {0, 3}, {1, 2}, {2, 3}}, before);
+  for (int k = 0; k < 4; ++k) old_set.history.shear(k, 1) = 10.0 + k;
+  ParticleViews after;
+  after.allocate(4);
+  const GlobalId ids[4] = {2, 0, 3, 1};  // local k holds global id ids[k]
+  after.gid = GidView("gid", 4);
+  for (int k = 0; k < 4; ++k) after.gid(k) = ids[k];
+  after.local_of = map_global_ids(after.gid);
+  // Pairs by global ids {2,3}, {0,2} (new), {0,3}, {1,2}, in the new local indices.
+  LinearSet fresh = contact_set({{0, 2}, {1, 0}, {1, 2}, {3, 0}}, after);
+  carry_history(Kokkos::DefaultExecutionSpace(), old_set, fresh, after);
+  EXPECT_EQ(fresh.history.shear(0, 1), 13.0);  // {2,3}
+  EXPECT_EQ(fresh.history.shear(1, 1), 0.0);   // {0,2} new
+  EXPECT_EQ(fresh.history.shear(2, 1), 11.0);  // {0,3}
+  EXPECT_EQ(fresh.history.shear(3, 1), 12.0);  // {1,2}
+  // An id map refuses repeated ids.
+  after.gid(3) = 2;
+  EXPECT_THROW(map_global_ids(after.gid), std::invalid_argument);
 }
 
 TEST(ContactSet, BytesCountThePairListResultsAndHistory) {

@@ -3,7 +3,7 @@
 // contacts; a numerical blow-up (energy created by the integration, e.g. a contact law stepped
 // beyond its stable range) shows as kinetic energy that both exceeds the stored energy and
 // has grown more than `max_growth` times within the last `window` checks (every history
-// record and every 100 steps between them, src/protocol/compress.cpp). The first 2 x `window`
+// record and every 100 steps between them, src/protocol/stage_runner.cpp). The first 2 x `window`
 // checks (the start-up transient of a test from rest, at most 2,000 steps) are not judged.
 // Where the energy put in from outside is known (BoundaryWork), the guard also requires the
 // balls to hold more energy (kinetic + stored) than the initial state and all the work of the

@@ -147,7 +147,8 @@ void write_checkpoint(const std::string& path, const RunCheckpoint& c) {
   write_scalars(
       f, "stage/reals",
       {s.start_time, s.length0, s.slowest, s.timestep.dt, s.timestep.t_crit, s.timestep.safety,
-       s.servo_error, s.energy_start, s.work.net, s.work.absolute, s.initial_dt});
+       s.control_error, s.energy_start, s.work.net, s.work.absolute, s.initial_dt});
+  f.write("stage/protocol_state", "1", s.protocol);  // Protocol::state, its own order
   f.write("stage/recent_time", "s", s.recent_time);
   f.write("stage/recent_strain", "1", s.recent_strain);
   f.write("stage/work_load", "N", s.work.load);
@@ -292,7 +293,8 @@ RunCheckpoint read_checkpoint(const std::string& path) {
   s.timestep.dt = sr[3];
   s.timestep.t_crit = sr[4];
   s.timestep.safety = sr[5];
-  s.servo_error = sr[6];
+  s.control_error = sr[6];
+  s.protocol = real("stage/protocol_state");
   s.energy_start = sr[7];
   s.work.net = sr[8];
   s.work.absolute = sr[9];

@@ -1,12 +1,12 @@
 // A run's checkpoint, RUN_DIR/checkpoint.h5 (`dem run --checkpoint-every`, SIGINT/SIGTERM,
 // `dem run --resume RUN_DIR`): the engine's complete state (Engine::checkpoint), the main
-// stage's (MainStageState), the engine at the stage start (the radial gauges and measurement
-// spheres attach to it), how many rows of history.h5 and breaks.h5 and how many snapshots
-// belong to the run so far, and the summary parts of the preparation. Written whole to a
-// temporary file and renamed into place, so a reader sees the old or the new one, never half.
-// Layout: balls/*, walls/*, contacts/pairs/*, contacts/history/<law array>, clumps/<array>,
-// bonds/memory_*, breaks/*, stage/*, start/*, run/* datasets; attributes name the law
-// arrays, walls, scene and versions. Host-only.
+// stage's (MainStageState, with its protocol's own state), the engine at the stage start (the
+// radial gauges and measurement spheres attach to it), how many rows of history.h5 and breaks.h5
+// and how many snapshots belong to the run so far, and the summary parts of the preparation.
+// Written whole to a temporary file and renamed into place, so a reader sees the old or the new
+// one, never half. Layout: balls/*, walls/*, contacts/pairs/*, contacts/history/<law array>,
+// clumps/<array>, bonds/memory_*, breaks/*, stage/*, start/*, run/* datasets; attributes name the
+// law arrays, walls, scene and versions. Host-only.
 #pragma once
 
 #include <cstdint>
@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "engine/engine.hpp"
-#include "protocol/compress.hpp"
+#include "protocol/stage_runner.hpp"
 
 namespace dem {
 

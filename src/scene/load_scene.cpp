@@ -494,6 +494,36 @@ void read_placed_balls(const std::string& file, const toml::table& root,
         "true");
 }
 
+// run.protocol = "cycle" (src/protocol/cycle_protocol.hpp) holds every boundary: a scene that
+// also moves one is contradictory.
+void check_cycle_protocol(const std::string& file, const Scene& scene) {
+  if (scene.run.protocol != "cycle") return;
+  const std::string expected =
+      "no boundary motion with run.protocol = \"cycle\" (it holds the walls and the box; "
+      "run.protocol = \"compress\" moves them)";
+  const Vec3d& rate = scene.domain.strain_rate;
+  if (rate[0] != 0 || rate[1] != 0 || rate[2] != 0)
+    throw SceneError(file, "domain.strain_rate", expected,
+                     fmt::format("[{}, {}, {}]", rate[0], rate[1], rate[2]));
+  if (scene.run.deviator_stress > 0)
+    throw SceneError(file, "run.deviator_stress", expected,
+                     fmt::format("{}", scene.run.deviator_stress));
+  for (std::size_t i = 0; i < scene.walls.size(); ++i) {
+    const WallSettings& w = scene.walls[i];
+    const std::string key = fmt::format("wall[{}].", i);
+    if (w.velocity[0] != 0 || w.velocity[1] != 0 || w.velocity[2] != 0)
+      throw SceneError(file, key + "velocity", expected,
+                       fmt::format("[{}, {}, {}]", w.velocity[0], w.velocity[1], w.velocity[2]));
+    if (w.radial_velocity != 0)
+      throw SceneError(file, key + "radial_velocity", expected,
+                       fmt::format("{}", w.radial_velocity));
+    if (w.servo_stress)
+      throw SceneError(file, key + "servo_stress", expected, fmt::format("{}", *w.servo_stress));
+    if (w.remove_at_step >= 0)
+      throw SceneError(file, key + "remove_at_step", expected, fmt::format("{}", w.remove_at_step));
+  }
+}
+
 // Triaxial creep needs both q and eta, eta >= 1/3 (P >= 0), a "top" platen and a "lateral"
 // cylinder that the walls do not servo-control themselves.
 void check_triaxial(const std::string& file, const Scene& scene) {
@@ -635,6 +665,7 @@ Scene read_scene(const std::string& file, const toml::table& root,
   read_placed_balls(file, root, base, scene);
   apply_pack_scale(scene);
   check_triaxial(file, scene);
+  check_cycle_protocol(file, scene);
   check_contact_combination(file, scene);
   check_pack_fraction(file, scene);
   if (scene.clumps.enabled) {

@@ -16,16 +16,18 @@ using Vec3d = std::array<double, 3>;
 
 struct RunSettings {
   std::string name = "run";
-  std::string protocol = "compress";  // "compress" (walls/box move as prescribed) or "cycle"
-  std::int64_t steps = 0;             // steps of the main stage (0: use time)
-  double time = 0.0;                  // s, simulated time of the main stage (0: use steps)
-  double max_axial_strain = 0.0;      // stop when |platen strain| reaches this (0: off)
-  std::int64_t history_every = 100;   // steps between history records
-  std::int64_t servo_every = 1;       // steps between servo updates (SPEC 6)
-  double gauge_thickness = 0.8;       // radial gauge band height / sample height (SPEC 8)
-  double max_strain_rate = 0.0;       // 1/s, failure stop on |axial strain rate| (0: off)
-  double failure_rate_ratio = 0.0;    // failure stop at this x the slowest rate so far (0: off)
-  std::int64_t failure_window = 10;   // history records the failure strain rate is taken over
+  // Main-stage protocol (src/protocol/protocol_registry.cpp): "compress" (walls and box move
+  // as prescribed or servo-controlled) or "cycle" (every boundary held where it is).
+  std::string protocol = "compress";
+  std::int64_t steps = 0;            // steps of the main stage (0: use time)
+  double time = 0.0;                 // s, simulated time of the main stage (0: use steps)
+  double max_axial_strain = 0.0;     // stop when |platen strain| reaches this (0: off)
+  std::int64_t history_every = 100;  // steps between history records
+  std::int64_t servo_every = 1;      // steps between servo updates (SPEC 6)
+  double gauge_thickness = 0.8;      // radial gauge band height / sample height (SPEC 8)
+  double max_strain_rate = 0.0;      // 1/s, failure stop on |axial strain rate| (0: off)
+  double failure_rate_ratio = 0.0;   // failure stop at this x the slowest rate so far (0: off)
+  std::int64_t failure_window = 10;  // history records the failure strain rate is taken over
   // Triaxial creep (SPEC 8, Eq. 7.1-7.2): deviator q and stress ratio eta = Sm/q give the
   // confining stress P = q (eta - 1/3); the top platen is servo-controlled to q + P and the
   // cylinder "lateral" to P. 0: off.

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "engine/engine.hpp"
-#include "protocol/compress.hpp"
 #include "protocol/scene_setup.hpp"
+#include "protocol/stage_runner.hpp"
 #include "scene/scene.hpp"
 
 namespace dem::test {

@@ -325,7 +325,9 @@ TEST(Scene, ShowLoadRoundTripOfDefault) {
 
 TEST(Scene, ShowLoadRoundTripWithEveryFieldChanged) {
   Scene a;
-  a.run = {"all \"fields\"", "cycle", 123, 0.25, 0.01, 7, 3, 0.5, 2.0, 50.0, 4, 0.0, 0.0,
+  // run.protocol stays "compress": "cycle" refuses the walls' motion set below (its round
+  // trip: tests/unit/test_protocols.cpp).
+  a.run = {"all \"fields\"", "compress", 123, 0.25, 0.01, 7, 3, 0.5, 2.0, 50.0, 4, 0.0, 0.0,
            "openmp",         42};
   a.material = {1.1e-3, 0.2, 2700.5, 1e4, 3e7, std::nullopt, 4e6, 0.35};
   a.contact = {"linear", "contact", 0.05, 0.07, {}, {}};

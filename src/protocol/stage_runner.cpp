@@ -1,54 +1,17 @@
-#include "protocol/compress.hpp"
+#include "protocol/stage_runner.hpp"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "protocol/energy_guard.hpp"
+#include "protocol/protocol_registry.hpp"
 
 namespace dem {
 
-AxialStrainGauge::AxialStrainGauge(const Engine& engine) { length0_ = length(engine); }
-
 namespace {
-bool has_platens(const Engine& engine) {
-  return engine.wall_index("top") >= 0 && engine.wall_index("bottom") >= 0;
-}
-}  // namespace
-
-// Signed, so that platens which passed each other give a strain below -1, not a plausible one.
-double AxialStrainGauge::length(const Engine& engine) const {
-  if (has_platens(engine)) return engine.platen_separation();
-  return engine.box_length()[2];
-}
-
-double AxialStrainGauge::strain(const Engine& engine) const {
-  return length0_ > 0 ? (length(engine) - length0_) / length0_ : 0.0;
-}
-
-double confining_stress(const RunSettings& run) {
-  return run.deviator_stress * (run.stress_ratio - 1.0 / 3.0);
-}
-
-std::vector<ServoTarget> servo_targets(const Scene& scene) {
-  std::vector<ServoTarget> targets;
-  const bool triaxial = scene.run.deviator_stress > 0;
-  const double p = confining_stress(scene.run);
-  for (const WallSettings& w : scene.walls) {
-    if (triaxial && (w.name == "top" || w.name == "lateral"))
-      targets.push_back({w.name, w.name == "top" ? scene.run.deviator_stress + p : p,
-                         w.servo_relaxation, w.servo_max_speed});
-    else if (w.servo_stress)
-      targets.push_back({w.name, *w.servo_stress, w.servo_relaxation, w.servo_max_speed});
-  }
-  return targets;
-}
-
-namespace {
-
-// The load of a servo-controlled creep test is on once every servo wall's stress is this
-// close (relative) to its target at a history record.
-constexpr double kLoadOnError = 0.05;
 
 // Platens closer than one ball diameter hold no specimen between them any more: a collapsed
 // specimen (or one squeezed out past the platen rims) whose strains would be meaningless from
@@ -130,8 +93,7 @@ StepHorizon main_stage_horizon(const Scene& scene) {
 MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorder& record,
                                const MainStageState* resume, const StageHook& hook) {
   const RunSettings& run = scene.run;
-  engine.set_strain_rate(scene.domain.strain_rate);
-  WallServo servo(engine, servo_targets(scene));
+  const std::unique_ptr<Protocol> protocol = make_protocol(scene, engine);
   MainStageReport report;
   MainStageState& st = report.state;
   KineticEnergyGuard energy_guard(run.max_kinetic_growth);
@@ -149,12 +111,9 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
     st = *resume;
     energy_guard.restore(st.guard_records, st.guard_recent);
     work.restore(st.work);
-    servo.restore_error(st.servo_error);
+    protocol->restore(st.protocol);
   } else {
-    for (std::size_t w = 0; w < scene.walls.size(); ++w) {
-      engine.walls()[w].velocity = scene.walls[w].velocity;
-      engine.walls()[w].radial_velocity = scene.walls[w].radial_velocity;
-    }
+    protocol->begin(engine);
     st.length0 = AxialStrainGauge(engine).length0();
     st.start_step = engine.step_count();
     st.start_time = engine.time();
@@ -213,10 +172,10 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
     check_fall_through(guard, engine, st);
     check_energy(m);
     // The failure stops judge the specimen's creep, so their window opens at the first record
-    // with the load on (every servo wall within kLoadOnError of its target): before it the
-    // strain rate is the loading ramp's, set by the servo's speed (a specimen that collapses
-    // on the ramp meets the platen stop below).
-    st.load_on = st.load_on || servo.all_within(engine, kLoadOnError);
+    // with the load on (Protocol::load_on): before it the strain rate is the loading ramp's,
+    // set by the servo's speed (a specimen that collapses on the ramp meets the platen stop
+    // below).
+    st.load_on = st.load_on || protocol->load_on(engine);
     if (st.load_on) {
       st.recent_time.push_back(engine.time());
       st.recent_strain.push_back(strain);
@@ -254,12 +213,14 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
     check_fall_through(guard, engine, st);
     check_energy(m);
   };
-  const std::int64_t servo_every = run.servo_every;
+  // The protocol's state goes into every checkpoint the hook takes.
+  auto keep_protocol_state = [&] {
+    st.control_error = protocol->control_error();
+    st.protocol = protocol->state();
+  };
   if (!resume) {
-    for (const WallSettings& w : scene.walls)
-      if (w.remove_at_step == 0) engine.remove_wall(w.name);
-    servo.update(engine, servo_every);
-    st.servo_error = servo.relative_error();
+    protocol->first_control(engine);
+    keep_protocol_state();
     measure_and_record();
   }
   // Stop checks every few steps keep strain/time limits sharp without a host sync per step.
@@ -284,11 +245,7 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
     const std::int64_t to_record = run.history_every - done % run.history_every;
     chunk = std::min(chunk, to_record);
     chunk = std::min(chunk, kGuardEvery - done % kGuardEvery);
-    for (std::size_t w = 0; w < scene.walls.size(); ++w) {
-      const std::int64_t at = scene.walls[w].remove_at_step;
-      if (at > done) chunk = std::min(chunk, at - done);
-    }
-    if (!servo.empty()) chunk = std::min(chunk, servo_every - done % servo_every);
+    chunk = std::min(chunk, protocol->steps_to_control(done));
     if (scene.timestep.update_every > 0) {
       const std::int64_t to_update =
           scene.timestep.update_every - done % scene.timestep.update_every;
@@ -296,12 +253,8 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
     }
     engine.cycle(chunk);
     done += chunk;
-    for (std::size_t w = 0; w < scene.walls.size(); ++w)
-      if (scene.walls[w].remove_at_step == done) engine.remove_wall(scene.walls[w].name);
-    if (!servo.empty() && done % servo_every == 0) {
-      servo.update(engine, servo_every);
-      st.servo_error = servo.relative_error();
-    }
+    protocol->control(engine, done);
+    keep_protocol_state();
     if (scene.timestep.update_every > 0 && done % scene.timestep.update_every == 0) {
       st.timestep = choose_timestep(engine, scene.timestep, false, main_stage_horizon(scene));
       guard.check_start(engine, scene);
@@ -318,7 +271,7 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
   report.steps = engine.step_count() - st.start_step;
   report.simulated_time = engine.time() - st.start_time;
   report.axial_strain = gauge.strain(engine);
-  report.servo_error = servo.relative_error();
+  report.servo_error = protocol->control_error();
   report.guard_warnings = guard.warnings();
   return report;
 }

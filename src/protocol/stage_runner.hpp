@@ -1,6 +1,8 @@
-// Main stage of the "compress" protocol: walls move at their prescribed velocities (or under
-// servo control, SPEC 6) and the periodic box deforms at its strain rate until the step,
-// time or axial-strain limit.
+// The stage runner (issue 35): runs the main stage of a scene with the protocol that
+// run.protocol names (protocol/protocol_registry.hpp). It owns the chunks of steps, the
+// guards (SPEC 4, issue 34), the history records, the checkpoint hook, the timestep updates
+// and the stop rules every test shares: run.steps, run.time, run.max_axial_strain, runaway
+// creep (run.failure_rate_ratio, run.max_strain_rate) and the platen collapse.
 #pragma once
 
 #include <cstdint>
@@ -8,28 +10,14 @@
 #include <string>
 
 #include "engine/engine.hpp"
+#include "protocol/axial_gauge.hpp"
 #include "protocol/energy_guard.hpp"
-#include "protocol/servo.hpp"
+#include "protocol/protocol.hpp"
 #include "protocol/stability_guard.hpp"
 #include "protocol/timestep_choice.hpp"
 #include "scene/scene.hpp"
 
 namespace dem {
-
-// Axial strain, extension positive (SPEC 8): from the top/bottom platen gap, or from the
-// periodic box length along z when there are no platens.
-class AxialStrainGauge {
- public:
-  explicit AxialStrainGauge(const Engine& engine);
-  explicit AxialStrainGauge(double length0) : length0_(length0) {}  // m, resumed
-  double length0() const { return length0_; }
-  double strain(const Engine& engine) const;
-  bool available() const { return length0_ > 0; }
-
- private:
-  double length(const Engine& engine) const;
-  double length0_ = 0;
-};
 
 // Everything of a main stage in progress that is not engine state: with the engine's
 // checkpoint it lets the stage resume exactly where it was (src/run/checkpoint_file.hpp).
@@ -40,8 +28,9 @@ struct MainStageState {
   double start_time = 0;          // s
   double length0 = 0;             // m, axial gauge length at the start
   // Failure criterion: time and strain of the last run.failure_window + 1 records since the
-  // load is on (from the first record with every servo wall within 5 % of its target, or from
-  // the start without servo walls), the slowest strain rate over that span so far (1/s).
+  // load is on (Protocol::load_on: for "compress", from the first record with every servo
+  // wall within 5 % of its target, or from the start without servo walls), the slowest
+  // strain rate over that span so far (1/s).
   bool load_on = false;
   std::vector<double> recent_time, recent_strain;
   double slowest = 0;
@@ -49,12 +38,13 @@ struct MainStageState {
   int guard_records = 0;  // kinetic energy guard
   std::vector<double> guard_recent;
   // J, kinetic + stored + potential - step excess at the first record (the leapfrog's
-  // conserved energy, src/protocol/compress.cpp)
+  // conserved energy, src/protocol/stage_runner.cpp)
   double energy_start = 0;
   BoundaryWork::State work;
   TimestepChoice timestep;
-  double initial_dt = 0;  // s, the stage's first timestep (the collapse check)
-  double servo_error = 0;
+  double initial_dt = 0;     // s, the stage's first timestep (the collapse check)
+  double control_error = 0;  // the protocol's at the last chunk (Protocol::control_error)
+  ProtocolState protocol;    // the protocol's own state (Protocol::state)
 };
 
 struct MainStageReport {
@@ -63,7 +53,7 @@ struct MainStageReport {
   double axial_strain = 0;
   std::string stop_reason;
   TimestepChoice timestep;
-  double servo_error = 0;  // relative stress error of the servo-controlled walls at the end
+  double servo_error = 0;  // relative stress error of the controlled walls at the end
   MainStageState state;    // at the end
   // The state an extension of the run goes on from (`dem run --resume` with a later
   // run.steps or run.time): `state` before the record of the last step where that step is
@@ -74,12 +64,6 @@ struct MainStageReport {
   bool last_record_off_schedule() const { return resume_state.recorded_at != resume_state.done; }
   std::vector<std::string> guard_warnings;  // run.guard = "warn": the checks that tripped
 };
-
-// P = q (eta - 1/3) of a triaxial creep scene (Eq. 7.1-7.2).
-double confining_stress(const RunSettings& run);
-// The scene's servo-controlled walls: wall.servo_stress, or the top platen (q + P) and the
-// lateral cylinder (P) of a triaxial creep scene.
-std::vector<ServoTarget> servo_targets(const Scene& scene);
 
 // How long the main stage's timestep must hold (choose_timestep): timestep.update_every steps,
 // else the whole stage (unbounded, whatever its run.steps / run.time: the step does not depend

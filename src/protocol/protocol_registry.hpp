@@ -1,0 +1,28 @@
+// The main-stage protocols by their run.protocol name (issue 35). Adding a protocol touches
+// its own file, this registry (protocol_registry.cpp) and the scene declaration of
+// run.protocol (src/scene/load_scene.cpp, docs/scene-reference.md); the stage runner not at
+// all. tests/unit/test_protocols.cpp checks that the registry and the scene's choices agree.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "protocol/protocol.hpp"
+#include "scene/scene.hpp"
+
+namespace dem {
+
+struct ProtocolEntry {
+  std::string name;     // run.protocol
+  std::string meaning;  // one line, for `dem show` and the docs
+  std::unique_ptr<Protocol> (*make)(const Scene& scene, Engine& engine);
+};
+
+const std::vector<ProtocolEntry>& protocol_registry();
+
+// The protocol of scene.run.protocol on `engine` (the scene outlives it). Throws
+// std::invalid_argument for a name the registry lacks.
+std::unique_ptr<Protocol> make_protocol(const Scene& scene, Engine& engine);
+
+}  // namespace dem

@@ -5,7 +5,8 @@ Usage: scripts/compare_runs.py A B
 
 Compares every history.h5, breaks.h5, specimen.h5 and summary.json under A with its
 counterpart under B (same relative path): every dataset's shape, type and bytes (NaN equal
-to NaN of the same bits) and every attribute, and every summary value, except what states
+to NaN of the same bits) and every attribute (one that holds a JSON object, such as a
+specimen's preparation summary, value by value), and every summary value, except what states
 the build or the clock rather than the result: engine_version, kokkos_version, the backend
 and thread count (results are bit-identical across them), wall times,
 rates per second, content_hash / hashed_attributes (they cover engine_version), and the
@@ -41,6 +42,17 @@ def attr_value(v):
     return v
 
 
+def json_object(v):
+    """v parsed as a JSON object (a summary kept in an attribute), else None."""
+    if not isinstance(v, str) or not v.lstrip().startswith("{"):
+        return None
+    try:
+        parsed = json.loads(v)
+    except ValueError:
+        return None
+    return parsed if isinstance(parsed, dict) else None
+
+
 def compare_h5(a, b, rel, out):
     with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
         def attrs(obj, name, x, y):
@@ -49,8 +61,13 @@ def compare_h5(a, b, rel, out):
                     continue
                 if k not in x.attrs or k not in y.attrs:
                     out.append(f"{rel}:{name} attribute {k} on one side only")
-                elif attr_value(x.attrs[k]) != attr_value(y.attrs[k]):
-                    out.append(f"{rel}:{name} attribute {k} differs")
+                else:
+                    va, vb = attr_value(x.attrs[k]), attr_value(y.attrs[k])
+                    ja, jb = json_object(va), json_object(vb)
+                    if ja is not None and jb is not None:  # e.g. a specimen's preparation
+                        compare_json(ja, jb, f"{rel}:{name} attribute {k}", out)
+                    elif va != vb:
+                        out.append(f"{rel}:{name} attribute {k} differs")
         attrs(None, "/", fa, fb)
         names_a, names_b = [], []
         fa.visit(names_a.append)

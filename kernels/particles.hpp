@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "kernels/types.hpp"
 
@@ -53,12 +54,31 @@ struct ParticleViews {
     body = IntView("body", count);
     Kokkos::deep_copy(body, -1);
   }
-  // Bytes of the per-ball arrays above.
+  // Calls visit(view) for every array indexed by local index (not local_of, which is
+  // indexed by global id): the one list of a ball's state (Engine::reorder_balls gathers
+  // them all, bytes() counts them).
+  template <class F>
+  void each_ball_array(F&& visit) {
+    each_ball_array_of(*this, visit);
+  }
+  template <class F>
+  void each_ball_array(F&& visit) const {
+    each_ball_array_of(*this, visit);
+  }
+  // Bytes of the arrays above.
   std::size_t bytes() const {
-    return gid.span() * sizeof(GlobalId) + (local_of.span() + body.span()) * sizeof(int) +
-           (x.span() + v.span() + w.span() + f.span() + m.span() + x_ref.span() + radius.span() +
-            mass.span() + inertia.span()) *
-               sizeof(Real);
+    std::size_t sum = local_of.span() * sizeof(int);
+    each_ball_array([&sum](const auto& view) {
+      sum += view.span() * sizeof(typename std::decay_t<decltype(view)>::value_type);
+    });
+    return sum;
+  }
+
+ private:
+  template <class Self, class F>
+  static void each_ball_array_of(Self& p, F& visit) {
+    visit(p.gid), visit(p.x), visit(p.v), visit(p.w), visit(p.f), visit(p.m), visit(p.x_ref);
+    visit(p.radius), visit(p.mass), visit(p.inertia), visit(p.body);
   }
 };
 

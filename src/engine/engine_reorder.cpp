@@ -48,19 +48,8 @@ void Engine::reorder_balls(const std::vector<int>& order) {
   }
   // The contact set must describe the balls as they are now before they move.
   if (rebuild_pending_) with_backend(settings_.backend, [&](auto exec) { rebuild(exec, true); });
-  ParticleViews& p = particles_;
-  p.gid = gathered(p.gid, order);
-  p.local_of = map_global_ids(p.gid);
-  p.x = gathered(p.x, order);
-  p.v = gathered(p.v, order);
-  p.w = gathered(p.w, order);
-  p.f = gathered(p.f, order);
-  p.m = gathered(p.m, order);
-  p.x_ref = gathered(p.x_ref, order);
-  p.radius = gathered(p.radius, order);
-  p.mass = gathered(p.mass, order);
-  p.inertia = gathered(p.inertia, order);
-  p.body = gathered(p.body, order);
+  particles_.each_ball_array([&](auto& view) { view = gathered(view, order); });
+  particles_.local_of = map_global_ids(particles_.gid);
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     wall_state_.history[w].shear = gathered(wall_state_.history[w].shear, order);
     wall_state_.force[w] = gathered(wall_state_.force[w], order);

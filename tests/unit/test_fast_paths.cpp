@@ -18,32 +18,13 @@
 #include "pack/rng.hpp"
 #include "protocol/pack_stage.hpp"
 #include "protocol/scene_setup.hpp"
+#include "support/periodic_pack.hpp"
 #include "support/physics_setup.hpp"
 
 namespace dem {
 namespace {
 
-Scene damped_periodic_scene() {
-  Scene s;
-  s.run.seed = 3;
-  s.material.radius = 0.94e-3;
-  s.material.kn = 1e6;
-  s.material.ks = 0.3e6;
-  s.material.friction = 0.5;
-  s.contact.stiffness = "contact";
-  s.contact.normal_damping = 0.3;
-  s.contact.shear_damping = 0.2;
-  s.motion.local_damping = 0.3;
-  s.domain.periodic = {true, true, true};
-  s.domain.lo = {0, 0, 0};
-  s.domain.hi = {9.1e-3, 9.3e-3, 9.7e-3};
-  s.pack.region = "box";
-  s.pack.porosity = 0.36;
-  s.pack.grow_steps = 1000;
-  s.pack.settle_steps = 500;
-  s.timestep.safety = 0.3;
-  return s;
-}
+using test::damped_periodic_scene;
 
 template <class View>
 bool same_bits(const View& a, const View& b, int rows) {

@@ -20,6 +20,7 @@
 #include "protocol/scene_setup.hpp"
 #include "protocol/timestep_choice.hpp"
 #include "scene/load_scene.hpp"
+#include "support/periodic_pack.hpp"
 
 namespace dem {
 namespace {
@@ -99,25 +100,10 @@ void expect_reorder_keeps_contacts(Engine& a, Engine& b, std::int64_t steps) {
   EXPECT_EQ(a.breaks().size(), b.breaks().size());
 }
 
-// A frictional linear pack, compressed along z so that contacts carry shear history (some
-// slide at the Coulomb limit).
+// A frictional, damped linear pack, compressed along z so that contacts carry shear history
+// (some slide at the Coulomb limit).
 TEST(Reorder, FrictionalPackKeepsEveryContactBitForBit) {
-  Scene s;
-  s.run.seed = 5;
-  s.material.radius = 1e-3;
-  s.material.kn = 1e6;
-  s.material.ks = 0.4e6;
-  s.material.friction = 0.5;
-  s.contact.stiffness = "contact";
-  s.motion.local_damping = 0.2;
-  s.domain.periodic = {true, true, true};
-  s.domain.lo = {0, 0, 0};
-  s.domain.hi = {10e-3, 10e-3, 10e-3};
-  s.pack.region = "box";
-  s.pack.porosity = 0.38;
-  s.pack.grow_steps = 800;
-  s.pack.settle_steps = 300;
-  s.timestep.safety = 0.3;
+  Scene s = test::damped_periodic_scene();
   Engine a(engine_settings(s, default_backend()), random_pack(pack_request(s)), {});
   grow_and_settle(a, s);
   a.set_friction(s.material.friction);

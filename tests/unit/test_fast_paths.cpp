@@ -4,7 +4,8 @@
 // - the per-ball step (kernels/integrate_avx512.hpp, used when a scene has no clumps) with
 //   walls, against the generic kernel.
 // On a build without the fast paths both sides take the generic code and the tests still
-// check that the generic kernels agree with themselves.
+// check that the generic kernels agree with themselves; FastPaths.AreCompiledWhereTheCpuHas
+// Avx512 fails such a build on a CPU that has AVX-512.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -15,6 +16,7 @@
 #include "kernels/binning.hpp"
 #include "kernels/contact/pair_forces.hpp"
 #include "kernels/integrate.hpp"
+#include "kernels/simd_avx512.hpp"
 #include "pack/rng.hpp"
 #include "protocol/pack_stage.hpp"
 #include "protocol/scene_setup.hpp"
@@ -157,6 +159,26 @@ std::pair<int, int> compare_pair_kernels(Engine& e, const Scene& scene,
         std::memcmp(&fast.results.overlap(k), &generic.results.overlap(k), sizeof(Real)) != 0;
   EXPECT_EQ(overlap_mismatches, 0);
   return {near, wide};
+}
+
+// The comparisons below prove something only where the build carries the fast paths. A build
+// for a CPU with AVX-512 that compiled none (baseline x86-64 flags: the openmp-baseline preset,
+// DEM_NATIVE=OFF) compares the generic kernels with themselves, so it fails here (issue 35).
+// A build that turned them off on purpose (DEM_SIMD=OFF, or a device build) skips, saying so.
+TEST(FastPaths, AreCompiledWhereTheCpuHasAvx512) {
+#if defined(DEM_HAVE_AVX512)
+  SUCCEED() << "AVX-512 fast paths compiled";
+#elif defined(DEM_NO_SIMD)
+  GTEST_SKIP() << "fast paths turned off (DEM_SIMD=OFF or a device build): the comparisons "
+                  "below run the generic kernels on both sides";
+#else
+  const bool cpu_has_avx512 =
+      __builtin_cpu_supports("avx512f") != 0 && __builtin_cpu_supports("avx512dq") != 0;
+  EXPECT_FALSE(cpu_has_avx512)
+      << "this CPU has AVX-512F/DQ but the build compiled no fast path (built without "
+         "-march=native, DEM_NATIVE=OFF?): the engine runs its slow kernels and the fast-path "
+         "tests compare the generic kernels with themselves";
+#endif
 }
 
 TEST(FastPaths, LinearPairKernelIsBitIdenticalToTheGenericKernel) {

@@ -1,0 +1,99 @@
+// What a run writes while its main stage runs (SPEC 8, docs/scene-reference.md "Outputs"):
+// the rows of history.h5 (with the sample gauges' columns), breaks.h5, the snapshots, the
+// checkpoints (every --checkpoint-every steps or seconds, at a stop signal, at the end) and
+// the progress line. A resumed run goes on after the rows, breaks and snapshots its
+// checkpoint counted. run_scene hands record() and at_chunk() to the stage runner.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "engine/engine.hpp"
+#include "output/history_writer.hpp"
+#include "output/snapshot_writer.hpp"
+#include "protocol/stage_runner.hpp"
+#include "run/checkpoint_file.hpp"
+#include "run/run_scene.hpp"
+#include "run/sample_gauges.hpp"
+#include "run/sample_results.hpp"
+#include "run/specimen_stage.hpp"
+
+namespace dem {
+
+// A stop signal taken at a chunk boundary, after its checkpoint was written.
+struct RunInterrupted {
+  int signal;
+};
+
+// breaks.h5: one row per broken bond (SPEC 5.3), appended as the run goes.
+class BreakRecorder {
+ public:
+  explicit BreakRecorder(const std::string& path);
+  // A resumed run: goes on after the first `rows` rows (the engine's first `rows` breaks).
+  BreakRecorder(const std::string& path, std::int64_t rows);
+  std::int64_t written() const { return static_cast<std::int64_t>(written_); }
+  void append(const Engine& e);
+  void flush() { out_.flush(); }
+
+ private:
+  void declare();
+  HistoryWriter out_;
+  std::size_t written_ = 0;
+};
+
+class StageOutputs {
+ public:
+  using Clock = std::chrono::steady_clock;
+  // Opens the run directory's outputs for the stage (new, or after a resumed run's marks).
+  // `start`: the parts of every checkpoint fixed at the stage start; `t0`: when the run began.
+  StageOutputs(const Scene& scene, const RunOptions& opt, const Engine& engine,
+               const std::optional<SampleGauges>& gauges, const RunCheckpoint* resumed,
+               RunCheckpoint start, Say say, Clock::time_point t0);
+
+  // The stage runner's Recorder: a history row, the new breaks, a due snapshot, progress.
+  void record(Engine& e, const Measurements& m, double strain);
+  // The stage runner's StageHook: a stop signal (checkpoint, then RunInterrupted) or a due
+  // checkpoint.
+  void at_chunk(const Engine& e, const MainStageState& st);
+  // After the stage ended with `exit_code`: the last breaks, the end snapshot, and where the
+  // run finished with checkpoints, the end checkpoint an extension goes on from.
+  void finish(const Engine& engine, const MainStageReport& main, int exit_code);
+
+  const SampleSeries& series() const { return series_; }
+  std::int64_t step_start() const { return step_start_; }
+  double main_wall_s() const;   // the stage's wall time, resumed parts included
+  double total_wall_s() const;  // the run's, preparation included
+
+ private:
+  // How far the history and the snapshots have got: a checkpoint's resumed run keeps these
+  // and rewrites what follows.
+  struct Marks {
+    std::int64_t history_rows = 0, snapshots = 0, next_snapshot = 0;
+  };
+  Marks marks_now() const;
+  void write_checkpoint_now(const Engine& e, const MainStageState& st, const Marks& marks);
+  void progress(const Engine& e, double strain);
+
+  const Scene& scene_;
+  const RunOptions& opt_;
+  const std::optional<SampleGauges>& gauges_;
+  RunCheckpoint start_;
+  Say say_;
+  std::string checkpoint_path_;
+  HistoryWriter history_;
+  SampleSeries series_;
+  std::optional<BreakRecorder> breaks_;
+  std::optional<SnapshotWriter> snapshots_;
+  std::int64_t next_snapshot_ = 0;
+  double t_start_ = 0;                         // s, simulated time at the stage start
+  std::int64_t step_start_ = 0;                // engine step at the stage start
+  double wall_before_ = 0, total_before_ = 0;  // s, of the runs a resumed one goes on from
+  Clock::time_point t0_, stage_start_, last_progress_, t1_, last_checkpoint_;
+  bool checkpointing_ = false;
+  std::int64_t next_checkpoint_step_ = INT64_MAX;
+  Marks before_last_record_;
+};
+
+}  // namespace dem

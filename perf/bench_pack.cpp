@@ -154,7 +154,7 @@ TimestepChoice start_main_stage(Engine& engine, const Scene& scene) {
     engine.walls()[w].radial_velocity = scene.walls[w].radial_velocity;
   }
   engine.set_strain_rate(scene.domain.strain_rate);
-  install_contact_model(engine, scene);
+  install_contact_model(engine, scene, scene_ball_law(scene));
   return choose_timestep(engine, scene.timestep, false);
 }
 

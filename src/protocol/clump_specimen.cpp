@@ -56,9 +56,9 @@ Frame frame_of(const Engine& e, const std::string& top) {
 }
 
 // Engine with the clumps of `balls` (members 2k, 2k+1 form clump k) and the given walls.
-std::unique_ptr<Engine> clump_engine(const Scene& scene, Backend backend, BallInput balls,
-                                     std::vector<WallState> walls) {
-  auto e = std::make_unique<Engine>(engine_settings(scene, backend), balls, std::move(walls));
+std::unique_ptr<Engine> clump_engine(const Scene& scene, const EngineSetup& setup,
+                                     const BallInput& balls, std::vector<WallState> walls) {
+  auto e = setup.engine(balls, std::move(walls));
   std::vector<std::vector<int>> groups(balls.x.size() / 2);
   for (std::size_t k = 0; k < groups.size(); ++k)
     groups[k] = {static_cast<int>(2 * k), static_cast<int>(2 * k + 1)};
@@ -100,8 +100,9 @@ double height_of(const Engine& e, const Frame& f) {
 
 }  // namespace
 
-std::unique_ptr<Engine> make_clump_specimen(Engine& spheres, const Scene& scene, Backend backend,
-                                            ClumpSpecimenReport& report, const PrepareLog& log) {
+std::unique_ptr<Engine> make_clump_specimen(Engine& spheres, const Scene& scene,
+                                            const EngineSetup& setup, ClumpSpecimenReport& report,
+                                            const PrepareLog& log) {
   const auto start = std::chrono::steady_clock::now();
   const ClumpSettings& c = scene.clumps;
   auto say = [&](const std::string& line) {
@@ -123,7 +124,7 @@ std::unique_ptr<Engine> make_clump_specimen(Engine& spheres, const Scene& scene,
       balls.r.push_back(m.radius);
     }
   }
-  std::unique_ptr<Engine> e = clump_engine(scene, backend, balls, spheres.walls());
+  std::unique_ptr<Engine> e = clump_engine(scene, setup, balls, spheres.walls());
   const Frame frame = frame_of(*e, c.top_wall);
   // 2. Settle with every wall fixed.
   PrepareSettings settle = scene.prepare;
@@ -166,7 +167,7 @@ std::unique_ptr<Engine> make_clump_specimen(Engine& spheres, const Scene& scene,
     }
     std::vector<WallState> walls = e->walls();
     walls[frame.top].point[2] = top;
-    e = clump_engine(scene, backend, kept, walls);
+    e = clump_engine(scene, setup, kept, walls);
     if (!servo_stage(*e, scene, c.release_stress, report.steps)) ++report.unconverged_stages;
     say(fmt::format("  clumps: {} clumps above H:D = {:.3g} trimmed, height {:.5g} m",
                     report.trimmed, c.height_to_diameter, height_of(*e, frame)));

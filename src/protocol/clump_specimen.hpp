@@ -10,9 +10,9 @@
 #include <cstdint>
 #include <memory>
 
-#include "engine/backend.hpp"
 #include "engine/engine.hpp"
 #include "protocol/prepare_stage.hpp"
+#include "protocol/scene_setup.hpp"
 #include "scene/scene.hpp"
 
 namespace dem {
@@ -35,8 +35,8 @@ struct ClumpSpecimenReport {
 
 // Builds the clump specimen from `spheres` (left as it was); the returned engine has the
 // scene's packing law, friction and damping, like a prepared sphere specimen.
-std::unique_ptr<Engine> make_clump_specimen(Engine& spheres, const Scene& scene, Backend backend,
-                                            ClumpSpecimenReport& report,
+std::unique_ptr<Engine> make_clump_specimen(Engine& spheres, const Scene& scene,
+                                            const EngineSetup& setup, ClumpSpecimenReport& report,
                                             const PrepareLog& log = {});
 
 }  // namespace dem

@@ -1,14 +1,11 @@
 #include "protocol/contact_stage.hpp"
 
-#include "protocol/scene_setup.hpp"
-
 namespace dem {
 
-ContactStageReport install_contact_model(Engine& engine, const Scene& scene) {
+ContactStageReport install_contact_model(Engine& engine, const Scene& scene, const BallLaw& law) {
   ContactStageReport report;
   report.model = scene.contact.model;
   report.film = scene.contact.film.enabled;
-  const BallLaw law = scene_ball_law(scene);
   // A plain linear scene keeps its packing law, and with it the shear history of the pack.
   if (std::holds_alternative<LinearLaw>(law))
     engine.set_friction(scene.material.friction);

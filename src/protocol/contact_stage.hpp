@@ -17,6 +17,7 @@ struct ContactStageReport {
   int bonds_removed = 0;
 };
 
-ContactStageReport install_contact_model(Engine& engine, const Scene& scene);
+// `law`: the main stage's ball-ball law (scene_ball_law, EngineSetup::main_law).
+ContactStageReport install_contact_model(Engine& engine, const Scene& scene, const BallLaw& law);
 
 }  // namespace dem

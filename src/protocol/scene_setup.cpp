@@ -211,4 +211,8 @@ PackRequest pack_request(const Scene& scene) {
   return req;
 }
 
+EngineSetup engine_setup(const Scene& scene, Backend backend) {
+  return {engine_settings(scene, backend), scene_walls(scene), scene_ball_law(scene)};
+}
+
 }  // namespace dem

@@ -2,6 +2,9 @@
 // SPEC 5.1), walls, engine settings and the packing request.
 #pragma once
 
+#include <memory>
+#include <vector>
+
 #include "engine/engine.hpp"
 #include "pack/random_pack.hpp"
 #include "scene/scene.hpp"
@@ -21,5 +24,19 @@ EngineSettings engine_settings(const Scene& scene, Backend backend);
 PackRequest pack_request(const Scene& scene);
 // The placed balls of the scene ([[ball]] tables or pack.file) as engine input.
 BallInput placed_balls(const Scene& scene);
+
+// The scene translated to the engine once per run (issue 35): the engine's settings (with
+// the packing law), the scene's walls and the main stage's ball-ball law. Every way to a
+// specimen (packed, placed, read from a file, resumed, clumps) builds its engine from it.
+struct EngineSetup {
+  EngineSettings settings;
+  std::vector<WallState> walls;
+  BallLaw main_law;  // scene_ball_law
+  std::unique_ptr<Engine> engine(const BallInput& balls) const { return engine(balls, walls); }
+  std::unique_ptr<Engine> engine(const BallInput& balls, std::vector<WallState> with) const {
+    return std::make_unique<Engine>(settings, balls, std::move(with));
+  }
+};
+EngineSetup engine_setup(const Scene& scene, Backend backend);
 
 }  // namespace dem

@@ -139,9 +139,11 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   std::optional<RunCheckpoint> resumed;
   if (opt.resume) resumed = read_resume_checkpoint(scene, opt, checkpoint_path, say);
-  SpecimenBuild built = resumed    ? resume_specimen(scene, backend, *resumed)
-                        : specimen ? load_specimen(scene, backend, *specimen, opt.specimen, say)
-                                   : build_specimen(scene, backend, say);
+  // The scene translated to the engine, once.
+  const EngineSetup setup = engine_setup(scene, backend);
+  SpecimenBuild built = resumed    ? resume_specimen(setup, *resumed)
+                        : specimen ? load_specimen(scene, setup, *specimen, opt.specimen, say)
+                                   : build_specimen(scene, setup, say);
   Engine& engine = *built.engine;
   // A fixed timestep above the critical one is bad input: refuse it before any output.
   if (!resumed) choose_timestep(engine, scene.timestep, false, main_stage_horizon(scene));
@@ -220,7 +222,7 @@ JsonValue prepare_scene(const Scene& scene, const RunOptions& opt) {
   check_memory_budget(scene, 0, opt.allow_large);
   const RunDirectoryLock lock(opt.out_dir);
   const auto t0 = std::chrono::steady_clock::now();
-  SpecimenBuild built = build_specimen(scene, backend, say);
+  SpecimenBuild built = build_specimen(scene, engine_setup(scene, backend), say);
   write_text_file_atomically(opt.out_dir + "/scene.toml", show_scene(scene));
   JsonValue summary = summary_header(scene, backend, built.engine->ball_count());
   for (const auto& [key, value] : built.preparation.as_object()) summary[key] = value;

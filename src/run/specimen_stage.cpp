@@ -100,15 +100,14 @@ JsonValue timestep_json(const TimestepChoice& t) {
 namespace {
 
 // Placed balls (docs/ball-files.md): the engine starts from them as given, no packing.
-SpecimenBuild placed_specimen(const Scene& scene, Backend backend, const Say& say) {
+SpecimenBuild placed_specimen(const Scene& scene, const EngineSetup& setup, const Say& say) {
   SpecimenBuild b;
   const bool from_file = !scene.pack.file.empty();
   b.source = from_file ? scene.pack.file : "scene";
-  b.engine = std::make_unique<Engine>(engine_settings(scene, backend), placed_balls(scene),
-                                      scene_walls(scene));
+  b.engine = setup.engine(placed_balls(scene));
   say(fmt::format("{} placed balls ({})", b.engine->ball_count(),
                   from_file ? scene.pack.file : "[[ball]] tables"));
-  b.contacts = install_contact_model(*b.engine, scene);
+  b.contacts = install_contact_model(*b.engine, scene, setup.main_law);
   b.preparation = JsonValue::object();
   JsonValue pj = JsonValue::object();
   pj["balls"] = b.engine->ball_count();
@@ -120,15 +119,14 @@ SpecimenBuild placed_specimen(const Scene& scene, Backend backend, const Say& sa
 
 }  // namespace
 
-SpecimenBuild build_specimen(const Scene& scene, Backend backend, const Say& say) {
-  if (!scene.balls.empty()) return placed_specimen(scene, backend, say);
+SpecimenBuild build_specimen(const Scene& scene, const EngineSetup& setup, const Say& say) {
+  if (!scene.balls.empty()) return placed_specimen(scene, setup, say);
   SpecimenBuild b;
   b.source = "scene";
   const PackRequest req = pack_request(scene);
   say(fmt::format("packing {} balls ({} region, seed {})", req.count,
                   req.region.cylinder ? "cylinder" : "periodic box", req.seed));
-  b.engine = std::make_unique<Engine>(engine_settings(scene, backend), random_pack(req),
-                                      scene_walls(scene));
+  b.engine = setup.engine(random_pack(req));
   Engine& engine = *b.engine;
   b.pack = grow_and_settle(engine, scene);
   say(fmt::format("pack: {} balls, solid fraction {:.4f}, coordination {:.3f}, {:.1f} s",
@@ -163,7 +161,7 @@ SpecimenBuild build_specimen(const Scene& scene, Backend backend, const Say& say
   if (scene.clumps.enabled) {
     say("replacing the spheres by two-ball clumps (C1: settle, compact, release, trim)");
     ClumpSpecimenReport c;
-    b.engine = make_clump_specimen(*b.engine, scene, backend, c, say);
+    b.engine = make_clump_specimen(*b.engine, scene, setup, c, say);
     say(
         fmt::format("clump specimen: {} clumps ({} trimmed), H:D {:.4f}, solid fraction {:.4f}, "
                     "coordination {:.3f} (clumps) {:.3f} (balls), {:.1f} s",
@@ -177,7 +175,7 @@ SpecimenBuild build_specimen(const Scene& scene, Backend backend, const Say& say
     b.clumps = c;
   }
   Engine& specimen = *b.engine;
-  b.contacts = install_contact_model(specimen, scene);
+  b.contacts = install_contact_model(specimen, scene, setup.main_law);
   if (scene.bonds.enabled)
     say(fmt::format("contacts: model {}, {} bonds made, {} removed", b.contacts.model,
                     b.contacts.bonds_made, b.contacts.bonds_removed));
@@ -194,12 +192,12 @@ SpecimenBuild build_specimen(const Scene& scene, Backend backend, const Say& say
   return b;
 }
 
-SpecimenBuild load_specimen(const Scene& scene, Backend backend, const Specimen& s,
+SpecimenBuild load_specimen(const Scene& scene, const EngineSetup& setup, const Specimen& s,
                             const std::string& path, const Say& say) {
   if (scene.clumps.enabled) throw std::invalid_argument(kNoClumpSpecimens);
   SpecimenBuild b;
   b.source = path;
-  std::vector<WallState> walls = scene_walls(scene);
+  std::vector<WallState> walls = setup.walls;
   for (WallState& w : walls) {
     const SpecimenWall* found = nullptr;
     for (const SpecimenWall& sw : s.walls)
@@ -213,10 +211,9 @@ SpecimenBuild load_specimen(const Scene& scene, Backend backend, const Specimen&
     w.height = found->height;
     w.active = found->active;
   }
-  b.engine = std::make_unique<Engine>(engine_settings(scene, backend), s.balls, walls);
+  b.engine = setup.engine(s.balls, walls);
   Engine& engine = *b.engine;
-  const BallLaw law = scene_ball_law(scene);
-  if (!std::holds_alternative<LinearLaw>(law)) engine.set_ball_law(law);
+  if (!std::holds_alternative<LinearLaw>(setup.main_law)) engine.set_ball_law(setup.main_law);
   b.contacts.model = scene.contact.model;
   b.contacts.film = scene.contact.film.enabled;
   if (scene.bonds.enabled) {
@@ -235,8 +232,8 @@ SpecimenBuild load_specimen(const Scene& scene, Backend backend, const Specimen&
   return b;
 }
 
-SpecimenBuild resume_specimen(const Scene& scene, Backend backend, const RunCheckpoint& c) {
-  std::vector<WallState> walls = scene_walls(scene);
+SpecimenBuild resume_specimen(const EngineSetup& setup, const RunCheckpoint& c) {
+  std::vector<WallState> walls = setup.walls;
   if (walls.size() != c.start_wall_point.size())
     throw std::invalid_argument("the checkpoint holds " +
                                 std::to_string(c.start_wall_point.size()) + " walls, the scene " +
@@ -248,10 +245,8 @@ SpecimenBuild resume_specimen(const Scene& scene, Backend backend, const RunChec
   }
   SpecimenBuild b;
   b.source = c.specimen_source;
-  b.engine = std::make_unique<Engine>(engine_settings(scene, backend),
-                                      BallInput{c.start_x, c.engine.radius}, walls);
-  const BallLaw law = scene_ball_law(scene);
-  if (!std::holds_alternative<LinearLaw>(law)) b.engine->set_ball_law(law);
+  b.engine = setup.engine(BallInput{c.start_x, c.engine.radius}, walls);
+  if (!std::holds_alternative<LinearLaw>(setup.main_law)) b.engine->set_ball_law(setup.main_law);
   b.preparation = JsonValue::object();
   for (const auto& [key, json] : c.summary) b.preparation[key] = JsonValue::raw(json);
   return b;

@@ -15,6 +15,7 @@
 #include "protocol/contact_stage.hpp"
 #include "protocol/pack_stage.hpp"
 #include "protocol/prepare_stage.hpp"
+#include "protocol/scene_setup.hpp"
 #include "protocol/timestep_choice.hpp"
 #include "scene/scene.hpp"
 
@@ -35,7 +36,8 @@ struct SpecimenBuild {
 // The summary.json record of a timestep choice.
 JsonValue timestep_json(const TimestepChoice& t);
 
-SpecimenBuild build_specimen(const Scene& scene, Backend backend, const Say& say);
+// Every specimen builder takes the scene's EngineSetup (engine_setup, made once per run).
+SpecimenBuild build_specimen(const Scene& scene, const EngineSetup& setup, const Say& say);
 // Clump specimens (C1) are rebuilt by every run: specimen.h5 holds no clumps yet.
 inline constexpr const char* kNoClumpSpecimens =
     "clumps.enabled = true: clump specimens are not stored in specimen files yet; run the C1 "
@@ -43,13 +45,13 @@ inline constexpr const char* kNoClumpSpecimens =
 // The balls, walls and bonds of specimen `s` (read_specimen of `path`, validated there) with
 // the scene's materials, contact model and bonds (strengths drawn from the scene's [bonds];
 // bond removal applied per the scene).
-SpecimenBuild load_specimen(const Scene& scene, Backend backend, const Specimen& s,
+SpecimenBuild load_specimen(const Scene& scene, const EngineSetup& setup, const Specimen& s,
                             const std::string& path, const Say& say);
 
 struct RunCheckpoint;
 // A resumed run (`dem run --resume`): the engine of the scene's law with the checkpoint's
 // balls and walls as they were at the start of the main stage (for the gauges); the caller
 // then restores the checkpoint into it.
-SpecimenBuild resume_specimen(const Scene& scene, Backend backend, const RunCheckpoint& c);
+SpecimenBuild resume_specimen(const EngineSetup& setup, const RunCheckpoint& c);
 
 }  // namespace dem

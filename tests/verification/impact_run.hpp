@@ -32,7 +32,8 @@ struct ImpactResult {
 
 template <class Overlap>
 ImpactResult run_impact(const Scene& scene, Overlap overlap) {
-  SpecimenBuild b = build_specimen(scene, Backend::Serial, [](const std::string&) {});
+  SpecimenBuild b =
+      build_specimen(scene, engine_setup(scene, Backend::Serial), [](const std::string&) {});
   Engine& e = *b.engine;
   choose_timestep(e, scene.timestep, false);
   ImpactResult r;

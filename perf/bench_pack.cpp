@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "pack/random_pack.hpp"
+#include "protocol/compress_protocol.hpp"
 #include "protocol/scene_setup.hpp"
 
 namespace dem::bench {
@@ -149,12 +150,10 @@ std::unique_ptr<Engine> read_lammps_data(const Scene& scene, const std::string& 
 }
 
 TimestepChoice start_main_stage(Engine& engine, const Scene& scene) {
-  for (std::size_t w = 0; w < scene.walls.size(); ++w) {
-    engine.walls()[w].velocity = scene.walls[w].velocity;
-    engine.walls()[w].radial_velocity = scene.walls[w].radial_velocity;
-  }
-  engine.set_strain_rate(scene.domain.strain_rate);
   install_contact_model(engine, scene, scene_ball_law(scene));
+  // The boundaries as the "compress" protocol sets them going at a fresh stage.
+  CompressProtocol protocol(scene, engine);
+  protocol.begin(engine);
   return choose_timestep(engine, scene.timestep, false);
 }
 

@@ -39,9 +39,9 @@ void write_lammps_data(const Engine& engine, double density, const std::string& 
 // (the box comes from the file). Contact history starts empty, as in LAMMPS' read_data.
 std::unique_ptr<Engine> read_lammps_data(const Scene& scene, const std::string& path);
 
-// The main stage's set-up, as run_scene/run_main_stage do it: wall velocities, the box
-// strain rate, the scene's contact model with its bonds (install_contact_model) and the
-// timestep (choose_timestep, not conservative).
+// The main stage's set-up, as a run does it: the scene's contact model with its bonds
+// (install_contact_model), the wall velocities and box strain rate of the "compress"
+// protocol (CompressProtocol::begin) and the timestep (choose_timestep, not conservative).
 TimestepChoice start_main_stage(Engine& engine, const Scene& scene);
 
 // Ball density of the scene including density scaling (kg/m^3).

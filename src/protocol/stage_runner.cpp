@@ -213,14 +213,9 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
     check_fall_through(guard, engine, st);
     check_energy(m);
   };
-  // The protocol's state goes into every checkpoint the hook takes.
-  auto keep_protocol_state = [&] {
-    st.control_error = protocol->control_error();
-    st.protocol = protocol->state();
-  };
   if (!resume) {
     protocol->first_control(engine);
-    keep_protocol_state();
+    st.protocol = protocol->state();  // into every checkpoint the hook takes
     measure_and_record();
   }
   // Stop checks every few steps keep strain/time limits sharp without a host sync per step.
@@ -254,7 +249,7 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
     engine.cycle(chunk);
     done += chunk;
     protocol->control(engine, done);
-    keep_protocol_state();
+    st.protocol = protocol->state();  // into every checkpoint the hook takes
     if (scene.timestep.update_every > 0 && done % scene.timestep.update_every == 0) {
       st.timestep = choose_timestep(engine, scene.timestep, false, main_stage_horizon(scene));
       guard.check_start(engine, scene);

@@ -42,9 +42,8 @@ struct MainStageState {
   double energy_start = 0;
   BoundaryWork::State work;
   TimestepChoice timestep;
-  double initial_dt = 0;     // s, the stage's first timestep (the collapse check)
-  double control_error = 0;  // the protocol's at the last chunk (Protocol::control_error)
-  ProtocolState protocol;    // the protocol's own state (Protocol::state)
+  double initial_dt = 0;   // s, the stage's first timestep (the collapse check)
+  ProtocolState protocol;  // the protocol's own state (Protocol::state)
 };
 
 struct MainStageReport {

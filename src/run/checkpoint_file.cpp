@@ -144,10 +144,9 @@ void write_checkpoint(const std::string& path, const RunCheckpoint& c) {
                                         e.rebuild_pending ? 1 : 0});
 
   const MainStageState& s = c.stage;
-  write_scalars(
-      f, "stage/reals",
-      {s.start_time, s.length0, s.slowest, s.timestep.dt, s.timestep.t_crit, s.timestep.safety,
-       s.control_error, s.energy_start, s.work.net, s.work.absolute, s.initial_dt});
+  write_scalars(f, "stage/reals",
+                {s.start_time, s.length0, s.slowest, s.timestep.dt, s.timestep.t_crit,
+                 s.timestep.safety, s.energy_start, s.work.net, s.work.absolute, s.initial_dt});
   f.write("stage/protocol_state", "1", s.protocol);  // Protocol::state, its own order
   f.write("stage/recent_time", "s", s.recent_time);
   f.write("stage/recent_strain", "1", s.recent_strain);
@@ -275,16 +274,10 @@ RunCheckpoint read_checkpoint(const std::string& path) {
   e.rebuild_pending = ei[3] != 0;
 
   MainStageState& s = c.stage;
-  // Checkpoints written before the timestep-collapse check hold 10 values (no first step:
-  // the current one stands for it).
-  auto sr = real("stage/reals");
-  if (sr.size() == 10) sr.push_back(sr[3]);
-  sized(sr, "stage/reals", 11);
-  // Checkpoints written before the load_on flag hold 5 values; their stages judged the
-  // failure rate from the first record, as load_on = 1 does from here on.
-  auto si = integer("stage/ints");
-  if (si.size() == 5) si.push_back(1);
-  sized(si, "stage/ints", 6);
+  // (Checkpoints of earlier layouts lack bonds/memory_ball_i and stage/protocol_state and are
+  // refused there: no older stage layout is read.)
+  const auto sr = fixed_reals("stage/reals", 10);
+  const auto si = fixed_ints("stage/ints", 6);
   s.start_time = sr[0];
   s.length0 = sr[1];
   s.recent_time = real("stage/recent_time");
@@ -293,12 +286,11 @@ RunCheckpoint read_checkpoint(const std::string& path) {
   s.timestep.dt = sr[3];
   s.timestep.t_crit = sr[4];
   s.timestep.safety = sr[5];
-  s.control_error = sr[6];
   s.protocol = real("stage/protocol_state");
-  s.energy_start = sr[7];
-  s.work.net = sr[8];
-  s.work.absolute = sr[9];
-  s.initial_dt = sr[10];
+  s.energy_start = sr[6];
+  s.work.net = sr[7];
+  s.work.absolute = sr[8];
+  s.initial_dt = sr[9];
   s.work.load = real("stage/work_load");
   s.work.coordinate = real("stage/work_coordinate");
   s.done = si[0];

@@ -1,9 +1,11 @@
 // CPU-only fast path of the pair kernel for the Burgers laws (BurgersLaw<E, F, B> of
 // src/engine/ball_law.hpp: ComposedLaw with BurgersNormal<E, F> and BurgersShear): eight
-// consecutive pairs per AVX-512 iteration. Lane by lane it performs the floating-point
-// operations of the generic kernel (PairKernel with ComposedLaw::force, SPEC 5.3-5.5) in the
-// same order with no fused multiply-add, so every result is bit-identical to the generic path
-// (tests/unit/test_fast_paths.cpp); branches become lane masks. A block in which a bond
+// consecutive pairs per AVX-512 iteration. The physics is not spelled here: the film
+// (film_advanced), the normal element (BurgersNormal::element_step), the Burgers shear
+// element (burgers_advance), the bond-break tests and the Coulomb slip are the generic
+// kernel's own functions, instantiated on the eight-lane type D8 (kernels/lane.hpp), so
+// every result is bit-identical to the generic path (tests/unit/test_fast_paths.cpp). What
+// is left here is the block's bookkeeping: loads, stores and lane masks. A block in which a bond
 // forms or breaks (the only events with side effects beyond the pair's own arrays: the break
 // log and the per-bond strength draw) writes nothing and is handed whole to the generic code,
 // as are the last count % 8 pairs. Only for film exponent n = 1 (FilmParams::stiffening
@@ -16,6 +18,7 @@
 
 #include "kernels/contact/composed_law.hpp"
 #include "kernels/contact_set.hpp"
+#include "kernels/simd_lane_avx512.hpp"
 
 DEM_AVX512_WARNINGS_OFF
 namespace dem {
@@ -43,28 +46,6 @@ inline __m512d blend(__mmask8 m, __m512d a, __m512d b) { return _mm512_mask_blen
 inline __m512d div(__m512d a, __m512d b) { return _mm512_div_pd(a, b); }
 inline __m512d load(const double* p) { return _mm512_loadu_pd(p); }
 inline void store(double* p, __m512d a) { _mm512_storeu_pd(p, a); }
-
-// BurgersStep broadcast to eight lanes.
-struct WideStep {
-  __m512d inv_c, d, kelvin_mix, b_over_a, h_over_a;
-  explicit WideStep(const BurgersStep& s)
-      : inv_c(set1(s.inv_c)),
-        d(set1(s.d)),
-        kelvin_mix(set1(s.kelvin_mix)),
-        b_over_a(set1(s.b_over_a)),
-        h_over_a(set1(s.h_over_a)) {}
-  WideStep() = default;
-};
-
-// burgers_advance: f' = (du + (1 - B/A) uk - D f) / C, uk' = B/A uk + dt/(2 Ck A) (f' + f).
-inline void advance(const WideStep& s, __m512d du, __m512d& f, __m512d& uk) {
-  const __m512d f_new = mul(sub(add(du, mul(s.kelvin_mix, uk)), mul(s.d, f)), s.inv_c);
-  uk = add(mul(s.b_over_a, uk), mul(s.h_over_a, add(f_new, f)));
-  f = f_new;
-}
-
-// pow_three_halves: x sqrt(x).
-inline __m512d three_halves(__m512d x) { return mul(x, _mm512_sqrt_pd(x)); }
 
 }  // namespace simd
 
@@ -94,12 +75,12 @@ void burgers_pair_forces_avx512(
   const __m512d fixed_phi_n = set1(law.bonds.strength.normal_mean),
                 fixed_phi_s = set1(law.bonds.strength.shear_mean);
   const bool bond_new = B && law.bonds.bond_new_contacts;
-  const WideStep compression(law.normal.compression_step), tension(law.normal.tension_step),
-      shear(law.shear.step);
-  const double ec = law.normal.ec, mu = law.mu, removed_mu = law.bonds.removed_friction;
-  const FilmParams film = law.normal.film;
+  const BurgersNormal<E, F> normal_law = law.normal;
+  const auto normal_steps = normal_law.template steps<D8>();
+  const BurgersStepOf<D8> shear_step = lanes_of<D8>(law.shear.step);
+  const double mu = law.mu, removed_mu = law.bonds.removed_friction;
   for_each_pair_block(exec, "pair_forces_burgers_avx512", count, balls.n, tail, [=](const int k0) {
-    const __m512d zero = _mm512_setzero_pd(), one = set1(1.0);
+    const __m512d zero = _mm512_setzero_pd();
     const PairBlock pb = pair_block(rows.first, rows.second, k0, balls.n);
     const PairSeparation sep = pair_separation(pb, balls);
     const __m512d u = sep.u;
@@ -130,79 +111,36 @@ void burgers_pair_forces_avx512(
     const W3 n = g.n;
     const W3 vs = sub(g.vrel, mul(dot(g.vrel, n), n));
 
-    // BurgersNormal::update.
-    const __m512d u0 = load(nu + k0);
-    __m512d film_t_new = zero, film_a_new = zero, scale = one;
-    if constexpr (F) {
-      // film_advance with dU = -(U - U0); a film not formed yet (A = 0) forms.
-      const __m512d a = load(film_a + k0), t = load(film_t + k0);
-      const __m512d du_film = _mm512_xor_pd(sub(u, u0), set1(-0.0));
-      const __m512d t_new = add(t, mul(set1(0.5), du_film));
-      const __mmask8 fresh = cmp<_CMP_EQ_OQ>(a, zero);
-      const __mmask8 shut = cmp<_CMP_LE_OQ>(t_new, zero);
-      const __mmask8 open = cmp<_CMP_GT_OQ>(a, zero);
-      const __m512d a_open = mul(a, three_halves(div(t, t_new)));
-      const __m512d a_reopen =
-          mul(set1(film.aspect_ratio), three_halves(div(set1(film.half_thickness), t_new)));
-      film_a_new = blend(open, a_reopen, a_open);
-      film_a_new = blend(shut, film_a_new, set1(-1.0));
-      film_a_new = blend(fresh, film_a_new, set1(film.aspect_ratio));
-      film_t_new = blend(fresh, t_new, set1(film.half_thickness));
-      // tension_scale: A <= 0 ? 1 : film_scale(A), stiffening (A/A0)^2 + 1 for n = 1.
-      const __m512d r = div(film_a_new, set1(film.a0));
-      const __m512d film_factor = div(add(mul(r, r), one), set1(film.initial_factor));
-      scale = blend(cmp<_CMP_LE_OQ>(film_a_new, zero), film_factor, one);
-    }
-    const __m512d f_old = load(nf + k0), uk_old = load(nuk + k0);
-    // U0 <= 0 and U0 > 0 (not complements: a NaN is neither, as in the generic code).
-    const __mmask8 u0_le = cmp<_CMP_LE_OQ>(u0, zero), u0_gt = cmp<_CMP_GT_OQ>(u0, zero);
-    // Compression (U > 0): the element starts relaxed when the contact enters this side.
-    __m512d f_c = blend(u0_le, f_old, zero);
-    __m512d uk_c = blend(u0_le, uk_old, zero);
-    __m512d fn_c;
-    if constexpr (E) {
-      fn_c = mul(set1(ec), u);
-      f_c = uk_c = zero;
-    } else {
-      const __m512d du = sub(u, blend(u0_gt, zero, u0));
-      advance(compression, du, f_c, uk_c);
-      fn_c = f_c;
-    }
-    // Tension (U <= 0): the tensile set scaled by the film factor (scaled_step).
-    __m512d f_t = blend(u0_gt, f_old, zero);
-    __m512d uk_t = blend(u0_gt, uk_old, zero);
-    {
-      const __m512d du = sub(u, blend(cmp<_CMP_LT_OQ>(u0, zero), zero, u0));
-      WideStep s = tension;
-      if constexpr (F) {
-        const __m512d inv = div(one, scale);
-        s.inv_c = mul(s.inv_c, scale);
-        s.d = mul(s.d, inv);
-        s.h_over_a = mul(s.h_over_a, inv);
-      }
-      advance(s, du, f_t, uk_t);
-    }
-    __m512d fn = blend(pos_u, f_t, fn_c);
-    __m512d f_n = blend(pos_u, f_t, f_c), uk_n = blend(pos_u, uk_t, uk_c);
+    // BurgersNormal::update: the film, then the element.
+    const D8 u0 = load(nu + k0);
+    FilmStateOf<D8> film_now{};
+    if constexpr (F)
+      film_now = film_advanced(
+          normal_law.film, FilmStateOf<D8>{load(film_t + k0), load(film_a + k0)}, -(D8(u) - u0));
+    const BurgersElementOf<D8> normal = normal_law.element_step(
+        normal_steps, D8(u), u0, D8(load(nf + k0)), D8(load(nuk + k0)), film_now.aspect_ratio);
+    __m512d fn = normal.force.v, f_n = normal.f.v, uk_n = normal.uk.v;
 
     // BurgersShear::update: the element sees -u_s, du = -dt vs.
     const __m512d turn = mul(dot(g.spin, n), set1(dt));
     W3 fs = rotate_into_plane(load_aos(sf + 3 * k0), n, turn);
     W3 uks = rotate_into_plane(load_aos(suk + 3 * k0), n, turn);
     const W3 du_s = mul(set1(-dt), vs);
-    advance(shear, du_s.x, fs.x, uks.x);
-    advance(shear, du_s.y, fs.y, uks.y);
-    advance(shear, du_s.z, fs.z, uks.z);
-    const __m512d ft2 = dot(fs, fs);  // |Fs|^2, for the bond's shear check and the slip
+    const auto advance = [&](__m512d& f, __m512d& uk, __m512d du) {
+      D8 f8 = f, uk8 = uk;
+      burgers_advance(shear_step, D8(du), f8, uk8);
+      f = f8.v, uk = uk8.v;
+    };
+    advance(fs.x, uks.x, du_s.x);
+    advance(fs.y, uks.y, du_s.y);
+    advance(fs.z, uks.z, du_s.z);
+    const D8 ft2 = dot(fs, fs);  // |Fs|^2, for the bond's shear check and the slip
 
     if constexpr (B) {
       // A bonded lane that breaks hands the block to the generic code.
-      const __m512d pn = stored_strengths ? load(phi_n + k0) : fixed_phi_n;
-      const __m512d ps = stored_strengths ? load(phi_s + k0) : fixed_phi_s;
-      const __mmask8 tensile =
-          cmp<_CMP_LT_OQ>(fn, zero) & cmp<_CMP_GE_OQ>(_mm512_xor_pd(fn, set1(-0.0)), pn);
-      const __mmask8 sheared = cmp<_CMP_LE_OQ>(ps, zero) | cmp<_CMP_GE_OQ>(ft2, mul(ps, ps));
-      if (on & bonded & (tensile | sheared)) {
+      const D8 pn = stored_strengths ? load(phi_n + k0) : fixed_phi_n;
+      const D8 ps = stored_strengths ? load(phi_s + k0) : fixed_phi_s;
+      if (on & bonded & (breaks_in_tension(D8(fn), pn) || breaks_in_shear(ft2, ps)).bits) {
         for (int k = k0; k < k0 + 8; ++k) tail(k);
         return;
       }
@@ -217,16 +155,16 @@ void burgers_pair_forces_avx512(
     if constexpr (B)
       friction = _mm512_mask_blend_pd(_mm512_cmpeq_epi64_mask(state, _mm512_set1_epi64(kRemoved)),
                                       friction, set1(removed_mu));
-    const __m512d limit = mul(friction, fn);
-    const __mmask8 slip = loose & cmp<_CMP_GT_OQ>(ft2, mul(limit, limit));
-    if (slip) fs = blend(slip, fs, mul(div(limit, _mm512_sqrt_pd(ft2)), fs));
+    const D8 limit = mul(friction, fn);
+    const __mmask8 slip = loose & slips(ft2, limit).bits;
+    if (slip) fs = blend(slip, fs, mul(slip_factor(ft2, limit).v, fs));
 
     const W3 f = add(mul(fn, n), fs);
     store(rows.overlap + k0, u);
     store(nu + k0, blend(on, zero, u));
     if constexpr (F) {
-      store(film_t + k0, blend(on, zero, film_t_new));
-      store(film_a + k0, blend(on, zero, film_a_new));
+      store(film_t + k0, blend(on, zero, film_now.half_thickness.v));
+      store(film_a + k0, blend(on, zero, film_now.aspect_ratio.v));
     }
     store(nf + k0, blend(on, zero, f_n));
     store(nuk + k0, blend(on, zero, uk_n));

@@ -18,6 +18,29 @@
 
 namespace dem {
 
+// The decisions of the law on a lane type (kernels/lane.hpp), shared with the vector kernel
+// (kernels/contact/burgers_avx512.hpp). A bond breaks in tension when the tensile normal
+// force reaches phi_n, in shear when |Fs| reaches phi_s: compared squared, without the
+// square root, so phi_s <= 0 breaks at the first load.
+template <class L>
+KOKKOS_FORCEINLINE_FUNCTION auto breaks_in_tension(L fn, L phi_n) {
+  return fn < L(0) && -fn >= phi_n;
+}
+template <class L>
+KOKKOS_FORCEINLINE_FUNCTION auto breaks_in_shear(L fs2, L phi_s) {
+  return phi_s <= L(0) || fs2 >= phi_s * phi_s;
+}
+// Coulomb slip of an unbonded contact at `limit` = friction x Fn: where |Fs|^2 = fs2 exceeds
+// limit^2, the shear force is scaled by limit / |Fs| onto the limit.
+template <class L>
+KOKKOS_FORCEINLINE_FUNCTION auto slips(L fs2, L limit) {
+  return fs2 > limit * limit;
+}
+template <class L>
+KOKKOS_FORCEINLINE_FUNCTION L slip_factor(L fs2, L limit) {
+  return limit / lsqrt(fs2);
+}
+
 template <class Normal, class Shear, bool Bonds>
 struct ComposedLaw {
   static constexpr bool kBonds = Bonds;
@@ -103,15 +126,13 @@ struct ComposedLaw {
                              : shear.update_unbonded(h.s, k, g, vs, dt);
     if constexpr (Bonds) {
       if (state == kBonded) {
-        if (fn < 0 && -fn >= h.b.normal_strength(k, bonds.strength)) {
+        if (breaks_in_tension(fn, h.b.normal_strength(k, bonds.strength))) {
           h.b.state(k) = kBroken;
           record_break(bonds, g.gi, g.gj, g.point.x, g.point.y, g.point.z, kTensileBreak);
           release(h, k);
           return V3{0, 0, 0};
         }
-        // |Fs| >= phi_s without the square root: phi_s <= 0 breaks at the first load.
-        const Real phi_s = h.b.shear_strength(k, bonds.strength);
-        if (phi_s <= 0 || norm2(fs) >= phi_s * phi_s) {
+        if (breaks_in_shear(norm2(fs), h.b.shear_strength(k, bonds.strength))) {
           h.b.state(k) = kBroken;
           record_break(bonds, g.gi, g.gj, g.point.x, g.point.y, g.point.z, kShearBreak);
         }
@@ -125,8 +146,8 @@ struct ComposedLaw {
     const Real friction = state == kRemoved ? bonds.removed_friction : mu;
     const Real limit = friction * fn;
     const Real ft2 = norm2(fs);
-    if (ft2 > limit * limit) {
-      const Real s = limit / dsqrt(ft2);
+    if (slips(ft2, limit)) {
+      const Real s = slip_factor(ft2, limit);
       Shear::scale(h.s, k, s);
       fs = s * fs;
     }

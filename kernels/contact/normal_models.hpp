@@ -92,39 +92,66 @@ struct BurgersNormal {
   }
 
   KOKKOS_INLINE_FUNCTION Real tension_scale(const History& h, int k) const {
-    if constexpr (Film) {
-      // Not formed (A = 0) or squeezed shut (A = -1, compression only): the fresh film's 1.
-      const Real a = h.film.aspect_ratio(k);
-      return a <= 0 ? Real(1) : film_scale(film, a);
-    } else {
+    if constexpr (Film)
+      return film_tension_scale(film, h.film.aspect_ratio(k));
+    else
       return 1;
-    }
+  }
+
+  // The normal update on a lane type (kernels/lane.hpp), the one source for the generic and
+  // the vector kernel: from the element state (f, uk) of the previous step, the overlap u0
+  // of the previous step and u of this one, and (film models) the film's aspect ratio after
+  // this step's film_advanced, the normal force and the element's new state.
+  template <class L>
+  struct Steps {  // the coefficients for dt in every lane
+    BurgersStepOf<L> compression, tension;
+  };
+  template <class L>
+  KOKKOS_FORCEINLINE_FUNCTION Steps<L> steps() const {
+    return {lanes_of<L>(compression_step), lanes_of<L>(tension_step)};
+  }
+  template <class L>
+  KOKKOS_FORCEINLINE_FUNCTION BurgersElementOf<L> element_step(const Steps<L>& c, L u, L u0, L f,
+                                                               L uk, L aspect_ratio) const {
+    return choose(
+        u > L(0),
+        [&] {
+          if constexpr (ElasticCompression) {
+            return BurgersElementOf<L>{L(ec) * u, L(0), L(0)};
+          } else {
+            // Each side's element starts relaxed when the contact enters that side.
+            L fc = select(u0 <= L(0), L(0), f), ukc = select(u0 <= L(0), L(0), uk);
+            burgers_advance(c.compression, u - lmax(u0, L(0)), fc, ukc);
+            return BurgersElementOf<L>{fc, fc, ukc};
+          }
+        },
+        [&] {
+          L ft = select(u0 > L(0), L(0), f), ukt = select(u0 > L(0), L(0), uk);
+          const L du = u - lmin(u0, L(0));
+          if constexpr (Film)
+            burgers_advance(scaled_step(c.tension, film_tension_scale(film, aspect_ratio)), du, ft,
+                            ukt);
+          else
+            burgers_advance(c.tension, du, ft, ukt);
+          return BurgersElementOf<L>{ft, ft, ukt};
+        });
   }
 
   KOKKOS_FORCEINLINE_FUNCTION Real update(const History& h, int k, Real u, Real) const {
     const Real u0 = h.u_prev(k);
     h.u_prev(k) = u;
-    if constexpr (Film) film_advance(film, h.film, k, -(u - u0));
-    Real f = h.f(k), uk = h.uk(k);
-    if (u > 0) {
-      if (u0 <= 0) f = uk = 0;
-      if constexpr (ElasticCompression) {
-        h.f(k) = h.uk(k) = 0;
-        return ec * u;
-      } else {
-        burgers_advance(compression_step, u - dmax(u0, Real(0)), f, uk);
-      }
-    } else {
-      if (u0 > 0) f = uk = 0;
-      const Real du = u - dmin(u0, Real(0));
-      if constexpr (Film)
-        burgers_advance(scaled_step(tension_step, tension_scale(h, k)), du, f, uk);
-      else
-        burgers_advance(tension_step, du, f, uk);
+    Real aspect_ratio = 0;
+    if constexpr (Film) {
+      const FilmStateOf<Real> film_now = film_advanced(
+          film, FilmStateOf<Real>{h.film.half_thickness(k), h.film.aspect_ratio(k)}, -(u - u0));
+      h.film.half_thickness(k) = film_now.half_thickness;
+      h.film.aspect_ratio(k) = aspect_ratio = film_now.aspect_ratio;
     }
-    h.f(k) = f;
-    h.uk(k) = uk;
-    return f;
+    const BurgersElementOf<Real> e =
+        element_step(steps<Real>(), u, u0, h.f(k), h.uk(k), aspect_ratio);
+    h.f(k) = e.f;
+    h.uk(k) = e.uk;
+    return e.force;
   }
 
   // An unbonded contact cannot pull: its element is relaxed at the current overlap.

@@ -31,6 +31,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
 
 foreach(backend IN LISTS DEM_BACKENDS)
   string(TOUPPER ${backend} BACKEND_UPPER)
@@ -122,7 +123,7 @@ function(dem_engine core exe kernels)
   target_include_directories(${core} PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src
                              ${CMAKE_BINARY_DIR}/generated)
   target_link_libraries(${core} PUBLIC ${kernels} tomlplusplus::tomlplusplus fmt::fmt
-                        Eigen3::Eigen HDF5::HDF5)
+                        Eigen3::Eigen HDF5::HDF5 nlohmann_json::nlohmann_json)
   target_compile_definitions(${core} PUBLIC DEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_executable(${exe} ${ARGN} drivers/dem.cpp)
   target_link_libraries(${exe} PRIVATE ${core} CLI11::CLI11)

@@ -2,7 +2,7 @@
 # bootstrap.sh -- install or reuse everything asphalt-dem needs to build and test.
 #
 #   1. Debian packages (compiler, cmake, HDF5, Eigen, GoogleTest, Google Benchmark,
-#      toml++, CLI11, fmt, Python plotting) are installed with apt when missing.
+#      toml++, CLI11, fmt, nlohmann-json, Python plotting) are installed with apt when missing.
 #   2. Kokkos with the OpenMP + Serial backends is built from the packages/kokkos folder
 #      of Debian's trilinos source package into a cache prefix outside the build tree
 #      ($ASPHALT_DEM_CACHE, default ~/.cache/asphalt-dem), so `rm -rf build` keeps it.
@@ -17,7 +17,7 @@ KOKKOS_PREFIX="$CACHE/kokkos-openmp"
 log() { echo "[bootstrap] $*" >&2; }
 
 PACKAGES=(g++ cmake make ninja-build pkg-config libhdf5-dev libeigen3-dev libgtest-dev
-  libgmock-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev libfmt-dev
+  libgmock-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   python3-matplotlib python3-h5py python3-numpy clang-format dpkg-dev xz-utils)
 
 apt_updated=0

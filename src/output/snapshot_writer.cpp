@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "output/history_writer.hpp"
-#include "output/json_writer.hpp"
+#include "output/json.hpp"
 #include "output/table_file.hpp"
 
 namespace dem {

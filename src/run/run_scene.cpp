@@ -97,8 +97,8 @@ RunCheckpoint stage_start_record(const Scene& scene, const Engine& engine,
   }
   for (const char* key : {"pack", "preparation", "contacts", "clumps", "specimen_file",
                           "specimen_engine_version", "specimen_preparation"})
-    if (const JsonValue* v = built.preparation.find(key))
-      start.summary.emplace_back(key, v->dump(-1));
+    if (const JsonValue* v = json_find(built.preparation, key))
+      start.summary.emplace_back(key, json_text(*v, -1));
   start.specimen_source = built.source;
   start.scene = show_scene(scene);
   start.engine_version = engine_version();
@@ -205,7 +205,7 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
                   main_steps, engine.timestep(), end.main_wall_s,
                   particle_steps_per_s(engine.ball_count(), main_steps, end.main_wall_s),
                   outcome.message));
-  say(results_table(*summary.find("results")));
+  say(results_table(*json_find(summary, "results")));
   outcome.summary = summary;
   return outcome;
 }
@@ -225,11 +225,11 @@ JsonValue prepare_scene(const Scene& scene, const RunOptions& opt) {
   SpecimenBuild built = build_specimen(scene, engine_setup(scene, backend), say);
   write_text_file_atomically(opt.out_dir + "/scene.toml", show_scene(scene));
   JsonValue summary = summary_header(scene, backend, built.engine->ball_count());
-  for (const auto& [key, value] : built.preparation.as_object()) summary[key] = value;
+  for (const auto& [key, value] : built.preparation.items()) summary[key] = value;
   summary["wall_time_s"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   write_specimen(opt.out_dir + "/specimen.h5", *built.engine, show_scene(scene),
-                 built.preparation.dump(), engine_version());
+                 json_text(built.preparation), engine_version());
   write_json_file_atomically(opt.out_dir + "/summary.json", summary);
   say(fmt::format("prepared: {}/specimen.h5 ({} balls)", opt.out_dir, built.engine->ball_count()));
   return summary;

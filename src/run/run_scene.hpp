@@ -7,7 +7,7 @@
 #include <string>
 
 #include "engine/backend.hpp"
-#include "output/json_writer.hpp"
+#include "output/json.hpp"
 #include "scene/scene.hpp"
 
 namespace dem {

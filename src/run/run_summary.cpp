@@ -14,27 +14,27 @@ std::string results_table(const JsonValue& results) {
   std::string out = "results:";
   auto row = [&](const char* label, const JsonValue* v, const char* unit) {
     if (!v) return;
-    const std::string text = v->dump(-1);
+    const std::string text = json_text(*v, -1);
     char* end = nullptr;
     const double x = std::strtod(text.c_str(), &end);
     out += end != text.c_str() ? fmt::format("\n  {:<28} {:>12.6g} {}", label, x, unit)
                                : fmt::format("\n  {:<28} {:>12} {}", label, text, unit);
   };
-  row("axial strain", results.find("axial_strain"), "");
-  row("radial strain", results.find("radial_strain"), "");
-  row("volumetric strain H", results.find("volumetric_strain"), "");
-  row("distortional strain E", results.find("distortional_strain"), "");
-  if (const JsonValue* s = results.find("dilation_gradient"))
-    row("dilation gradient s", s->find("slope"), "");
-  if (const JsonValue* m = results.find("moduli")) {
-    row("Young's modulus E", m->find("young_Pa"), "Pa");
-    row("Poisson's ratio", m->find("poisson"), "");
-    row("bulk modulus K", m->find("bulk_Pa"), "Pa");
-    row("mean-field K (Eq. 5.15)", m->find("mean_field_bulk_Pa"), "Pa");
+  row("axial strain", json_find(results, "axial_strain"), "");
+  row("radial strain", json_find(results, "radial_strain"), "");
+  row("volumetric strain H", json_find(results, "volumetric_strain"), "");
+  row("distortional strain E", json_find(results, "distortional_strain"), "");
+  if (const JsonValue* s = json_find(results, "dilation_gradient"))
+    row("dilation gradient s", json_find(*s, "slope"), "");
+  if (const JsonValue* m = json_find(results, "moduli")) {
+    row("Young's modulus E", json_find(*m, "young_Pa"), "Pa");
+    row("Poisson's ratio", json_find(*m, "poisson"), "");
+    row("bulk modulus K", json_find(*m, "bulk_Pa"), "Pa");
+    row("mean-field K (Eq. 5.15)", json_find(*m, "mean_field_bulk_Pa"), "Pa");
   }
-  row("coordination number", results.find("coordination_number"), "");
-  row("bonds intact", results.find("bonds_intact"), "");
-  row("bonds broken", results.find("bonds_broken"), "");
+  row("coordination number", json_find(results, "coordination_number"), "");
+  row("bonds intact", json_find(results, "bonds_intact"), "");
+  row("bonds broken", json_find(results, "bonds_broken"), "");
   return out;
 }
 
@@ -93,9 +93,9 @@ void add_stage_summary(JsonValue& summary, const Scene& scene, Engine& engine,
   summary["density_scale"] = scene.material.density_scale;
   summary["specimen_source"] = built.source;
   if (end.resumed)
-    for (const auto& [key, json] : start.summary) summary[key] = JsonValue::raw(json);
+    for (const auto& [key, json] : start.summary) summary[key] = parse_json(json);
   else
-    for (const auto& [key, json] : start.summary) summary[key] = *built.preparation.find(key);
+    for (const auto& [key, json] : start.summary) summary[key] = *json_find(built.preparation, key);
 
   const Measurements m = engine.measure();
   JsonValue results = JsonValue::object();

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "engine/engine.hpp"
-#include "output/json_writer.hpp"
+#include "output/json.hpp"
 #include "protocol/stage_runner.hpp"
 #include "run/checkpoint_file.hpp"
 #include "run/run_scene.hpp"

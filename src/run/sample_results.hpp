@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "engine/engine.hpp"
-#include "output/json_writer.hpp"
+#include "output/json.hpp"
 #include "run/sample_gauges.hpp"
 #include "scene/scene.hpp"
 

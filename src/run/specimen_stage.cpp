@@ -248,7 +248,7 @@ SpecimenBuild resume_specimen(const EngineSetup& setup, const RunCheckpoint& c) 
   b.engine = setup.engine(BallInput{c.start_x, c.engine.radius}, walls);
   if (!std::holds_alternative<LinearLaw>(setup.main_law)) b.engine->set_ball_law(setup.main_law);
   b.preparation = JsonValue::object();
-  for (const auto& [key, json] : c.summary) b.preparation[key] = JsonValue::raw(json);
+  for (const auto& [key, json] : c.summary) b.preparation[key] = parse_json(json);
   return b;
 }
 

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "engine/engine.hpp"
-#include "output/json_writer.hpp"
+#include "output/json.hpp"
 #include "output/specimen_file.hpp"
 #include "protocol/clump_specimen.hpp"
 #include "protocol/contact_stage.hpp"

@@ -8,8 +8,7 @@
 
 #include <filesystem>
 
-#include "output/json_reader.hpp"
-#include "output/json_writer.hpp"
+#include "output/json.hpp"
 #include "output/run_directory.hpp"
 #include "run/memory_budget.hpp"
 #include "run/precision.hpp"
@@ -60,7 +59,7 @@ std::string slug(const std::string& key, const std::string& value) {
 // The results of a member as CSV cells (JSON literals; empty where absent).
 std::string cell(const JsonValue* v) {
   if (!v || v->is_object() || v->is_array()) return "";
-  std::string s = v->dump(0);
+  std::string s = json_text(*v, 0);
   if (s.find(',') != std::string::npos) s = "\"" + s + "\"";
   return s;
 }

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "output/history_writer.hpp"
-#include "output/json_writer.hpp"
+#include "output/json.hpp"
 #include "run/tradeoff_metrics.hpp"
 
 namespace dem {
@@ -39,12 +39,12 @@ MemberHistory read_history(const std::string& run_dir) {
 
 std::optional<double> number_at(const JsonValue& j, std::initializer_list<std::string_view> path) {
   const JsonValue* v = json_at(j, path);
-  return v ? v->number() : std::nullopt;
+  return v ? json_number(*v) : std::nullopt;
 }
 
 std::string status_of(const SweepResult& r) {
   const JsonValue* v = json_at(r.outcome.summary, {"status"});
-  return v && v->string() ? *v->string() : "unknown";
+  return v && json_string(*v) ? *json_string(*v) : "unknown";
 }
 
 // Everything reported for one member.

@@ -1,11 +1,11 @@
-// output/json_reader: what json_writer writes reads back to the same value (dumped again
-// byte for byte), and malformed text names where it went wrong.
+// output/json.hpp: what the engine writes reads back to the same value (dumped again byte
+// for byte), and malformed text names where it went wrong.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 
-#include "output/json_reader.hpp"
+#include "output/json.hpp"
 
 namespace dem {
 namespace {
@@ -28,11 +28,11 @@ TEST(JsonReader, ReadsBackWhatTheWriterWrites) {
   results["list"] = list;
   v["results"] = results;
   for (const int indent : {2, -1}) {
-    const JsonValue back = parse_json(v.dump(indent));
-    EXPECT_EQ(back.dump(), v.dump());
-    EXPECT_EQ(*json_at(back, {"wall_time_s"})->number(), 0.1 + 0.2);
-    EXPECT_EQ(*json_at(back, {"results", "dilation_gradient", "slope"})->number(), 0.612);
-    EXPECT_EQ(*json_at(back, {"status"})->string(), "finished");
+    const JsonValue back = parse_json(json_text(v, indent));
+    EXPECT_EQ(json_text(back), json_text(v));
+    EXPECT_EQ(*json_number(*json_at(back, {"wall_time_s"})), 0.1 + 0.2);
+    EXPECT_EQ(*json_number(*json_at(back, {"results", "dilation_gradient", "slope"})), 0.612);
+    EXPECT_EQ(*json_string(*json_at(back, {"status"})), "finished");
   }
 }
 

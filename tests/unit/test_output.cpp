@@ -21,7 +21,7 @@
 #include <gtest/gtest.h>
 
 #include "output/history_writer.hpp"
-#include "output/json_writer.hpp"
+#include "output/json.hpp"
 #include "output/run_directory.hpp"
 
 namespace {
@@ -303,11 +303,11 @@ TEST(Json, DumpsNestedValuesInInsertionOrder) {
   v["steps"] = 1000;
   v["ok"] = true;
   v["none"] = nullptr;
-  v["walls"]["top"]["position"] = JsonValue::Array{0.0, 0.5, -2.0};
+  v["walls"]["top"]["position"] = JsonValue::array({0.0, 0.5, -2.0});
   v["empty_array"] = JsonValue::array();
   v["empty_object"] = JsonValue::object();
   v["steps"] = 2000;  // replaces in place, keeps the position
-  EXPECT_EQ(v.dump(),
+  EXPECT_EQ(dem::json_text(v),
             "{\n"
             "  \"name\": \"run\",\n"
             "  \"steps\": 2000,\n"
@@ -325,32 +325,40 @@ TEST(Json, DumpsNestedValuesInInsertionOrder) {
             "  \"empty_array\": [],\n"
             "  \"empty_object\": {}\n"
             "}");
-  EXPECT_EQ(JsonValue(JsonValue::Object{{"a", JsonValue::Array{1, "x"}}, {"b", false}}).dump(-1),
-            "{\"a\":[1,\"x\"],\"b\":false}");
+  EXPECT_EQ(
+      dem::json_text(JsonValue::object({{"a", JsonValue::array({1, "x"})}, {"b", false}}), -1),
+      "{\"a\":[1,\"x\"],\"b\":false}");
 }
 
 TEST(Json, EscapesStrings) {
   const JsonValue s("q\" b\\ s/ \n\r\t\b\f \x01\x1f \xc3\xa9");
-  EXPECT_EQ(s.dump(), "\"q\\\" b\\\\ s/ \\n\\r\\t\\b\\f \\u0001\\u001f \xc3\xa9\"");
+  EXPECT_EQ(dem::json_text(s), "\"q\\\" b\\\\ s/ \\n\\r\\t\\b\\f \\u0001\\u001f \xc3\xa9\"");
   JsonValue o;
   o["k\"ey"] = 1;
-  EXPECT_EQ(o.dump(-1), "{\"k\\\"ey\":1}");
+  EXPECT_EQ(dem::json_text(o, -1), "{\"k\\\"ey\":1}");
 }
 
 TEST(Json, NumbersRoundTrip) {
   for (const double d : {0.1, 1.0 / 3.0, 6.02214076e23, -1e-300, 5e-324, 1e21, 123456789.0}) {
-    const std::string text = JsonValue(d).dump();
+    const std::string text = dem::json_text(JsonValue(d));
     EXPECT_EQ(std::bit_cast<std::uint64_t>(std::strtod(text.c_str(), nullptr)),
               std::bit_cast<std::uint64_t>(d))
         << text;
     EXPECT_NE(text.find_first_of(".e"), std::string::npos) << text;  // stays a double
   }
-  EXPECT_EQ(JsonValue(1.0).dump(), "1.0");
-  EXPECT_EQ(JsonValue(std::nan("")).dump(), "null");
-  EXPECT_EQ(JsonValue(-std::numeric_limits<double>::infinity()).dump(), "null");
-  EXPECT_EQ(JsonValue(std::numeric_limits<std::int64_t>::min()).dump(), "-9223372036854775808");
-  EXPECT_EQ(JsonValue(std::uint64_t{9223372036854775807u}).dump(), "9223372036854775807");
-  EXPECT_THROW(JsonValue(std::uint64_t{9223372036854775808u}), std::out_of_range);
+  EXPECT_EQ(dem::json_text(JsonValue(1.0)), "1.0");
+  EXPECT_EQ(dem::json_text(JsonValue(std::nan(""))), "null");
+  EXPECT_EQ(dem::json_text(JsonValue(-std::numeric_limits<double>::infinity())), "null");
+  EXPECT_EQ(dem::json_text(JsonValue(std::numeric_limits<std::int64_t>::min())),
+            "-9223372036854775808");
+  EXPECT_EQ(dem::json_text(JsonValue(std::uint64_t{9223372036854775807u})), "9223372036854775807");
+  EXPECT_EQ(dem::json_text(JsonValue(std::uint64_t{18446744073709551615u})),
+            "18446744073709551615");
+}
+
+// A user's path or scene name need not be UTF-8: the summary is still written.
+TEST(Json, BytesThatAreNotUtf8AreWrittenAsReplacementCharacters) {
+  EXPECT_EQ(dem::json_text(JsonValue("run \xff\xfe")), "\"run \xef\xbf\xbd\xef\xbf\xbd\"");
 }
 
 TEST_F(OutputTest, JsonFileIsWrittenAtomically) {
@@ -359,7 +367,7 @@ TEST_F(OutputTest, JsonFileIsWrittenAtomically) {
   JsonValue v;
   v["final_porosity"] = 0.375;
   dem::write_json_file_atomically(path, v);
-  EXPECT_EQ(slurp(path), v.dump() + "\n");
+  EXPECT_EQ(slurp(path), dem::json_text(v) + "\n");
   EXPECT_FALSE(fs::exists(path + ".tmp"));
 
   const std::string bad = file("no/such/dir/summary.json");

@@ -297,13 +297,18 @@ CriticalStep BallContacts<Law>::critical_timestep(const ParticleViews& p, const 
                                                   const WallLaws<WallLaw>& wall_laws,
                                                   bool conservative, const WallReach& reach) {
   CriticalStep out;
-  with_backend(backend_, [&](auto exec) {
-    if constexpr (requires { Law::kRayleighTimestep; })
+  // The law's choice outside the generic lambda: nvcc 13 instantiates the discarded branch
+  // of an `if constexpr` inside one (then the Burgers laws have no shear_modulus).
+  if constexpr (requires { Law::kRayleighTimestep; }) {
+    with_backend(backend_, [&](auto exec) {
       out = rayleigh_timestep(exec, p, law_.shear_modulus, law_.poisson);
-    else
+    });
+  } else {
+    with_backend(backend_, [&](auto exec) {
       out =
           ::dem::critical_timestep(exec, p, set_, law_, box, walls, wall_laws, conservative, reach);
-  });
+    });
+  }
   return out;
 }
 

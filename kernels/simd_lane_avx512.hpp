@@ -49,6 +49,10 @@ inline auto choose(M8 m, const FA& if_true, const FB& if_false) {
 }
 inline D8 lsqrt(D8 x) { return _mm512_sqrt_pd(x.v); }
 
+// 3-vectors of eight lanes in the operator form of V3 (kernels/vec3.hpp).
+inline W3 operator-(W3 a, W3 b) { return sub(a, b); }
+inline W3 operator*(D8 s, W3 a) { return mul(s.v, a); }
+
 }  // namespace dem::simd
 DEM_AVX512_WARNINGS_ON
 

@@ -30,8 +30,7 @@ struct IsBurgersLaw<ComposedLaw<BurgersNormal<E, F>, BurgersShear, B>> : std::tr
 
 template <bool E, bool F, bool B>
 bool burgers_avx512_applies(const ComposedLaw<BurgersNormal<E, F>, BurgersShear, B>& law) {
-  // The frictional shear of unbonded contacts (bonds.unbonded_shear) has no fast path.
-  return (!F || law.normal.film.creep_exponent == 1) && law.shear.frictional_ks <= 0;
+  return !F || law.normal.film.creep_exponent == 1;
 }
 
 namespace simd {
@@ -79,6 +78,10 @@ void burgers_pair_forces_avx512(
   const auto normal_steps = normal_law.template steps<D8>();
   const BurgersStepOf<D8> shear_step = lanes_of<D8>(law.shear.step);
   const double mu = law.mu, removed_mu = law.bonds.removed_friction;
+  // bonds.unbonded_shear = "frictional": a linear spring instead of the Burgers element at
+  // every contact without an intact bond (BurgersShear::update_unbonded).
+  const bool frictional = law.shear.frictional_ks > 0;
+  const D8 frictional_ks_dt(law.shear.frictional_ks * dt);
   for_each_pair_block(exec, "pair_forces_burgers_avx512", count, balls.n, tail, [=](const int k0) {
     const __m512d zero = _mm512_setzero_pd();
     const PairBlock pb = pair_block(rows.first, rows.second, k0, balls.n);
@@ -123,8 +126,10 @@ void burgers_pair_forces_avx512(
 
     // BurgersShear::update: the element sees -u_s, du = -dt vs.
     const __m512d turn = mul(dot(g.spin, n), set1(dt));
-    W3 fs = rotate_into_plane(load_aos(sf + 3 * k0), n, turn);
-    W3 uks = rotate_into_plane(load_aos(suk + 3 * k0), n, turn);
+    const W3 fs_in_plane = rotate_into_plane(load_aos(sf + 3 * k0), n, turn);
+    const W3 uks_old = load_aos(suk + 3 * k0);
+    W3 fs = fs_in_plane;
+    W3 uks = rotate_into_plane(uks_old, n, turn);
     const W3 du_s = mul(set1(-dt), vs);
     const auto advance = [&](__m512d& f, __m512d& uk, __m512d du) {
       D8 f8 = f, uk8 = uk;
@@ -134,6 +139,12 @@ void burgers_pair_forces_avx512(
     advance(fs.x, uks.x, du_s.x);
     advance(fs.y, uks.y, du_s.y);
     advance(fs.z, uks.z, du_s.z);
+    // update_unbonded with the frictional spring: its Kelvin displacement is left as it was.
+    const __mmask8 spring = frictional ? static_cast<__mmask8>(~bonded) : 0;
+    if (spring) {
+      fs = blend(spring, fs, frictional_spring(fs_in_plane, vs, frictional_ks_dt));
+      uks = blend(spring, uks, uks_old);
+    }
     const D8 ft2 = dot(fs, fs);  // |Fs|^2, for the bond's shear check and the slip
 
     if constexpr (B) {

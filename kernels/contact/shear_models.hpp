@@ -54,6 +54,14 @@ struct LinearShear {
   }
 };
 
+// The linear shear spring of a contact without an intact bond under
+// bonds.unbonded_shear = "frictional" (SPEC 11): dFs = -Ks vs dt on the force carried into
+// the current plane. On lanes: V3 with Real, or simd::W3 with D8 (the AVX-512 kernel).
+template <class V, class L>
+KOKKOS_FORCEINLINE_FUNCTION V frictional_spring(V f_in_plane, V vs, L ks_dt) {
+  return f_in_plane - ks_dt * vs;
+}
+
 struct BurgersShear {
   BurgersParams params;
   BurgersStep step;  // coefficients for dt, set by prepare()
@@ -102,7 +110,8 @@ struct BurgersShear {
   KOKKOS_FORCEINLINE_FUNCTION V3 update_unbonded(const History& h, int k, const ContactGeometry& g,
                                                  V3 vs, Real dt) const {
     if (frictional_ks <= 0) return update(h, k, g, vs, dt);
-    const V3 f = rotate_into_plane(load3(h.f, k), g.n, g.spin, dt) - (frictional_ks * dt) * vs;
+    const V3 f = frictional_spring(rotate_into_plane(load3(h.f, k), g.n, g.spin, dt), vs,
+                                   frictional_ks * dt);
     store3(h.f, k, f);
     return f;
   }

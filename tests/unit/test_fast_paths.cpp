@@ -199,8 +199,11 @@ TEST(FastPaths, LinearPairKernelIsBitIdenticalToTheGenericKernel) {
 enum class Strengths { unbreakable, drawn, fixed };
 
 // Each element's parameters of the 1,000-ball bench scene (configs/bench/burgers_bonded_1k.toml).
+// frictional_ks > 0: bonds.unbonded_shear = "frictional" (a linear spring in shear at every
+// contact without an intact bond).
 template <bool E, bool F, bool B>
-BurgersLaw<E, F, B> bench_burgers_law(Strengths strengths, int capacity, Real dt) {
+BurgersLaw<E, F, B> bench_burgers_law(Strengths strengths, int capacity, Real dt,
+                                      Real frictional_ks = 0) {
   const bool breakable = strengths != Strengths::unbreakable;
   const Real inf = std::numeric_limits<Real>::infinity();
   BurgersLaw<E, F, B> law;
@@ -208,6 +211,7 @@ BurgersLaw<E, F, B> bench_burgers_law(Strengths strengths, int capacity, Real dt
   law.normal.ec = 1e6;
   law.normal.tension = {1e6, 1e7, 1e6, 5e6};
   law.shear.params = {1e5, 1e6, 1e5, 5e5};
+  law.shear.frictional_ks = frictional_ks;
   law.mu = 0.5;
   law.bonds.removed_friction = 0.3;
   law.bonds.bond_new_contacts = breakable;
@@ -272,14 +276,14 @@ std::vector<std::pair<std::string, std::vector<char>>> history_bytes(const Histo
 
 // The fast and the generic Burgers kernel from the same state; returns the breaks logged.
 template <bool E, bool F, bool B>
-int compare_burgers_kernels(const PairScene& ps, Strengths strengths) {
+int compare_burgers_kernels(const PairScene& ps, Strengths strengths, Real frictional_ks = 0) {
   const bool breakable = strengths != Strengths::unbreakable;
   using Law = BurgersLaw<E, F, B>;
   const int count = ps.pairs.count;
   const Real dt = 1e-7;
   Kokkos::DefaultExecutionSpace exec;
-  const Law fast_law = bench_burgers_law<E, F, B>(strengths, count, dt);
-  const Law generic_law = bench_burgers_law<E, F, B>(strengths, count, dt);
+  const Law fast_law = bench_burgers_law<E, F, B>(strengths, count, dt, frictional_ks);
+  const Law generic_law = bench_burgers_law<E, F, B>(strengths, count, dt, frictional_ks);
   ContactSet<Law> fast, generic;
   fast.pairs = generic.pairs = ps.pairs;
   fast.reverse = generic.reverse = ps.reverse;
@@ -322,14 +326,16 @@ int compare_burgers_kernels(const PairScene& ps, Strengths strengths) {
 }
 
 template <bool E, bool F, bool B>
-void compare_burgers_kernels_both_ways(const PairScene& ps) {
-  SCOPED_TRACE(::testing::Message() << "BurgersLaw<" << E << ", " << F << ", " << B << ">");
-  const int unbreakable_breaks = compare_burgers_kernels<E, F, B>(ps, Strengths::unbreakable);
+void compare_burgers_kernels_both_ways(const PairScene& ps, Real frictional_ks = 0) {
+  SCOPED_TRACE(::testing::Message() << "BurgersLaw<" << E << ", " << F << ", " << B
+                                    << ">, frictional Ks " << frictional_ks);
+  const int unbreakable_breaks =
+      compare_burgers_kernels<E, F, B>(ps, Strengths::unbreakable, frictional_ks);
   EXPECT_EQ(unbreakable_breaks, 0);
   if (B) {
-    const int drawn_breaks = compare_burgers_kernels<E, F, B>(ps, Strengths::drawn);
+    const int drawn_breaks = compare_burgers_kernels<E, F, B>(ps, Strengths::drawn, frictional_ks);
     EXPECT_GT(drawn_breaks, 0);
-    const int fixed_breaks = compare_burgers_kernels<E, F, B>(ps, Strengths::fixed);
+    const int fixed_breaks = compare_burgers_kernels<E, F, B>(ps, Strengths::fixed, frictional_ks);
     EXPECT_GT(fixed_breaks, 0);
   }
 }
@@ -348,6 +354,23 @@ TEST(FastPaths, BurgersPairKernelIsBitIdenticalToTheGenericKernel) {
   compare_burgers_kernels_both_ways<false, false, true>(ps);
   compare_burgers_kernels_both_ways<true, false, false>(ps);
   compare_burgers_kernels_both_ways<false, false, false>(ps);
+}
+
+// bonds.unbonded_shear = "frictional" (SPEC 11): the contacts without an intact bond take a
+// linear shear spring, in the fast path too (lanes masked by the bond state).
+TEST(FastPaths, BurgersPairKernelWithFrictionalUnbondedShearIsBitIdenticalToTheGenericKernel) {
+  const Scene scene = damped_periodic_scene();
+  Engine e(engine_settings(scene, default_backend()), random_pack(pack_request(scene)), {});
+  grow_and_settle(e, scene);
+  std::vector<int> order = identity_order(e.ball_count());
+  Rng rng(12);
+  const PairScene ps = pair_scene(e, scene, order, rng);
+  const Real ks = 2e5;  // N/m, of the order of the shear Maxwell spring
+  compare_burgers_kernels_both_ways<true, true, true>(ps, ks);
+  compare_burgers_kernels_both_ways<false, true, true>(ps, ks);
+  compare_burgers_kernels_both_ways<true, false, true>(ps, ks);
+  compare_burgers_kernels_both_ways<false, false, true>(ps, ks);
+  compare_burgers_kernels_both_ways<false, false, false>(ps, ks);
 }
 
 // The settled box tiled 3 x 3 x 4, at least kStealMinBalls balls: the fast kernels split it by

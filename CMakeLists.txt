@@ -99,12 +99,13 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DI
 file(READ ${CMAKE_SOURCE_DIR}/configs/default.toml DEM_DEFAULT_SCENE_TOML)
 configure_file(src/scene/default_scene.cpp.in ${CMAKE_BINARY_DIR}/generated/default_scene.cpp @ONLY)
 find_package(Git QUIET)
-set(DEM_GIT_DESCRIBE "unknown")
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                  OUTPUT_VARIABLE DEM_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-endif()
-configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/dem_version.hpp @ONLY)
+# The commit a binary is built from (`dem info`, summary.json): re-read at every build.
+set(DEM_VERSION_ARGS -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${CMAKE_BINARY_DIR}/generated/dem_version.hpp
+    -DPROJECT_VERSION=${PROJECT_VERSION} -DGIT_EXECUTABLE=${GIT_EXECUTABLE})
+execute_process(COMMAND ${CMAKE_COMMAND} ${DEM_VERSION_ARGS} -P ${CMAKE_SOURCE_DIR}/cmake/dem_version.cmake)
+add_custom_target(dem_version COMMAND ${CMAKE_COMMAND} ${DEM_VERSION_ARGS} -P
+                  ${CMAKE_SOURCE_DIR}/cmake/dem_version.cmake
+                  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/dem_version.hpp VERBATIM)
 
 add_library(dem_kernels INTERFACE)
 target_include_directories(dem_kernels INTERFACE ${CMAKE_SOURCE_DIR})
@@ -120,6 +121,7 @@ endif()
 # The engine library and the `dem` executable on it; `kernels` carries the precision.
 function(dem_engine core exe kernels)
   add_library(${core} STATIC ${ARGN} ${DEM_SOURCES} ${CMAKE_BINARY_DIR}/generated/default_scene.cpp)
+  add_dependencies(${core} dem_version)
   target_include_directories(${core} PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src
                              ${CMAKE_BINARY_DIR}/generated)
   target_link_libraries(${core} PUBLIC ${kernels} tomlplusplus::tomlplusplus fmt::fmt

@@ -340,13 +340,18 @@ void compare_burgers_kernels_both_ways(const PairScene& ps, Real frictional_ks =
   }
 }
 
-TEST(FastPaths, BurgersPairKernelIsBitIdenticalToTheGenericKernel) {
+// The settled periodic pack's pairs, with drawn velocities: the Burgers comparisons' scene.
+PairScene burgers_pair_scene() {
   const Scene scene = damped_periodic_scene();
   Engine e(engine_settings(scene, default_backend()), random_pack(pack_request(scene)), {});
   grow_and_settle(e, scene);
   std::vector<int> order = identity_order(e.ball_count());
   Rng rng(12);
-  const PairScene ps = pair_scene(e, scene, order, rng);
+  return pair_scene(e, scene, order, rng);
+}
+
+TEST(FastPaths, BurgersPairKernelIsBitIdenticalToTheGenericKernel) {
+  const PairScene ps = burgers_pair_scene();
   ASSERT_GT(ps.pairs.count % 8, 0) << "the pair list should leave a tail after blocks of 8";
   compare_burgers_kernels_both_ways<true, true, true>(ps);
   compare_burgers_kernels_both_ways<false, true, true>(ps);
@@ -359,12 +364,7 @@ TEST(FastPaths, BurgersPairKernelIsBitIdenticalToTheGenericKernel) {
 // bonds.unbonded_shear = "frictional" (SPEC 11): the contacts without an intact bond take a
 // linear shear spring, in the fast path too (lanes masked by the bond state).
 TEST(FastPaths, BurgersPairKernelWithFrictionalUnbondedShearIsBitIdenticalToTheGenericKernel) {
-  const Scene scene = damped_periodic_scene();
-  Engine e(engine_settings(scene, default_backend()), random_pack(pack_request(scene)), {});
-  grow_and_settle(e, scene);
-  std::vector<int> order = identity_order(e.ball_count());
-  Rng rng(12);
-  const PairScene ps = pair_scene(e, scene, order, rng);
+  const PairScene ps = burgers_pair_scene();
   const Real ks = 2e5;  // N/m, of the order of the shear Maxwell spring
   compare_burgers_kernels_both_ways<true, true, true>(ps, ks);
   compare_burgers_kernels_both_ways<false, true, true>(ps, ks);

@@ -154,12 +154,15 @@ EXPERIMENTS = _experiments()
 BY_ID = {e.id: e for e in EXPERIMENTS}
 
 # Smoke tier: specimen size factors (pack.scale, cube = ball-count factor) to about
-# 100-400 balls, and preparation limits that small packs meet quickly.
+# 100-400 balls, and preparation limits that small packs meet quickly. E specimens get
+# more radius reductions: at contact-level stiffness the 219-ball e1_n6000 pack needs 110
+# to relax its isotropic stress to 100 Pa (the default 60 stopped it at 31 kPa, so the
+# smoke tier had no E3).
 SMOKE_SCALE = {"e1_n300": 0.7, "e1_n1000": 0.6, "e1_n3000": 0.5, "e1_n4500": 0.36,
                "e1_n6000": 0.33, "e1_n12000": 0.25, "v11_n6000": 0.35, "v4_breakage": 0.55,
                "t1": 0.55, "t2": 0.55, "f1_bonds100": 0.6, "f2": 0.35, "c1": 0.55}
 SMOKE_PREPARE = {"E": ["prepare.equilibrium_ratio=1e-3", "prepare.max_loose_fraction=0.05",
-                       "prepare.max_enlarge_rounds=40"],
+                       "prepare.max_enlarge_rounds=40", "prepare.max_reductions=200"],
                  "V": ["prepare.max_loose_fraction=0.05", "prepare.max_enlarge_rounds=40"],
                  "T": ["prepare.max_loose_fraction=0.05", "prepare.max_enlarge_rounds=40"]}
 SMOKE_SEEDS = [1, 2]

@@ -126,7 +126,8 @@ struct ComposedLaw {
                              : shear.update_unbonded(h.s, k, g, vs, dt);
     if constexpr (Bonds) {
       if (state == kBonded) {
-        if (breaks_in_tension(fn, h.b.normal_strength(k, bonds.strength))) {
+        // fn < 0 first: the strength (a per-bond array when drawn) is read only in tension.
+        if (fn < 0 && breaks_in_tension(fn, h.b.normal_strength(k, bonds.strength))) {
           h.b.state(k) = kBroken;
           record_break(bonds, g.gi, g.gj, g.point.x, g.point.y, g.point.z, kTensileBreak);
           release(h, k);

@@ -18,6 +18,7 @@
 #include "run/tradeoff.hpp"
 #include "scene/load_scene.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/scene_reference.hpp"
 #include "scene/show_scene.hpp"
 
 namespace {
@@ -128,7 +129,14 @@ int main(int argc, char** argv) {
   auto* cmd_show = app.add_subcommand("show", "print the resolved scene with defaults and units");
   cmd_show->add_option("scene", scene_path, "scene file (TOML; default: the embedded scene)")
       ->check(CLI::ExistingFile);
-  cmd_show->add_option("--set", overrides, "override a scene key: key.path=value");
+  auto* show_set = cmd_show->add_option("--set", overrides, "override a scene key: key.path=value");
+  bool show_keys = false;
+  cmd_show
+      ->add_flag("--keys", show_keys,
+                 "print the key tables of every scene table instead (markdown, as in "
+                 "docs/scene-reference.md)")
+      ->excludes(show_set)
+      ->excludes("scene");
 
   try {
     app.parse(argc, argv);
@@ -143,6 +151,11 @@ int main(int argc, char** argv) {
     if (*cmd_check) {
       const dem::Scene scene = load(scene_path, overrides);
       fmt::print("{}: ok ({} walls)\n", scene.source, scene.walls.size());
+      return 0;
+    }
+    if (*cmd_show && show_keys) {
+      for (const dem::SceneKeyTable& t : dem::scene_key_tables())
+        fmt::print("<!-- keys: {} -->\n{}<!-- /keys -->\n\n", t.id, t.markdown);
       return 0;
     }
     if (*cmd_show) {

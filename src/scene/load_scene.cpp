@@ -19,9 +19,11 @@
 
 #include "scene/ball_file.hpp"
 #include "scene/default_scene.hpp"
+#include "scene/read_keys.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_extends.hpp"
 #include "scene/scene_overrides.hpp"
+#include "scene/scene_schema.hpp"
 #include "scene/table_reader.hpp"
 
 namespace dem {
@@ -30,27 +32,14 @@ namespace {
 using scene_detail::apply_override;
 using scene_detail::describe;
 using scene_detail::in_quotes;
-using scene_detail::kFinite;
-using scene_detail::kNonNegative;
-using scene_detail::kNonNegativeOrInf;
-using scene_detail::kPositive;
-using scene_detail::kUnitAboveZero;
-using scene_detail::kUnitBelowOne;
-using scene_detail::kUnitClosed;
-using scene_detail::kUnitOpen;
 using scene_detail::overrides_key;
-using scene_detail::Range;
+using scene_detail::read_key;
+using scene_detail::read_keys;
 using scene_detail::TableReader;
 using scene_detail::vector_text;
 using scene_detail::with_override_note;
 
 // ------------------------------------------------------------------------------- sections
-
-// Bounds of counts held in an int; a larger value is refused, not cut down.
-constexpr std::int64_t kMaxReleaseStages = 1000;
-constexpr std::int64_t kMaxPrepareRounds = 1 << 20;
-// Far above the 4 contacts per ball that step 6 of the preparation asks for (SPEC 7).
-constexpr std::int64_t kMaxMinContacts = 64;
 
 const toml::table* section(const std::string& file, const toml::table& root, const char* name) {
   const toml::node* n = root.get(name);
@@ -62,27 +51,7 @@ const toml::table* section(const std::string& file, const toml::table& root, con
 RunSettings read_run(const std::string& file, const toml::table& root) {
   RunSettings s;
   TableReader r(file, "run", section(file, root, "run"));
-  r.name("name", s.name);
-  r.choice("protocol", s.protocol, {"compress", "cycle"});
-  r.integer("steps", s.steps, 0);
-  r.number("time", s.time, kNonNegative);
-  r.number("max_axial_strain", s.max_axial_strain, kUnitBelowOne);
-  r.integer("history_every", s.history_every, 1);
-  r.integer("snapshot_every", s.snapshot_every, 0);
-  r.number("max_kinetic_growth", s.max_kinetic_growth, kNonNegative);
-  r.choice("guard", s.guard, {"stop", "warn"});
-  r.optional_choice("precision", s.precision, {"double", "float"});
-  r.number("max_overlap", s.max_overlap, kNonNegative);
-  r.number("max_burgers_step", s.max_burgers_step, kNonNegative);
-  r.integer("servo_every", s.servo_every, 1);
-  r.number("gauge_thickness", s.gauge_thickness, kUnitAboveZero);
-  r.number("max_strain_rate", s.max_strain_rate, kNonNegative);
-  r.number("failure_rate_ratio", s.failure_rate_ratio, kNonNegative);
-  r.integer("failure_window", s.failure_window, 1);
-  r.number("deviator_stress", s.deviator_stress, kNonNegative);
-  r.number("stress_ratio", s.stress_ratio, kNonNegative);
-  r.choice("backend", s.backend, {"default", "serial", "openmp", "cuda"});
-  r.seed("seed", s.seed);
+  read_keys(r, s, scene_schema::run_schema());
   r.finish("[run]");
   if (s.steps == 0 && s.time == 0.0 && s.max_axial_strain == 0.0)
     throw SceneError(
@@ -92,30 +61,12 @@ RunSettings read_run(const std::string& file, const toml::table& root) {
   return s;
 }
 
-constexpr Range kPoisson{0.0, 0.5, false, true};  // [0, 0.5)
-
 // The stiffness keys of the linear and Burgers models, or the elastic constants of
 // "hertz-mindlin": a key of the other kind is rejected rather than ignored.
 MaterialSettings read_material(const std::string& file, const toml::table& root, bool hertz) {
   MaterialSettings s;
   TableReader r(file, "material", section(file, root, "material"));
-  r.number("radius", s.radius, kPositive);
-  r.number("radius_spread", s.radius_spread, kUnitBelowOne);
-  r.number("density", s.density, kPositive);
-  r.number("density_scale", s.density_scale, kPositive);
-  if (hertz) {
-    if (!r.has("youngs_modulus"))
-      r.fail("youngs_modulus", "a number > 0 (Pa) for contact.model = \"hertz-mindlin\"",
-             "no value");
-    r.number("youngs_modulus", s.youngs_modulus, kPositive);
-    r.number("poisson_ratio", s.poisson_ratio, kPoisson);
-    r.number("restitution", s.restitution, kUnitAboveZero);
-  } else {
-    r.number("kn", s.kn, kPositive);
-    r.optional_number("kt", s.kt, kPositive);  // unset: Kt = kn
-    r.number("ks", s.ks, kNonNegative);
-  }
-  r.number("friction", s.friction, kNonNegative);
+  read_keys(r, s, scene_schema::material_schema(), {.hertz = hertz});
   r.finish(hertz ? "[material] with contact.model = \"hertz-mindlin\"" : "[material]");
   return s;
 }
@@ -125,12 +76,7 @@ BurgersSet read_burgers_set(const std::string& file, const std::string& path,
   BurgersSet b;
   if (!table) return b;
   TableReader r(file, path, table);
-  for (auto [key, out] : {std::pair{"km", &b.km}, {"cm", &b.cm}, {"kk", &b.kk}, {"ck", &b.ck}}) {
-    if (!r.has(key))
-      throw SceneError(file, path + "." + key, "a number > 0 (all of km, cm, kk, ck are needed)",
-                       "no value");
-    r.number(key, *out, kPositive);
-  }
+  read_keys(r, b, scene_schema::burgers_set_schema());
   r.finish("[" + path + "] (km, cm, kk, ck)");
   b.given = true;
   return b;
@@ -143,7 +89,7 @@ BurgersSettings read_burgers(const std::string& file, const toml::table* table,
   b.compression = read_burgers_set(file, "contact.burgers.compression", r.table("compression"));
   b.tension = read_burgers_set(file, "contact.burgers.tension", r.table("tension"));
   b.shear = read_burgers_set(file, "contact.burgers.shear", r.table("shear"));
-  r.number("compression_stiffness", b.compression_stiffness, kNonNegative);
+  read_keys(r, b, scene_schema::burgers_schema());
   r.finish("[contact.burgers]");
   if (model == "linear" || model == "hertz-mindlin") {
     if (table)
@@ -181,11 +127,7 @@ BurgersSettings read_burgers(const std::string& file, const toml::table* table,
 FilmSettings read_film(const std::string& file, const toml::table* table) {
   FilmSettings f;
   TableReader r(file, "contact.film", table);
-  r.boolean("enabled", f.enabled);
-  r.number("half_thickness", f.half_thickness, kPositive);
-  r.number("aspect_ratio", f.aspect_ratio, kPositive);
-  r.number("a0", f.a0, kPositive);
-  r.number("creep_exponent", f.creep_exponent, kPositive);
+  read_keys(r, f, scene_schema::film_schema());
   r.finish("[contact.film]");
   return f;
 }
@@ -193,10 +135,7 @@ FilmSettings read_film(const std::string& file, const toml::table* table) {
 ContactSettings read_contact(const std::string& file, const toml::table& root) {
   ContactSettings s;
   TableReader r(file, "contact", section(file, root, "contact"));
-  r.choice("model", s.model, {"linear", "burgers", "burgers-modified", "hertz-mindlin"});
-  r.choice("stiffness", s.stiffness, {"series", "contact"});
-  r.number("normal_damping", s.normal_damping, kUnitClosed);
-  r.number("shear_damping", s.shear_damping, kUnitClosed);
+  read_keys(r, s, scene_schema::contact_schema());
   s.burgers = read_burgers(file, r.table("burgers"), s.model);
   s.film = read_film(file, r.table("film"));
   r.finish("[contact]");
@@ -212,20 +151,9 @@ ContactSettings read_contact(const std::string& file, const toml::table& root) {
 BondSettings read_bonds(const std::string& file, const toml::table& root) {
   BondSettings s;
   TableReader r(file, "bonds", section(file, root, "bonds"));
-  r.boolean("enabled", s.enabled);
   const bool direct_n = r.has("normal_strength"), grain_n = r.has("grain_normal_strength");
   const bool direct_s = r.has("shear_strength"), grain_s = r.has("grain_shear_strength");
-  r.number("normal_strength", s.normal_strength, kNonNegativeOrInf);
-  r.number("shear_strength", s.shear_strength, kNonNegativeOrInf);
-  r.number("grain_normal_strength", s.grain_normal_strength, kNonNegativeOrInf);
-  r.number("grain_shear_strength", s.grain_shear_strength, kNonNegativeOrInf);
-  r.number("normal_strength_sd", s.normal_strength_sd, kNonNegative);
-  r.number("shear_strength_sd", s.shear_strength_sd, kNonNegative);
-  r.seed("seed", s.seed);
-  r.boolean("bond_new_contacts", s.bond_new_contacts);
-  r.number("remove_fraction", s.remove_fraction, kUnitClosed);
-  r.optional_number("removed_friction", s.removed_friction, kNonNegative);
-  r.choice("unbonded_shear", s.unbonded_shear, {"burgers", "frictional"});
+  read_keys(r, s, scene_schema::bond_schema());
   r.finish("[bonds]");
   if (!s.enabled) return s;
   auto one_of = [&](bool direct, bool grain, const char* d, const char* g) {
@@ -242,8 +170,7 @@ BondSettings read_bonds(const std::string& file, const toml::table& root) {
 MotionSettings read_motion(const std::string& file, const toml::table& root) {
   MotionSettings s;
   TableReader r(file, "motion", section(file, root, "motion"));
-  r.vector("gravity", s.gravity);
-  r.number("local_damping", s.local_damping, kUnitBelowOne);
+  read_keys(r, s, scene_schema::motion_schema());
   r.finish("[motion]");
   return s;
 }
@@ -251,9 +178,7 @@ MotionSettings read_motion(const std::string& file, const toml::table& root) {
 TimestepSettings read_timestep(const std::string& file, const toml::table& root) {
   TimestepSettings s;
   TableReader r(file, "timestep", section(file, root, "timestep"));
-  r.number("safety", s.safety, kUnitAboveZero);
-  r.number("fixed", s.fixed, kNonNegative);
-  r.integer("update_every", s.update_every, 0);
+  read_keys(r, s, scene_schema::timestep_schema());
   r.finish("[timestep]");
   return s;
 }
@@ -261,7 +186,7 @@ TimestepSettings read_timestep(const std::string& file, const toml::table& root)
 NeighbourSettings read_neighbour(const std::string& file, const toml::table& root) {
   NeighbourSettings s;
   TableReader r(file, "neighbour", section(file, root, "neighbour"));
-  r.number("skin", s.skin, kPositive);
+  read_keys(r, s, scene_schema::neighbour_schema());
   r.finish("[neighbour]");
   return s;
 }
@@ -269,10 +194,7 @@ NeighbourSettings read_neighbour(const std::string& file, const toml::table& roo
 DomainSettings read_domain(const std::string& file, const toml::table& root) {
   DomainSettings s;
   TableReader r(file, "domain", section(file, root, "domain"));
-  r.flags("periodic", s.periodic);
-  r.vector("lo", s.lo);
-  r.vector("hi", s.hi);
-  r.vector("strain_rate", s.strain_rate);
+  read_keys(r, s, scene_schema::domain_schema());
   r.finish("[domain]");
   for (int a = 0; a < 3; ++a) {
     const char axis = "xyz"[a];
@@ -292,25 +214,15 @@ PackSettings read_pack(const std::string& file, const toml::table& root,
   PackSettings s;
   const toml::table* table = section(file, root, "pack");
   TableReader r(file, "pack", table);
-  if (r.has("file")) {  // placed balls: none of the packing keys applies
-    r.name("file", s.file);
+  const bool ball_file = r.has("file");
+  read_keys(r, s, scene_schema::pack_schema(), {.ball_file = ball_file});
+  if (ball_file) {  // placed balls: none of the packing keys applies
     for (auto&& [k, v] : *table)
       if (k.str() != "file")
         r.fail(k.str(), "no other [pack] key beside pack.file (the balls are read, not packed)",
                describe(v));
     return s;
   }
-  r.choice("region", s.region, {"cylinder", "box"});
-  r.number("porosity", s.porosity, kUnitOpen);
-  r.integer("count", s.count, 0);
-  r.number("height", s.height, kPositive);
-  r.number("diameter", s.diameter, kPositive);
-  r.number("initial_radius_fraction", s.initial_radius_fraction, kUnitAboveZero);
-  r.integer("grow_steps", s.grow_steps, 0);
-  r.integer("settle_steps", s.settle_steps, 0);
-  r.number("local_damping", s.local_damping, kUnitBelowOne);
-  r.counts("tile", s.tile);
-  r.number("scale", s.scale, kPositive);
   r.finish("[pack]");
   const bool all_periodic = domain.periodic[0] && domain.periodic[1] && domain.periodic[2];
   if (s.region == "box" && !all_periodic)
@@ -326,18 +238,7 @@ PackSettings read_pack(const std::string& file, const toml::table& root,
 ClumpSettings read_clumps(const std::string& file, const toml::table& root) {
   ClumpSettings s;
   TableReader r(file, "clumps", section(file, root, "clumps"));
-  r.boolean("enabled", s.enabled);
-  r.number("size_ratio", s.size_ratio, kUnitAboveZero);
-  r.number("volume_factor", s.volume_factor, kPositive);
-  r.seed("seed", s.seed);
-  r.number("compaction_stress", s.compaction_stress, kPositive);
-  r.number("release_stress", s.release_stress, kPositive);
-  std::int64_t stages = s.release_stages;
-  r.integer("release_stages", stages, 1, kMaxReleaseStages);
-  s.release_stages = static_cast<int>(stages);
-  r.integer("max_stage_steps", s.max_stage_steps, 1);
-  r.number("height_to_diameter", s.height_to_diameter, kNonNegative);
-  r.name("top_wall", s.top_wall);
+  read_keys(r, s, scene_schema::clump_schema());
   r.finish("[clumps]");
   return s;
 }
@@ -347,24 +248,7 @@ ClumpSettings read_clumps(const std::string& file, const toml::table& root) {
 PrepareSettings read_prepare(const std::string& file, const toml::table& root) {
   PrepareSettings s;
   TableReader r(file, "prepare", section(file, root, "prepare"));
-  r.boolean("enabled", s.enabled);
-  r.number("target_stress", s.target_stress, kNonNegative);
-  r.number("equilibrium_ratio", s.equilibrium_ratio, kPositive);
-  r.integer("check_every", s.check_every, 1);
-  r.integer("max_settle_steps", s.max_settle_steps, 1);
-  std::int64_t reductions = s.max_reductions, contacts = s.min_contacts,
-               rounds = s.max_enlarge_rounds;
-  r.integer("max_reductions", reductions, 0, kMaxPrepareRounds);
-  r.integer("min_contacts", contacts, 0, kMaxMinContacts);
-  r.integer("max_enlarge_rounds", rounds, 0, kMaxPrepareRounds);
-  s.max_reductions = static_cast<int>(reductions);
-  s.min_contacts = static_cast<int>(contacts);
-  s.max_enlarge_rounds = static_cast<int>(rounds);
-  r.number("enlarge_factor", s.enlarge_factor, {1.0, 2.0, true, false});
-  r.number("max_loose_fraction", s.max_loose_fraction, {0.0, 1.0, false, false});
-  r.choice("finish", s.finish, {"remove-lateral", "isotropic-servo", "none"});
-  r.name("lateral_wall", s.lateral_wall);
-  r.number("confining_stress", s.confining_stress, kNonNegative);
+  read_keys(r, s, scene_schema::prepare_schema());
   r.finish("[prepare]");
   if (s.enabled && s.finish == "isotropic-servo" && !(s.confining_stress > 0))
     throw SceneError(file, "prepare.confining_stress",
@@ -379,25 +263,9 @@ WallSettings read_wall(const std::string& file, const toml::node& node, std::siz
   if (!node.is_table()) throw SceneError(file, path, "a table ([[wall]] entry)", describe(node));
   WallSettings w;
   TableReader r(file, path, node.as_table());
-  r.name("name", w.name);
-  r.choice("type", w.type, {"platen", "cylinder"});
+  read_key(r, w, scene_schema::wall_schema(), "type");  // the type decides the other keys
   const bool platen = w.type == "platen";
-  r.vector("point", w.point);
-  if (platen) r.vector("normal", w.normal);  // a cylinder's axis is z
-  r.number("radius", w.radius, kPositive);
-  if (!platen) r.number("height", w.height, kNonNegative);
-  if (hertz) {
-    r.optional_number("youngs_modulus", w.youngs_modulus, kPositive);
-    r.optional_number("poisson_ratio", w.poisson_ratio, kPoisson);
-  } else {
-    r.number("kn", w.kn, kPositive);
-    r.number("ks", w.ks, kNonNegative);
-  }
-  r.number("friction", w.friction, kNonNegative);
-  if (platen) r.vector("velocity", w.velocity);
-  if (!platen) r.number("radial_velocity", w.radial_velocity, kFinite);
-  r.integer("remove_at_step", w.remove_at_step, -1);
-  r.optional_number("servo_stress", w.servo_stress, kNonNegative);
+  read_keys(r, w, scene_schema::wall_schema(), {.hertz = hertz, .platen = platen});
   // The servo gain (SPEC 6) is made of the wall's linear stiffness kn.
   if (hertz && w.servo_stress)
     r.fail("servo_stress",
@@ -409,8 +277,6 @@ WallSettings read_wall(const std::string& file, const toml::node& node, std::siz
     r.fail(platen ? "velocity" : "radial_velocity",
            "no prescribed motion on a servo-controlled wall (servo_stress is set)",
            platen ? vector_text(w.velocity) : fmt::format("{}", w.radial_velocity));
-  r.number("servo_relaxation", w.servo_relaxation, kUnitAboveZero);
-  r.number("servo_max_speed", w.servo_max_speed, kPositive);
   r.finish(platen ? "a platen wall" : "a cylinder wall");
   if (platen) {
     const double norm = std::hypot(w.normal[0], w.normal[1], w.normal[2]);
@@ -446,12 +312,7 @@ BallSettings read_ball(const std::string& file, const toml::node& node, std::siz
   BallSettings b;
   b.radius = material.radius;
   TableReader r(file, path, node.as_table());
-  if (!r.has("position")) r.fail("position", "an array of 3 finite numbers (m)", "no value");
-  r.vector("position", b.position);
-  r.number("radius", b.radius, kPositive);
-  r.vector("velocity", b.velocity);
-  r.vector("spin", b.spin);
-  r.boolean("fixed", b.fixed);
+  read_keys(r, b, scene_schema::ball_schema());
   r.finish("a [[ball]] table");
   check_ball(file, path, b);
   return b;

@@ -1,7 +1,9 @@
 // Scene: the validated, fully resolved description of one run (SPEC sections 2-6).
-// Every field has its SI unit in the comment; defaults here are the documented defaults
-// (docs/scene-reference.md). Produced by load_scene() from a TOML file; consumed by the
-// engine and the protocols. Host-only.
+// Every field has its SI unit in the comment; the defaults here are the scene's defaults.
+// Each key's unit, range and meaning are declared with its field in the scene schema
+// (scene_schema.hpp), from which the loader, `dem show` and docs/scene-reference.md come.
+// Produced by load_scene() from a TOML file; consumed by the engine and the protocols.
+// Host-only.
 #pragma once
 
 #include <array>

@@ -43,13 +43,6 @@ std::string describe(const toml::node& n) {
   return "a date/time";
 }
 
-std::string Range::text() const {
-  if (lo == -kInf && hi == kInf) return "a finite number";
-  if (hi == kInf)
-    return fmt::format("a number {} {}{}", lo_open ? ">" : ">=", lo, infinity_ok ? " or inf" : "");
-  return fmt::format("a number in {}{}, {}{}", lo_open ? '(' : '[', lo, hi, hi_open ? ')' : ']');
-}
-
 // ---------------------------------------------------------------------------- TableReader
 
 template <class T, class Convert>
@@ -116,7 +109,7 @@ void TableReader::seed(const char* key, std::uint64_t& out) {
 }
 
 void TableReader::choice(const char* key, std::string& out,
-                         std::initializer_list<std::string_view> allowed) {
+                         const std::vector<std::string_view>& allowed) {
   std::vector<std::string> names;
   for (auto a : allowed) names.push_back(in_quotes(a));
   const std::string expected = "one of " + join(names, ", ");
@@ -130,7 +123,7 @@ void TableReader::choice(const char* key, std::string& out,
 }
 
 void TableReader::optional_choice(const char* key, std::string& out,
-                                  std::initializer_list<std::string_view> allowed) {
+                                  const std::vector<std::string_view>& allowed) {
   if (has(key))
     choice(key, out, allowed);
   else
@@ -202,7 +195,7 @@ void TableReader::fail(std::string_view key, std::string expected, std::string g
 }
 
 const toml::node* TableReader::find(const char* key) {
-  known_.emplace_back(key);
+  if (std::find(known_.begin(), known_.end(), key) == known_.end()) known_.emplace_back(key);
   return table_ ? table_->get(key) : nullptr;
 }
 

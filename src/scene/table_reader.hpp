@@ -1,6 +1,7 @@
 // TableReader: reads one TOML table of a scene into Scene fields with type and range checks,
-// and rejects the keys it was not asked for (docs/scene-reference.md). Internal to scene
-// loading (load_scene.cpp, scene_overrides.cpp); not part of the public scene API.
+// and rejects the keys it was not asked for (docs/scene-reference.md); read_keys.hpp drives it
+// from the scene schema. Internal to scene loading (load_scene.cpp, scene_overrides.cpp); not
+// part of the public scene API.
 #pragma once
 
 #include <toml++/toml.h>
@@ -8,7 +9,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <initializer_list>
 #include <limits>
 #include <optional>
 #include <string>
@@ -16,11 +16,10 @@
 #include <utility>
 #include <vector>
 
+#include "scene/key_range.hpp"
 #include "scene/scene.hpp"
 
 namespace dem::scene_detail {
-
-inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::string join(const std::vector<std::string>& items, std::string_view separator);
 
@@ -30,27 +29,6 @@ std::string vector_text(const Vec3d& v);
 
 // Type and value of a node, for the "got ..." part of a type error.
 std::string describe(const toml::node& n);
-
-// A closed or open interval of finite numbers; text() is the "expected ..." wording.
-struct Range {
-  double lo = -kInf, hi = kInf;
-  bool lo_open = false, hi_open = false;
-  bool infinity_ok = false;  // +inf accepted (e.g. an unbreakable bond)
-
-  bool contains(double v) const {
-    if (infinity_ok && v == kInf) return true;
-    return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
-  std::string text() const;
-};
-inline constexpr Range kFinite{};
-inline constexpr Range kPositive{0.0, kInf, true, false};
-inline constexpr Range kNonNegative{0.0, kInf, false, false};
-inline constexpr Range kNonNegativeOrInf{0.0, kInf, false, false, true};
-inline constexpr Range kUnitClosed{0.0, 1.0, false, false};    // [0, 1]
-inline constexpr Range kUnitBelowOne{0.0, 1.0, false, true};   // [0, 1)
-inline constexpr Range kUnitOpen{0.0, 1.0, true, true};        // (0, 1)
-inline constexpr Range kUnitAboveZero{0.0, 1.0, true, false};  // (0, 1]
 
 // Reads the keys of one table into Scene fields (a missing key keeps the field's default,
 // which is range-checked too). It remembers the keys it was asked for, so that finish()
@@ -72,10 +50,10 @@ class TableReader {
   // TOML integers are signed 64-bit, so seeds are limited to [0, 2^63).
   void seed(const char* key, std::uint64_t& out);
 
-  void choice(const char* key, std::string& out, std::initializer_list<std::string_view> allowed);
+  void choice(const char* key, std::string& out, const std::vector<std::string_view>& allowed);
   // A choice without a default: left empty when absent, checked when present.
   void optional_choice(const char* key, std::string& out,
-                       std::initializer_list<std::string_view> allowed);
+                       const std::vector<std::string_view>& allowed);
 
   void name(const char* key, std::string& out);
 

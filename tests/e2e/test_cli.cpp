@@ -187,5 +187,18 @@ TEST(DemShow, WithoutAFileShowsTheEmbeddedDefault) {
   EXPECT_EQ(without_first_line(embedded.out), without_first_line(file.out));
 }
 
+// `dem show --keys` prints the key tables of docs/scene-reference.md (issue 35 item 4); it
+// takes no scene and no overrides.
+TEST(DemShow, KeysPrintsTheKeyTablesOfTheReference) {
+  const DemResult r = run_dem({"show", "--keys"});
+  ASSERT_EQ(r.status, 0) << r.describe();
+  EXPECT_EQ(r.out.rfind("<!-- keys: run -->\n| key | type | unit | default | allowed | SPEC |", 0),
+            0u)
+      << r.out;
+  EXPECT_NE(r.out.find("<!-- keys: wall -->"), std::string::npos) << r.out;
+  EXPECT_EQ(run_dem({"show", "--keys", compress_smoke()}).status, 2);
+  EXPECT_EQ(run_dem({"show", "--keys", "--set", "run.steps=1"}).status, 2);
+}
+
 }  // namespace
 }  // namespace dem::e2e

@@ -39,7 +39,7 @@ struct Bins {
 template <class Exec>
 Bins bin_particles(const Exec& exec, const ParticleViews& p, const CellGrid& grid) {
   using Policy = Kokkos::RangePolicy<Exec>;
-  const int n = p.n;
+  const int n = p.stored();  // ghosts too: they are pair partners of local balls
   const int cells = grid.count();
   Bins b{IntView("cell_of", n), IntView("cell_offset", cells + 1), IntView("cell_balls", n)};
   IntView fill("cell_fill", cells);

@@ -2,7 +2,8 @@
 // each held once, by the ball of the smaller global id (gid(i) < gid(j)): a pair keeps its
 // orientation, and so the sign of its stored vectors, when the balls are reordered. Pairs
 // come out sorted by (i, j): per-ball segments in local order, each segment sorted by j. Two
-// passes (count, fill) keep it deterministic and atomic-free.
+// passes (count, fill) keep it deterministic and atomic-free. Rows are the local balls; a
+// ghost (ParticleViews) is a partner j only.
 #pragma once
 
 #include <algorithm>
@@ -138,8 +139,9 @@ inline PairList add_pairs(const PairList& list, int n, std::vector<std::pair<int
   return out;
 }
 
-// For each ball, the pairs in which it is the second member, in ascending pair order:
-// the per-ball gather sums them in this fixed order.
+// For each stored ball (local and ghost: `n` = ParticleViews::stored()), the pairs in which it
+// is the second member, in ascending pair order: the per-ball gather sums them in this fixed
+// order.
 struct ReverseIndex {
   IntView offset;  // size n + 1
   IntView pairs;

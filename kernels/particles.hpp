@@ -1,6 +1,13 @@
 // Structure-of-arrays ball storage (ARCHITECTURE.md, Storage). Arrays are indexed by the
 // ball's local index; `gid` holds its global id, which contacts are keyed by, and `local_of`
 // maps a global id back to the local index.
+//
+// Local and ghost balls (issue 35, the communication seam of engine/comm.hpp): indices
+// [0, n) are the balls this process owns, which it integrates, measures and reduces over;
+// [n, n + n_ghost) are ghosts, copies of other processes' balls near this one's, which are
+// binned and are partners in the pair list (never its first member) but never move here.
+// The serial implementation holds no ghosts (n_ghost = 0); filling and refreshing them, and
+// returning their pair forces to the owner, is the distributed implementation's work.
 #pragma once
 
 #include <cstddef>
@@ -15,7 +22,9 @@ namespace dem {
 inline constexpr int kFixedBody = -2;
 
 struct ParticleViews {
-  int n = 0;
+  int n = 0;        // local (owned) balls
+  int n_ghost = 0;  // ghost balls after them
+  int stored() const { return n + n_ghost; }
   GidView gid;       // global id of each ball
   IntView local_of;  // local index of each global id, -1 where none (map_global_ids)
   Vec3View x;        // m, position (whole steps)
@@ -30,9 +39,12 @@ struct ParticleViews {
   IntView body;      // clump of the ball (kernels/clump_motion.hpp), -1 for a free ball,
                      // kFixedBody for a ball that never moves (docs/ball-files.md)
 
-  // Global ids 0..count-1 in local order (map_global_ids gives the map of any other ids).
-  void allocate(int count) {
-    n = count;
+  // `local` balls and `ghosts` after them, global ids 0..local+ghosts-1 in storage order
+  // (map_global_ids gives the map of any other ids).
+  void allocate(int local, int ghosts = 0) {
+    n = local;
+    n_ghost = ghosts;
+    const int count = local + ghosts;
     gid = GidView("gid", count);
     local_of = IntView("local_of_gid", count);
     {

@@ -218,7 +218,7 @@ int BallContacts<Law>::adopt(PairList pairs, ReverseIndex reverse, const Particl
           if (h_missing(k))
             extra.emplace_back(local_of(old_gid(h_first(k))), local_of(old_gid(h_second(k))));
         pairs = add_pairs(pairs, p.n, std::move(extra));
-        reverse = build_reverse_index(exec, p.n, pairs);
+        reverse = build_reverse_index(exec, p.stored(), pairs);
       }
     }
     // One contact set is held between rebuilds. The old one's forces are not carried, so
@@ -497,7 +497,8 @@ void BallContacts<Law>::restore(const ContactArrays& a, const ParticleViews& p) 
   set_.pairs = pairs;
   set_.gid = p.gid;
   set_.local_of = p.local_of;
-  with_backend(backend_, [&](auto exec) { set_.reverse = build_reverse_index(exec, n, pairs); });
+  with_backend(backend_,
+               [&](auto exec) { set_.reverse = build_reverse_index(exec, p.stored(), pairs); });
   NamedArray overlap{"overlap", 1, false, a.overlap, {}};
   engine_detail::from_named(overlap, set_.results.overlap, count);
   const std::pair<const char*, Vec3View> results[] = {{"result/force", set_.results.force},

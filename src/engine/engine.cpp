@@ -183,7 +183,7 @@ Vec3 Engine::box_length() const { return {box_.len[0], box_.len[1], box_.len[2]}
 
 template <class Exec>
 void Engine::rebuild(const Exec& exec, bool keep_results) {
-  const int n = particles_.n;
+  const int n = particles_.stored();  // the grid and the reverse index hold the ghosts too
   const Real skin = settings_.skin;
   const double cut = 2.0 * max_radius_ + skin;
   CellGrid grid;

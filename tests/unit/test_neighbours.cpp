@@ -81,6 +81,44 @@ void check_pairs(bool periodic) {
   EXPECT_EQ(total, list.count);
 }
 
+// Ghost balls (kernels/particles.hpp, the communication seam): binned, and partners of local
+// balls in the pair list, never rows of it; the reverse index holds their pairs too. The
+// same balls all local give the reference pairs.
+TEST(Neighbours, GhostsArePartnersOfLocalBallsOnly) {
+  const double edge = 8e-3, skin = 1e-4, cut = 2 * 0.6e-3 + skin;
+  const int local = 400, ghosts = 200;
+  const ParticleViews all = random_balls(local + ghosts, edge, 7);
+  ParticleViews p;
+  p.allocate(local, ghosts);
+  ASSERT_EQ(p.stored(), local + ghosts);
+  for (int i = 0; i < p.stored(); ++i) {
+    for (int a = 0; a < 3; ++a) p.x(i, a) = all.x(i, a);
+    p.radius(i) = all.radius(i);
+  }
+  Box box;
+  for (int a = 0; a < 3; ++a) box.len[a] = edge;
+  const CellGrid g = grid_for(box, edge, cut);
+  Kokkos::DefaultExecutionSpace exec;
+  const PairList list = build_pair_list(exec, p, box, g, bin_particles(exec, p, g), skin);
+  std::set<std::pair<int, int>> expected;  // global ids are the storage order here
+  for (const auto& pr : brute_force(all, box, skin))
+    if (pr.first < local) expected.insert(pr);
+  int with_ghost = 0;
+  for (const auto& pr : expected) with_ghost += pr.second >= local;
+  ASSERT_GT(with_ghost, 0) << "the test needs local-ghost pairs";
+  ASSERT_EQ(list.offset.extent(0), static_cast<std::size_t>(local) + 1);
+  ASSERT_EQ(static_cast<std::size_t>(list.count), expected.size());
+  for (int k = 0; k < list.count; ++k)
+    EXPECT_TRUE(expected.count({list.first(k), list.second(k)}))
+        << list.first(k) << "," << list.second(k);
+  const ReverseIndex rev = build_reverse_index(exec, p.stored(), list);
+  int total = 0;
+  for (int j = 0; j < p.stored(); ++j)
+    for (int q = rev.offset(j); q < rev.offset(j + 1); ++q, ++total)
+      EXPECT_EQ(list.second(rev.pairs(q)), j);
+  EXPECT_EQ(total, list.count);
+}
+
 TEST(Neighbours, OpenBoxMatchesBruteForce) { check_pairs(false); }
 TEST(Neighbours, PeriodicBoxMatchesBruteForce) { check_pairs(true); }
 

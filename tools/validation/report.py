@@ -94,6 +94,12 @@ def unran(ctx, sec):
     return "stale (scene changed)" if any(ctx.n_stale(e) for e in NEEDS.get(sec.id, (sec.id,))) else "not run yet"
 
 
+def stopped_text(s):
+    """The jobs a session stopped before they ended (runs go on from their checkpoints)."""
+    n = s.get("jobs_stopped", 0)
+    return f"{n} stopped before the end (a run goes on from its checkpoint), " if n else ""
+
+
 def session_lines(sessions):
     out = []
     for i, s in enumerate(sessions, 1):
@@ -102,6 +108,7 @@ def session_lines(sessions):
         threads = f", {s['threads']} threads each" if s.get("threads", 1) != 1 else ""
         out.append(f"  - session {i}: {s.get('started', '-')} to {s.get('ended', '-')}, {hours(s.get('wall_s'))}, "
                    f"{s.get('jobs_run', 0)} jobs ({s.get('parallel', 2)} at a time{threads}), "
+                   + stopped_text(s) +
                    f"engine `{s.get('engine_version', 'unknown')}`{stop}: `{s.get('command', '-')}`")
     return out
 

@@ -11,8 +11,16 @@ retry_failed; one whose scene changed since is run again), so successive session
 (a new session) is prepared again when runs that need it remain. Runs whose specimen is
 ready start first (longest first), then new specimens, so a session that stops leaves few
 prepared specimens unused. max_hours: no job starts after that much wall time, running ones
-finish. SIGINT/SIGTERM stop the running jobs and remove their partial run directories.
+finish. Runs write a checkpoint every CHECKPOINT_EVERY of wall time (`dem run
+--checkpoint-every`), and beside their run directory a marker (OUT/<experiment>/<member>.job.json)
+with the job's command and scene fingerprint; a run that did not end (the session stopped, the
+runner or dem was killed) is continued by the next session with `dem run --resume` from its last
+checkpoint, bit for bit the run in one go (tests/e2e/test_checkpoint.cpp), as long as its command
+and scene are the study's still; a resume that dem refuses (an unreadable checkpoint) starts the
+run again. SIGINT/SIGTERM stop the running jobs: a run in its main stage writes its checkpoint
+and keeps its directory for the next session, other partial directories are removed.
 """
+import json
 import os
 import shutil
 import signal
@@ -78,6 +86,55 @@ def without(jobs, skip):
     return {j: job for j, job in jobs.items() if j not in skip and job["needs"] not in skip}
 
 
+# Wall time between a run's checkpoints: at most what a killed session loses of each run.
+CHECKPOINT_EVERY = os.environ.get("DEM_VALIDATE_CHECKPOINT_EVERY", "300s")
+RC_INTERRUPTED = (130, 143, -2, -9, -15)   # dem stopped by SIGINT / SIGTERM (exit 128 + n) or killed
+
+
+def marker_path(job):
+    """The marker beside a run directory: the command and scene it was started with."""
+    return job["out"] + ".job.json"
+
+
+def resumable(job, out, fp):
+    """Whether job's run directory holds a checkpoint of this very job (the marker's command
+    and scene fingerprint are the study's now) for `dem run --resume`."""
+    if job["kind"] != "run" or not os.path.isfile(os.path.join(job["out"], "checkpoint.h5")):
+        return False
+    try:
+        with open(marker_path(job)) as f:
+            m = json.load(f)
+    except (OSError, ValueError):
+        return False
+    return store.same_work(m.get("cmd"), store.portable(job["cmd"], out)) and m.get("scene_fp") == fp
+
+
+def launch_cmd(job, resume):
+    """The command that starts (or, resume, continues) job: a run checkpoints as it goes.
+    (The store keys jobs by job["cmd"], which has neither flag.)"""
+    if job["kind"] != "run":
+        return job["cmd"]
+    every = ["--checkpoint-every", CHECKPOINT_EVERY]
+    if resume:
+        return [job["cmd"][0], "run", "--resume", job["out"], "--threads", str(job["threads"])] + every
+    return job["cmd"] + every
+
+
+def summary_wall_s(run_dir):
+    """total_wall_time_s of a run's summary.json (its pieces over every session), 0 if none."""
+    try:
+        with open(os.path.join(run_dir, "summary.json")) as f:
+            return round(float(json.load(f).get("total_wall_time_s", 0)), 2)
+    except (OSError, ValueError, TypeError):
+        return 0.0
+
+
+def forget_run_dir(job):
+    shutil.rmtree(job["out"], ignore_errors=True)
+    if os.path.exists(marker_path(job)):
+        os.remove(marker_path(job))
+
+
 def estimate(jobs, n_jobs):
     """Per-experiment and total core-seconds, and the wall time of n_jobs lanes filled
     longest first, from the study's full-size estimates (studies.py est_s)."""
@@ -90,13 +147,14 @@ def estimate(jobs, n_jobs):
 
 
 
-def states(jobs, entries, retry_failed):
-    """{job: 'ok' | 'failed' | None (to run)} from the current store entries."""
+def states(jobs, entries, retry_failed, resume=()):
+    """{job: 'ok' | 'failed' | None (to run)} from the current store entries; resume: the
+    runs that go on from a checkpoint (they need no specimen)."""
     st = {j: None if j not in entries else "ok" if store.done(entries[j], job)
           else None if retry_failed else "failed" for j, job in jobs.items()}
     for j, job in jobs.items():   # specimens are not stored: prepare again for runs to do
         need = job["needs"]
-        if st[j] is None and need and st[need] == "ok" and \
+        if st[j] is None and need and st[need] == "ok" and j not in resume and \
                 not os.path.isfile(os.path.join(jobs[need]["out"], "specimen.h5")):
             st[need] = None
     return st
@@ -109,13 +167,16 @@ def run_jobs(jobs, out, store_dir, dem, n_jobs, retry_failed, max_hours, info, s
     manifest.update(info)
     version = engine_version(dem)
     fps = scenes.job_fingerprints(jobs)   # the scenes as they are now (store.split)
-    st = states(jobs, store.current(manifest, jobs, out, fps), retry_failed)
+    entries = store.current(manifest, jobs, out, fps)
+    resume = {j for j, job in jobs.items() if j not in entries and resumable(job, out, fps[j])}
+    st = states(jobs, entries, retry_failed, resume)
     done = {j for j, s in st.items() if s == "ok"}
-    todo = sorted((j for j, s in st.items() if s is None),
-                  key=lambda j: (jobs[j]["kind"] != "run", -jobs[j]["est_s"]))
+    todo = sorted((j for j, s in st.items() if s is None),   # runs from a checkpoint first
+                  key=lambda j: (jobs[j]["kind"] != "run", j not in resume, -jobs[j]["est_s"]))
     say(f"{len(jobs)} jobs: {len(done)} in the store {store_dir}, {len(jobs) - len(done) - len(todo)} "
         f"failed before (--retry-failed reruns them), {len(todo)} to run ({n_jobs} at a time"
-        + (f", none started after {max_hours} h" if max_hours is not None else "") + ")")
+        + (f", none started after {max_hours} h" if max_hours is not None else "") + ")"
+        + (f"; {len(resume)} go on from their checkpoints" if resume else ""))
     session = dict(started=now(), command=info.get("command"), engine_version=version,
                    max_hours=max_hours, parallel=n_jobs, jobs_run=0, wall_s=0.0,
                    threads=max((job["threads"] for job in jobs.values()), default=1))
@@ -126,7 +187,7 @@ def run_jobs(jobs, out, store_dir, dem, n_jobs, retry_failed, max_hours, info, s
         raise KeyboardInterrupt
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, stop)
-    running, t0 = {}, time.monotonic()
+    running, started, t0 = {}, {}, time.monotonic()
     deadline = t0 + 3600 * max_hours if max_hours is not None else float("inf")
     session["stopped"] = "complete"
     try:
@@ -135,19 +196,26 @@ def run_jobs(jobs, out, store_dir, dem, n_jobs, retry_failed, max_hours, info, s
                 if len(running) >= n_jobs or time.monotonic() >= deadline:
                     break
                 need = jobs[j]["needs"]
-                if need and need not in done:
+                if need and need not in done and j not in resume:
                     if need not in todo and need not in running:   # its specimen failed
                         todo.remove(j)
                         say(f"skip  {j}: {need} failed")
                     continue
                 todo.remove(j)
-                shutil.rmtree(jobs[j]["out"], ignore_errors=True)
-                os.makedirs(os.path.dirname(jobs[j]["out"]), exist_ok=True)
-                log = open(os.path.join(out, "logs", j.replace(":", "_").replace("/", "_") + ".log"), "w")
-                proc = subprocess.Popen(jobs[j]["cmd"], stdout=log, stderr=subprocess.STDOUT,
+                if j not in resume:
+                    forget_run_dir(jobs[j])
+                    os.makedirs(os.path.dirname(jobs[j]["out"]), exist_ok=True)
+                    if jobs[j]["kind"] == "run":
+                        with open(marker_path(jobs[j]), "w") as f:
+                            json.dump(dict(cmd=store.portable(jobs[j]["cmd"], out), scene_fp=fps[j],
+                                           started=now(), engine_version=version), f, indent=1)
+                log = open(os.path.join(out, "logs", j.replace(":", "_").replace("/", "_") + ".log"),
+                           "a" if j in resume else "w")
+                proc = subprocess.Popen(launch_cmd(jobs[j], j in resume), stdout=log,
+                                        stderr=subprocess.STDOUT,
                                         env=dict(env, OMP_NUM_THREADS=str(jobs[j]["threads"])))
                 running[j] = (proc, time.monotonic(), log)
-                say(f"start {j}")
+                say(f"start {j}" + (" (from its checkpoint)" if j in resume else ""))
             time.sleep(0.5)
             for j, (proc, start, log) in list(running.items()):
                 rc = proc.poll()
@@ -156,8 +224,35 @@ def run_jobs(jobs, out, store_dir, dem, n_jobs, retry_failed, max_hours, info, s
                 log.close()
                 del running[j]
                 wall = time.monotonic() - start
+                if j in resume and rc == 2:   # dem refused the checkpoint: start the run again
+                    resume.discard(j)
+                    todo.insert(0, j)
+                    say(f"resume of {j} refused (exit 2, log {log.name}): starting it again")
+                    continue
+                if rc in RC_INTERRUPTED:   # stopped from outside: not a result of the job
+                    session["jobs_stopped"] = session.get("jobs_stopped", 0) + 1
+                    if resumable(jobs[j], out, fps[j]):
+                        resume.add(j)
+                        say(f"stop  {j}: exit {rc} after {wall:.0f} s; the next session goes on "
+                            "from its checkpoint")
+                    else:
+                        forget_run_dir(jobs[j])
+                        say(f"stop  {j}: exit {rc} after {wall:.0f} s, no checkpoint; the next "
+                            "session starts it again")
+                    continue
+                if os.path.exists(marker_path(jobs[j])):
+                    try:
+                        with open(marker_path(jobs[j])) as f:
+                            started[j] = json.load(f)
+                    except ValueError:
+                        pass
+                    os.remove(marker_path(jobs[j]))
                 entry = dict(cmd=store.portable(jobs[j]["cmd"], out), scene_fp=fps[j], rc=rc, wall_s=round(wall, 2),
                              ended=now(), engine_version=version, session=len(manifest["sessions"]))
+                if j in resume:   # the run's wall time over every session, as its summary sums it
+                    entry.update(resumed=True, session_wall_s=entry["wall_s"],
+                                 wall_s=max(entry["wall_s"], summary_wall_s(jobs[j]["out"])),
+                                 started_engine_version=started.get(j, {}).get("engine_version"))
                 prev = manifest["jobs"].get(j)
                 if prev and store.same_work(prev.get("cmd"), entry["cmd"]) and \
                         prev.get("scene_fp") == fps[j] and store.done(prev, jobs[j]):
@@ -175,21 +270,27 @@ def run_jobs(jobs, out, store_dir, dem, n_jobs, retry_failed, max_hours, info, s
             session["stopped"] = f"--max-hours {max_hours}: {len(todo)} jobs left"
             say(f"time limit of {max_hours} h: {len(todo)} jobs left; the same command continues")
     except KeyboardInterrupt:
+        kept = []
         for j, (proc, _, log) in running.items():
-            proc.terminate()
+            proc.terminate()   # SIGTERM: a run in its main stage writes its checkpoint first
             proc.wait()
             log.close()
-            shutil.rmtree(jobs[j]["out"], ignore_errors=True)
+            session["jobs_stopped"] = session.get("jobs_stopped", 0) + 1
+            if resumable(jobs[j], out, fps[j]):
+                kept.append(j)
+            else:
+                forget_run_dir(jobs[j])
         session["stopped"] = "interrupted"
-        say("interrupted: partial run directories removed; rerun the same command to resume")
+        say("interrupted: " + (f"kept at a checkpoint for the next session: {', '.join(kept)}; " if kept else "")
+            + "other partial run directories removed; rerun the same command to go on")
         raise
     finally:
         session["ended"] = now()
         session["wall_s"] = round(time.monotonic() - t0, 1)
-        if not session["jobs_run"]:   # nothing ran: not a session of the study
+        if not session["jobs_run"] and not session.get("jobs_stopped"):   # not a session of the study
             manifest["sessions"].remove(session)
         manifest["total_wall_s"] = round(sum(s["wall_s"] for s in manifest["sessions"]), 1)
         store.save(store_dir, manifest)
-        if session["jobs_run"]:
+        if session["jobs_run"] or session.get("jobs_stopped"):
             say(f"store: {store_dir} (commit it: git add {store_dir} && git commit)")
     return manifest

@@ -83,18 +83,28 @@ import json, os, sys
 a = sys.argv[1:]
 if a[0] == "info":
     sys.exit(print("asphalt-dem selftest"))
-out = a[a.index("--out") + 1]
+resume = "--resume" in a
+out = a[a.index("--resume" if resume else "--out") + 1]
+if resume and os.environ.get("FAKE_DEM_REFUSE_RESUME"):
+    print("checkpoint.h5 is unreadable", file=sys.stderr)
+    sys.exit(2)
 os.makedirs(out, exist_ok=True)
+with open(os.path.join(out, "argv.txt"), "a") as f:
+    f.write(" ".join(a) + "\\n")
 if a[0] == "prepare":
     open(os.path.join(out, "specimen.h5"), "w").close()
 else:
-    assert os.path.isfile(a[a.index("--specimen") + 1])
+    assert "--checkpoint-every" in a and (resume or os.path.isfile(a[a.index("--specimen") + 1]))
+    assert not resume or os.path.isfile(os.path.join(out, "checkpoint.h5"))
+    open(os.path.join(out, "checkpoint.h5"), "w").close()
+    if os.environ.get("FAKE_DEM_STOP") and not resume:   # SIGTERM in the main stage
+        sys.exit(143)
     import h5py, numpy
     with h5py.File(os.path.join(out, "history.h5"), "w") as h5:
         h5["time"] = numpy.linspace(0, 1, 3000)
         h5["axial_strain"] = -numpy.linspace(0, 1e-3, 3000)
-json.dump({{"status": "finished" if a[0] == "run" else "prepared", "n_particles": 10}},
-          open(os.path.join(out, "summary.json"), "w"))
+json.dump({{"status": "finished" if a[0] == "run" else "prepared", "n_particles": 10,
+           "total_wall_time_s": 7.0 if resume else 1.0}}, open(os.path.join(out, "summary.json"), "w"))
 """
 
 
@@ -136,6 +146,52 @@ def check_runner(work):
     prep = m["jobs"]["prepare:v1_burgers_creep"]
     if len(m["sessions"]) != 2 or "run:V1/v1_burgers_creep" not in m["jobs"] or len(prep.get("earlier_wall_s", [])) != 1:
         fails.append(f"session 3 did not prepare the specimen again for the run: {m}")
+    return fails + check_resume(jobs, out, st, session)
+
+
+def check_resume(jobs, out, st, session):
+    """Part 3, go on: a session stopped in a run's main stage leaves its checkpoint, and the
+    next one continues it with --resume (the marker names command and scene); a refused
+    resume or a marker of another scene starts the run again."""
+    run = "run:V1/v1_burgers_creep"
+    job, fp = jobs[run], scenes.job_fingerprints(jobs)[run]
+    fails = []
+
+    def stopped_then(env=None):
+        m = store.load(st)
+        m["jobs"].pop(run, None)
+        store.save(st, m)
+        os.environ["FAKE_DEM_STOP"] = "1"
+        try:
+            m = session()
+        finally:
+            del os.environ["FAKE_DEM_STOP"]
+        if run in m["jobs"] or not runner.resumable(job, out, fp):
+            fails.append("a run stopped at its checkpoint was stored, or not kept for --resume")
+        os.environ.update(env or {})
+        try:
+            m = session()
+        finally:
+            for k in env or {}:
+                del os.environ[k]
+        with open(os.path.join(job["out"], "argv.txt")) as f:
+            return m["jobs"].get(run, {}), f.read().splitlines()[-1]
+    entry, argv = stopped_then()
+    if entry.get("rc") != 0 or not entry.get("resumed") or entry.get("wall_s") != 7.0 or \
+            "--resume" not in argv or os.path.exists(runner.marker_path(job)):
+        fails.append(f"the stopped run did not go on from its checkpoint: {entry}, {argv}")
+    entry, argv = stopped_then({"FAKE_DEM_REFUSE_RESUME": "1"})
+    if entry.get("rc") != 0 or entry.get("resumed") or "--resume" in argv:
+        fails.append(f"a refused resume did not start the run again: {entry}, {argv}")
+    m = store.load(st)
+    m["jobs"].pop(run)
+    store.save(st, m)
+    os.makedirs(job["out"], exist_ok=True)
+    open(os.path.join(job["out"], "checkpoint.h5"), "w").close()
+    with open(runner.marker_path(job), "w") as f:
+        json.dump(dict(cmd=store.portable(job["cmd"], out), scene_fp="another scene"), f)
+    if runner.resumable(job, out, fp):
+        fails.append("a checkpoint of another scene counts as resumable")
     return fails
 
 

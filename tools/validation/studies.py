@@ -4,7 +4,8 @@ A member is one `dem run` of a configs/experiments scene, from a prepared specim
 (`dem prepare` once per specimen, `dem run --specimen` for every member that shares it; C1
 builds its clump specimen in each run, `dem prepare` refuses clumps). `est_s` is the wall
 time of the full-size job on one core with the other one busy, from
-docs/experiment-results.md (prepare and run separated where it gives both); it orders the
+docs/experiment-results.md (prepare and run separated where it gives both) or, for the F2 and
+C1 runs that creep to 10 % axial strain, from the measured F2 run; it orders the
 job queue (longest first) and gives the full tier's estimate (`perf/validate --plan`).
 
 Tiers: `full` = the scenes as they are; `quick` = full minus the ensembles' extra seeds and
@@ -138,13 +139,16 @@ def _experiments():
                    + [m(f"f1_bonds100_mu{u}", spec("f1_bonds100", "f1_bonds100_mu05", 90, "T"), 130)
                       for u in ("0", "05", "10")],
                    smoke_run_sets=weak),
+        # F2 runs: 5,320 s measured (f2_eta033, 3.2 M steps to 10 % axial strain, db5f387).
         Experiment("F2", "calibrated dilation (6000 size, 20 % bonds removed, mu 0.7)",
-                   [m(f"f2_eta{e}", spec(f"f2_eta{e}", f"f2_eta{e}", 880, "T", s), 800, s)
+                   [m(f"f2_eta{e}", spec(f"f2_eta{e}", f"f2_eta{e}", 880, "T", s), 5320, s)
                     for e in ETAS for s in SEEDS],
                    smoke_run_sets=weak, seeds=SEEDS),
+        # C1 runs: up to 300 s of creep at dt 2.8e-5 s, 10.7 M steps of 1,876 balls; at F2's
+        # measured 3.0 M particle-steps/s about 6,600 s (a member that fails stops sooner).
         Experiment("C1", "two-ball clumps, bonds removed",
                    [m(f"c1_bonds{b}", None, t) for b, t in
-                    (("0", 840), ("20", 1290), ("50", 930), ("100", 850))],
+                    (("0", 6600), ("20", 6600), ("50", 6600), ("100", 6600))],
                    smoke_run_sets=weak + ["clumps.max_stage_steps=20000"]),
     ]
     return ex

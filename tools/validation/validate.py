@@ -9,7 +9,7 @@ Usage: perf/validate [--tier full|quick|smoke] [--out DIR] [--store DIR] [--jobs
 Runs OUT/specimens/* (`dem prepare`) and OUT/<experiment>/<member>/ (`dem run --specimen`)
 N at a time with T threads each (default 1; the store does not tell thread counts apart),
 skipping what the committed store holds (runner.py, store.py), then writes the report from the store: docs/validation.md + docs/img/validation/
-for the full tier, OUT/validation.md + OUT/img/ otherwise. Defaults: OUT
+for the committed full-tier store, OUT/validation.md + OUT/img/ for any other. Defaults: OUT
 runs/validation-<tier>, store validation/store/<tier>.
 """
 import argparse
@@ -30,7 +30,7 @@ def plan(jobs, n_jobs, stored):
         if e in per_exp:
             print(f"{e:4s} {per_exp[e] / 3600:6.2f} core-h, {per_left.get(e, 0) / 3600:6.2f} left")
     print(f"total {total / 3600:.2f} core-h, about {wall / 3600:.2f} h on {n_jobs} cores "
-          f"(full-size estimates of docs/experiment-results.md; the smoke tier takes far less); "
+          f"(full-size estimates of tools/validation/studies.py; the smoke tier takes far less); "
           f"{len(jobs) - len(left)} of {len(jobs)} jobs in the store, "
           f"{sum(per_left.values()) / 3600:.2f} core-h left (specimens to prepare again not counted)")
 
@@ -84,8 +84,10 @@ def main(argv):
                             info, say)
         except KeyboardInterrupt:
             return 130
-    md = "docs/validation.md" if args.tier == "full" else os.path.join(out, "validation.md")
-    img = "docs/img/validation" if args.tier == "full" else os.path.join(out, "img")
+    # docs/ holds the report of the committed full store only; any other store's goes to OUT.
+    to_docs = args.tier == "full" and os.path.abspath(store_dir) == os.path.abspath(store.default_dir("full"))
+    md = "docs/validation.md" if to_docs else os.path.join(out, "validation.md")
+    img = "docs/img/validation" if to_docs else os.path.join(out, "img")
     # The report covers the whole tier from the store (experiments not run yet say so), --only or not.
     report.write(store_dir, out, runner.build_jobs(args.tier, [], dem, out), args.tier, md, img)
     print(md)

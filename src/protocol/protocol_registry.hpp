@@ -1,7 +1,9 @@
 // The main-stage protocols by their run.protocol name (issue 35). Adding a protocol touches
 // its own file, this registry (protocol_registry.cpp) and the scene declaration of
-// run.protocol (src/scene/load_scene.cpp, docs/scene-reference.md); the stage runner not at
-// all. tests/unit/test_protocols.cpp checks that the registry and the scene's choices agree.
+// run.protocol (its choices in src/scene/scene_keys_stage.cpp; the key table of
+// docs/scene-reference.md is generated from it, scripts/update_scene_reference.py); the stage
+// runner not at all. tests/unit/test_protocols.cpp checks that the registry and the scene's
+// choices agree.
 #pragma once
 
 #include <memory>

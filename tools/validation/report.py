@@ -149,7 +149,7 @@ def header(ctx, tier, store_dir):
               f"{datetime.now(timezone.utc):%Y-%m-%d %H:%M UTC}.",
               f"- Tier `{tier}`: " + TIER_TEXT[tier], stale_rule,
               "- Full tier estimate: {:.1f} core-h, about {:.1f} h on two cores (`perf/validate --plan`, from the "
-              "wall times of docs/experiment-results.md).".format(*[x / 3600 for x in full_estimate()[1:]]),
+              "estimates of tools/validation/studies.py).".format(*[x / 3600 for x in full_estimate()[1:]]),
               "- Experiments estimated above 2 h on two cores (half their core-hours): "
               + (", ".join(f"{e} ({s / 7200:.1f} h)" for e, s in full_estimate()[0].items() if s > 14400) or "none")
               + "; every experiment of the full tier runs at the size its scene defines.", ""]

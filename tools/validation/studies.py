@@ -3,9 +3,9 @@
 A member is one `dem run` of a configs/experiments scene, from a prepared specimen
 (`dem prepare` once per specimen, `dem run --specimen` for every member that shares it; C1
 builds its clump specimen in each run, `dem prepare` refuses clumps). `est_s` is the wall
-time of the full-size job on one core with the other one busy, from
-docs/experiment-results.md (prepare and run separated where it gives both) or, for the F2 and
-C1 runs that creep to 10 % axial strain, from the measured F2 run; it orders the
+time of the full-size job on one core with the other one busy, from the runs of
+perf/results/experiment-log.md (prepare and run separated where it gives both) or, for the F2
+and C1 runs that creep to 10 % axial strain, from the measured F2 run; it orders the
 job queue (longest first) and gives the full tier's estimate (`perf/validate --plan`).
 
 Tiers: `full` = the scenes as they are; `quick` = full minus the ensembles' extra seeds and

@@ -57,7 +57,9 @@ double integrate(const Exec& exec, const ParticleViews& p, const PairData& set,
   auto add_wall_contacts = KOKKOS_LAMBDA(const int b, const V3 xb, const V3 vb, const V3 wb,
                                          const Real rb, const Real mb, V3& f, V3& m) {
     for (int w = 0; w < nwalls; ++w) {
-      const WallContact c = wall_contact(walls.wall[w], xb, rb);
+      const WallContact c = wall_may_touch(walls.wall[w], xb, rb)
+                                ? wall_contact(walls.wall[w], xb, rb)
+                                : WallContact{false, {0, 0, 0}, 0, {0, 0, 0}};
       if (!c.touching) {
         WallLaw::reset(wall_state.history[w], b);
         store3(wall_state.force[w], b, V3{0, 0, 0});

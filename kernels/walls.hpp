@@ -4,6 +4,8 @@
 // the force on the wall and the ball receives its opposite.
 #pragma once
 
+#include <limits>
+
 #include "kernels/contact/geometry.hpp"
 
 namespace dem {
@@ -69,6 +71,33 @@ KOKKOS_FORCEINLINE_FUNCTION WallContact wall_contact(const WallParams& w, V3 x, 
   }
   c.touching = c.overlap > 0;
   return c;
+}
+
+// Whether ball (x, r) may touch wall w: false only where wall_contact() finds no contact for
+// certain, without its square roots (the per-step wall loop of kernels/integrate.hpp, where
+// most balls are far from every wall). The margin, 1024 x the epsilon of Real (2.3e-13 in
+// double, 1.2e-4 in float) of the lengths involved, exceeds the rounding of wall_contact's
+// distances (a few epsilon of them) a hundred times, so the two never disagree on a contact
+// and no result changes (tests/analytic/test_walls.cpp). Platen: the distance to the disc
+// is at least the distance |d| to its plane (the same d as wall_contact); a ball within r of
+// the disc is within R + 2r of its centre, which bounds the rounding of the rim distance.
+// Cylinder: the overlap rho + r - R is positive only where rho^2 >= (R - r)^2; a ball wider
+// than a tenth of the cylinder (r > R / 10: R - r would carry too much rounding) always takes
+// the full test.
+inline constexpr Real kWallMargin = 1024 * std::numeric_limits<Real>::epsilon();
+
+KOKKOS_FORCEINLINE_FUNCTION bool wall_may_touch(const WallParams& w, V3 x, Real r) {
+  if (!w.active) return false;
+  if (w.type == kPlaten) {
+    const Real d = dot(x - V3{w.p[0], w.p[1], w.p[2]}, V3{w.n[0], w.n[1], w.n[2]});
+    return dabs(d) < r + kWallMargin * (r + w.radius);
+  }
+  const Real dz = x.z - w.p[2];
+  if (w.height > 0 && (dz < 0 || dz > w.height)) return false;
+  const Real gap = w.radius - r;
+  if (!(gap > Real(0.9) * w.radius)) return true;
+  const Real rx = x.x - w.p[0], ry = x.y - w.p[1];
+  return rx * rx + ry * ry >= gap * gap * (Real(1) - kWallMargin);
 }
 
 }  // namespace dem

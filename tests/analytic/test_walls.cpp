@@ -2,6 +2,10 @@
 // platen rim, cylinder; series stiffness; wall stress; wall motion and deletion.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+#include <tuple>
+
 #include "kernels/walls.hpp"
 #include "protocol/scene_setup.hpp"
 #include "support/physics_setup.hpp"
@@ -143,6 +147,69 @@ TEST(Walls, PrescribedMotionAndDeletion) {
   auto f = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), g.particles().f);
   EXPECT_EQ(f(0, 2), 0.0);
   EXPECT_THROW(g.remove_wall("nope"), std::invalid_argument);
+}
+
+// The integrator's pre-check (wall_may_touch) skips wall_contact only where there is no
+// contact: balls placed at overlaps of +-1e-15 ... +-1e-3 ball radii from a platen's face,
+// its rim and a cylinder, tilted platens and off-centre axes included. Every touching ball
+// must pass the pre-check, and the pre-check must reject the balls clearly clear of a wall
+// (the point of it).
+TEST(Walls, PreCheckNeverSkipsATouchingBall) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double r = 0.94e-3;
+  const double gaps[] = {-1e-3, -1e-6, -1e-9, -1e-12, -1e-15, 0, 1e-15, 1e-12, 1e-9, 1e-6, 1e-3};
+  int touching = 0, rejected_far = 0, far = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    WallParams platen;
+    platen.type = kPlaten;
+    platen.active = 1;
+    const V3 c{unit(rng) * 1e-2, unit(rng) * 1e-2, 5e-2 + unit(rng) * 1e-2};
+    V3 n{unit(rng) * 0.3, unit(rng) * 0.3, 1.0};
+    n = (1.0 / norm(n)) * n;
+    platen.p[0] = c.x, platen.p[1] = c.y, platen.p[2] = c.z;
+    platen.n[0] = n.x, platen.n[1] = n.y, platen.n[2] = n.z;
+    platen.radius = 13e-3;
+    WallParams cyl;
+    cyl.type = kCylinder;
+    cyl.active = 1;
+    cyl.p[0] = c.x, cyl.p[1] = c.y, cyl.p[2] = 0;
+    cyl.radius = 13e-3;
+    cyl.height = 0.1;
+    // Two unit vectors in the platen plane.
+    const V3 t1 = (1.0 / norm(cross(n, V3{1, 0, 0}))) * cross(n, V3{1, 0, 0});
+    const V3 t2 = cross(n, t1);
+    const double phi = 3.14159 * unit(rng);
+    const V3 in_plane = std::cos(phi) * t1 + std::sin(phi) * t2;
+    for (const double g : gaps) {
+      const double side = trial % 2 ? 1.0 : -1.0;
+      const double d = side * r * (1 - g);  // overlap g r at the face
+      const V3 face = c + (0.5 * platen.radius * std::fabs(unit(rng))) * in_plane + d * n;
+      // At the rim: the centre at distance r (1 - g) from the rim circle, at angle theta.
+      const double theta = 1.5 * unit(rng);
+      const V3 rim = c + platen.radius * in_plane +
+                     (r * (1 - g)) * (std::cos(theta) * in_plane + std::sin(theta) * n);
+      const double rho = cyl.radius - r * (1 - g);  // overlap g r with the cylinder
+      const V3 side_ball{c.x + rho * std::cos(phi), c.y + rho * std::sin(phi), 0.05};
+      // (Beyond the rim the pre-check may pass a ball near the plane: it is conservative.)
+      for (const auto& [wall, x, clear_if_apart] :
+           {std::tuple{platen, face, true}, std::tuple{platen, rim, false},
+            std::tuple{cyl, side_ball, true}}) {
+        const bool contact = wall_contact(wall, x, r).touching;
+        touching += contact;
+        if (contact) {
+          ASSERT_TRUE(wall_may_touch(wall, x, r))
+              << "trial " << trial << ", overlap " << g << " r, wall type " << wall.type;
+        }
+        if (clear_if_apart && g <= -1e-6) {  // clear of the wall by 1e-6 r or more
+          ++far;
+          rejected_far += !wall_may_touch(wall, x, r);
+        }
+      }
+    }
+  }
+  EXPECT_GE(touching, 2000 * 3 * 4);  // overlaps of 1e-12 r and more touch
+  EXPECT_EQ(rejected_far, far);
 }
 
 }  // namespace

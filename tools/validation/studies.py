@@ -139,16 +139,17 @@ def _experiments():
                    + [m(f"f1_bonds100_mu{u}", spec("f1_bonds100", "f1_bonds100_mu05", 90, "T"), 130)
                       for u in ("0", "05", "10")],
                    smoke_run_sets=weak),
-        # F2 runs: 5,320 s measured at eta 0.333 (3.2 M steps to 10 % axial strain, db5f387,
-        # 600-1000 steps/s); eta 0.6 / 0.8 creep 5 / 8 times slower (1.1e-4 / 6.7e-5 axial
-        # strain per second at 80 s), about 750 / 1200 s of creep to 8.5 % at about 1000 steps/s.
+        # F2 runs on a free core (engine 174eed8, about 2,150 steps/s): eta 0.333 1,453 s
+        # measured (3.2 M steps to 10 % axial strain); eta 0.6 / 0.8 creep 6 / 8 times slower
+        # (9e-5 / 6.7e-5 axial strain per second at 140 / 80 s, slowing), about 1000 / 1400 s
+        # of creep to 8.5 %: 21 M / 29 M steps.
         Experiment("F2", "calibrated dilation (6000 size, 20 % bonds removed, mu 0.7)",
                    [m(f"f2_eta{e}", spec(f"f2_eta{e}", f"f2_eta{e}", 880, "T", s),
-                      {"033": 5320, "06": 15600, "08": 25000}[e], s)
+                      {"033": 1460, "06": 10000, "08": 14000}[e], s)
                     for e in ETAS for s in SEEDS],
                    smoke_run_sets=weak, seeds=SEEDS),
         # C1 runs: up to 300 s of creep at dt 2.8e-5 s, 10.7 M steps of 1,876 balls; at F2's
-        # measured 3.0 M particle-steps/s about 6,600 s (a member that fails stops sooner).
+        # 3.0 M particle-steps/s beside other jobs about 6,600 s (a member that fails stops sooner).
         Experiment("C1", "two-ball clumps, bonds removed",
                    [m(f"c1_bonds{b}", None, t) for b, t in
                     (("0", 6600), ("20", 6600), ("50", 6600), ("100", 6600))],

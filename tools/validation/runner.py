@@ -211,8 +211,11 @@ def run_jobs(jobs, out, store_dir, dem, n_jobs, retry_failed, max_hours, info, s
                                            started=now(), engine_version=version), f, indent=1)
                 log = open(os.path.join(out, "logs", j.replace(":", "_").replace("/", "_") + ".log"),
                            "a" if j in resume else "w")
+                # Its own session: a signal to the runner's process group (Ctrl-C) reaches dem
+                # only as the one SIGTERM below, which lets it write its checkpoint (a second
+                # signal would end it at once).
                 proc = subprocess.Popen(launch_cmd(jobs[j], j in resume), stdout=log,
-                                        stderr=subprocess.STDOUT,
+                                        stderr=subprocess.STDOUT, start_new_session=True,
                                         env=dict(env, OMP_NUM_THREADS=str(jobs[j]["threads"])))
                 running[j] = (proc, time.monotonic(), log)
                 say(f"start {j}" + (" (from its checkpoint)" if j in resume else ""))
@@ -226,6 +229,11 @@ def run_jobs(jobs, out, store_dir, dem, n_jobs, retry_failed, max_hours, info, s
                 wall = time.monotonic() - start
                 if j in resume and rc == 2:   # dem refused the checkpoint: start the run again
                     resume.discard(j)
+                    need = jobs[j]["needs"]   # (a resumed run was not waiting for its specimen)
+                    if need and not os.path.isfile(os.path.join(jobs[need]["out"], "specimen.h5")):
+                        done.discard(need)
+                        if need not in todo:
+                            todo.insert(0, need)
                     todo.insert(0, j)
                     say(f"resume of {j} refused (exit 2, log {log.name}): starting it again")
                     continue

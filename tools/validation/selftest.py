@@ -157,7 +157,7 @@ def check_resume(jobs, out, st, session):
     job, fp = jobs[run], scenes.job_fingerprints(jobs)[run]
     fails = []
 
-    def stopped_then(env=None):
+    def stopped_then(env=None, gone=None):
         m = store.load(st)
         m["jobs"].pop(run, None)
         store.save(st, m)
@@ -168,6 +168,8 @@ def check_resume(jobs, out, st, session):
             del os.environ["FAKE_DEM_STOP"]
         if run in m["jobs"] or not runner.resumable(job, out, fp):
             fails.append("a run stopped at its checkpoint was stored, or not kept for --resume")
+        if gone:   # a file the next session lacks
+            os.remove(gone)
         os.environ.update(env or {})
         try:
             m = session()
@@ -183,6 +185,10 @@ def check_resume(jobs, out, st, session):
     entry, argv = stopped_then({"FAKE_DEM_REFUSE_RESUME": "1"})
     if entry.get("rc") != 0 or entry.get("resumed") or "--resume" in argv:
         fails.append(f"a refused resume did not start the run again: {entry}, {argv}")
+    entry, argv = stopped_then({"FAKE_DEM_REFUSE_RESUME": "1"},
+                               gone=os.path.join(jobs[job["needs"]]["out"], "specimen.h5"))
+    if entry.get("rc") != 0 or "--resume" in argv:
+        fails.append(f"a refused resume without its specimen did not prepare it again: {entry}, {argv}")
     m = store.load(st)
     m["jobs"].pop(run)
     store.save(st, m)

@@ -96,16 +96,21 @@ def marker_path(job):
     return job["out"] + ".job.json"
 
 
+def read_marker(job):
+    """The marker of job's run directory ({} when there is none or it is unreadable)."""
+    try:
+        with open(marker_path(job)) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return {}
+
+
 def resumable(job, out, fp):
     """Whether job's run directory holds a checkpoint of this very job (the marker's command
     and scene fingerprint are the study's now) for `dem run --resume`."""
     if job["kind"] != "run" or not os.path.isfile(os.path.join(job["out"], "checkpoint.h5")):
         return False
-    try:
-        with open(marker_path(job)) as f:
-            m = json.load(f)
-    except (OSError, ValueError):
-        return False
+    m = read_marker(job)
     return store.same_work(m.get("cmd"), store.portable(job["cmd"], out)) and m.get("scene_fp") == fp
 
 
@@ -187,7 +192,7 @@ def run_jobs(jobs, out, store_dir, dem, n_jobs, retry_failed, max_hours, info, s
         raise KeyboardInterrupt
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, stop)
-    running, started, t0 = {}, {}, time.monotonic()
+    running, t0 = {}, time.monotonic()
     deadline = t0 + 3600 * max_hours if max_hours is not None else float("inf")
     session["stopped"] = "complete"
     try:
@@ -248,19 +253,15 @@ def run_jobs(jobs, out, store_dir, dem, n_jobs, retry_failed, max_hours, info, s
                         say(f"stop  {j}: exit {rc} after {wall:.0f} s, no checkpoint; the next "
                             "session starts it again")
                     continue
+                started = read_marker(jobs[j])
                 if os.path.exists(marker_path(jobs[j])):
-                    try:
-                        with open(marker_path(jobs[j])) as f:
-                            started[j] = json.load(f)
-                    except ValueError:
-                        pass
                     os.remove(marker_path(jobs[j]))
                 entry = dict(cmd=store.portable(jobs[j]["cmd"], out), scene_fp=fps[j], rc=rc, wall_s=round(wall, 2),
                              ended=now(), engine_version=version, session=len(manifest["sessions"]))
                 if j in resume:   # the run's wall time over every session, as its summary sums it
                     entry.update(resumed=True, session_wall_s=entry["wall_s"],
                                  wall_s=max(entry["wall_s"], summary_wall_s(jobs[j]["out"])),
-                                 started_engine_version=started.get(j, {}).get("engine_version"))
+                                 started_engine_version=started.get("engine_version"))
                 prev = manifest["jobs"].get(j)
                 if prev and store.same_work(prev.get("cmd"), entry["cmd"]) and \
                         prev.get("scene_fp") == fps[j] and store.done(prev, jobs[j]):

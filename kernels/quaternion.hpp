@@ -47,14 +47,31 @@ KOKKOS_FORCEINLINE_FUNCTION V3 angular_velocity(Quat q, V3 L, V3 inv_inertia) {
   return rotate(q, V3{Lb.x * inv_inertia.x, Lb.y * inv_inertia.y, Lb.z * inv_inertia.z});
 }
 
+// Whether a and b are the same number, the sign of a zero included (a NaN never is).
+KOKKOS_FORCEINLINE_FUNCTION bool same_value(Real a, Real b) {
+  return a == b && (a != Real(0) || Real(1) / a == Real(1) / b);
+}
+
+KOKKOS_FORCEINLINE_FUNCTION bool same_value(Quat a, Quat b) {
+  return same_value(a.w, b.w) && same_value(a.x, b.x) && same_value(a.y, b.y) &&
+         same_value(a.z, b.z);
+}
+
 // One step of the orientation with a constant world angular momentum L over dt:
-// q(t+dt) = exp(omega_half dt) q(t), omega_half at the mid-step orientation, found by
-// fixed-point iteration (implicit midpoint: time-reversible, so the kinetic energy of a
-// torque-free body does not drift). Returns omega_half through `omega`.
+// q(t+dt) = exp(omega_half dt) q(t), omega_half at the mid-step orientation, found by four
+// passes of fixed-point iteration (implicit midpoint: time-reversible, so the kinetic energy
+// of a torque-free body does not drift). Returns omega_half through `omega`.
+// A pass maps the mid-step orientation `half` alone to the next omega, so once `half` repeats
+// exactly, every later pass would repeat it too: stopping there gives the four-pass result to
+// the bit (tests/analytic/test_clumps.cpp) and saves one to three passes with their sine and
+// cosine (at |omega| dt <= 1e-6, `half` mostly repeats at the second or third pass).
 KOKKOS_INLINE_FUNCTION Quat advance_orientation(Quat q, V3 L, V3 inv_inertia, Real dt, V3& omega) {
   omega = angular_velocity(q, L, inv_inertia);
+  Quat previous{0, 0, 0, 0};  // no unit quaternion
   for (int k = 0; k < 4; ++k) {
     const Quat half = normalised(from_rotation_vector(Real(0.5) * dt * omega) * q);
+    if (same_value(half, previous)) break;
+    previous = half;
     omega = angular_velocity(half, L, inv_inertia);
   }
   return normalised(from_rotation_vector(dt * omega) * q);

@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <vector>
 
 #include "clump/clump_template.hpp"
+#include "kernels/quaternion.hpp"
 #include "support/physics_setup.hpp"
 
 namespace dem {
@@ -30,6 +32,49 @@ BallInput placed(const ClumpTemplate& t, const Vec3& at) {
 double member_distance(const Engine& e, int a, int b) {
   const auto x = e.positions();
   return std::hypot(x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]);
+}
+
+// The orientation step as written before its early stop: always four fixed-point passes.
+Quat four_pass_orientation(Quat q, V3 L, V3 inv_inertia, double dt, V3& omega) {
+  omega = angular_velocity(q, L, inv_inertia);
+  for (int k = 0; k < 4; ++k)
+    omega =
+        angular_velocity(normalised(from_rotation_vector(0.5 * dt * omega) * q), L, inv_inertia);
+  return normalised(from_rotation_vector(dt * omega) * q);
+}
+
+bool same_bits(double a, double b) { return std::signbit(a) == std::signbit(b) && a == b; }
+
+// advance_orientation stops its fixed-point passes once the mid-step orientation repeats;
+// that must give the four-pass result to the bit at every rotation per step, from creeping
+// (|omega| dt 1e-10, where it stops after two passes) to fast tumbling (1e-1, where all four
+// run), for anisotropic bodies and for rotations about a body axis (zero components).
+TEST(Clumps, OrientationStepEqualsFourPassesBitForBit) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> gauss;
+  const double dt = 3.5e-5;
+  for (int decade = -10; decade <= -1; ++decade)
+    for (int trial = 0; trial < 400; ++trial) {
+      Quat q = normalised(Quat{gauss(rng), gauss(rng), gauss(rng), gauss(rng)});
+      const V3 inv_inertia{1.0, 1.0 + 0.5 * std::abs(gauss(rng)), 0.3 + std::abs(gauss(rng))};
+      V3 axis{gauss(rng), gauss(rng), gauss(rng)};
+      if (trial % 4 == 0) {  // about a body axis, from the identity orientation
+        q = Quat{1, 0, 0, 0};
+        axis = V3{0, 0, 1};
+      }
+      const double rate = std::pow(10.0, decade) / dt / norm(axis);  // rad/s
+      const V3 L{rate * axis.x / inv_inertia.x, rate * axis.y / inv_inertia.y,
+                 rate * axis.z / inv_inertia.z};
+      V3 omega{}, omega_ref{};
+      const Quat got = advance_orientation(q, L, inv_inertia, dt, omega);
+      const Quat want = four_pass_orientation(q, L, inv_inertia, dt, omega_ref);
+      ASSERT_TRUE(same_bits(got.w, want.w) && same_bits(got.x, want.x) &&
+                  same_bits(got.y, want.y) && same_bits(got.z, want.z))
+          << "|omega| dt 1e" << decade << ", trial " << trial;
+      ASSERT_TRUE(same_bits(omega.x, omega_ref.x) && same_bits(omega.y, omega_ref.y) &&
+                  same_bits(omega.z, omega_ref.z))
+          << "|omega| dt 1e" << decade << ", trial " << trial;
+    }
 }
 
 // A three-member clump (all principal moments different) spun about a non-principal axis in

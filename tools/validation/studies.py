@@ -148,11 +148,13 @@ def _experiments():
                       {"033": 1460, "06": 10000, "08": 14000}[e], s)
                     for e in ETAS for s in SEEDS],
                    smoke_run_sets=weak, seeds=SEEDS),
-        # C1 runs: up to 300 s of creep at dt 2.8e-5 s, 10.7 M steps of 1,876 balls; at F2's
-        # 3.0 M particle-steps/s beside other jobs about 6,600 s (a member that fails stops sooner).
+        # C1 runs (engine d0e8e97): preparation and clumps about 10 min; then creep to 8.5 %
+        # axial strain, about 400 s at dt 2.8e-5 s (c1_bonds0: |E| 2 % at 50 s, 2.4e-4 1/s and
+        # slowing), 14 M steps of 1,876 balls at 1,930 steps/s as one of three jobs on two
+        # cores (about 2,900 on a free core): about 5,500 s (a member that fails stops sooner).
         Experiment("C1", "two-ball clumps, bonds removed",
                    [m(f"c1_bonds{b}", None, t) for b, t in
-                    (("0", 6600), ("20", 6600), ("50", 6600), ("100", 6600))],
+                    (("0", 5500), ("20", 5500), ("50", 5500), ("100", 5500))],
                    smoke_run_sets=weak + ["clumps.max_stage_steps=20000"]),
     ]
     return ex

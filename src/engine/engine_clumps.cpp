@@ -22,8 +22,11 @@ std::array<double, 4> quaternion_of(const Eigen::Matrix3d& R) {
   return {q.w(), q.x(), q.y(), q.z()};
 }
 
-Eigen::Matrix3d rotation_of(const std::array<double, 4>& q) {
-  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
+// The world angular momentum of the world angular velocity omega, L = R diag(I) R^T omega:
+// the inverse of angular_velocity (kernels/quaternion.hpp), with the same rotations.
+V3 angular_momentum(Quat q, V3 omega, V3 inv_inertia) {
+  const V3 wb = rotate_inverse(q, omega);
+  return rotate(q, V3{wb.x / inv_inertia.x, wb.y / inv_inertia.y, wb.z / inv_inertia.z});
 }
 
 }  // namespace
@@ -170,11 +173,13 @@ void Engine::set_clump_spin(int k, const Vec3& omega) {
   auto inv = host_copy(clumps_.inv_inertia);
   auto hL = host_copy(clumps_.L);
   auto hw = host_copy(clumps_.w);
-  const Eigen::Matrix3d R = rotation_of({hq(k, 0), hq(k, 1), hq(k, 2), hq(k, 3)});
-  const Eigen::Vector3d I(1.0 / inv(k, 0), 1.0 / inv(k, 1), 1.0 / inv(k, 2));
-  const Eigen::Vector3d wv(omega[0], omega[1], omega[2]);
-  const Eigen::Vector3d L = R * (I.asDiagonal() * (R.transpose() * wv));
-  for (int a = 0; a < 3; ++a) hL(k, a) = L(a), hw(k, a) = omega[a];
+  // Not Eigen's matrix products: their FMA kernels fused multiplies and adds here despite
+  // -ffp-contract=off (tests/unit/test_no_fused_multiply_add.cpp).
+  const V3 L =
+      angular_momentum(Quat{hq(k, 0), hq(k, 1), hq(k, 2), hq(k, 3)},
+                       V3{omega[0], omega[1], omega[2]}, V3{inv(k, 0), inv(k, 1), inv(k, 2)});
+  hL(k, 0) = L.x, hL(k, 1) = L.y, hL(k, 2) = L.z;
+  for (int a = 0; a < 3; ++a) hw(k, a) = omega[a];
   Kokkos::deep_copy(clumps_.L, hL);
   Kokkos::deep_copy(clumps_.w, hw);
 }

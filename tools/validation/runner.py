@@ -125,6 +125,22 @@ def launch_cmd(job, resume):
     return job["cmd"] + every
 
 
+def own_session(cmd, nice, **popen_args):
+    """Start cmd in its own session (a signal to the runner's process group, Ctrl-C, then
+    reaches it only as the runner's one SIGTERM, which lets dem write its checkpoint; a second
+    signal would end it at once), scheduled at `nice`. With Linux's autogroup a new session is
+    its own scheduling group at nice 0, whatever the process's own nice: `nice perf/validate`
+    would no longer yield the cores to a build (seen: three validation jobs at nice 19 took
+    47 % of a core each beside a build at nice 0). So the group gets `nice` too."""
+    proc = subprocess.Popen(cmd, start_new_session=True, **popen_args)
+    try:
+        with open(f"/proc/{proc.pid}/autogroup", "w") as f:
+            f.write(str(nice))
+    except OSError:   # no autogroup (another kernel): the process's own nice applies
+        pass
+    return proc
+
+
 def summary_wall_s(run_dir):
     """total_wall_time_s of a run's summary.json (its pieces over every session), 0 if none."""
     try:
@@ -216,12 +232,9 @@ def run_jobs(jobs, out, store_dir, dem, n_jobs, retry_failed, max_hours, info, s
                                            started=now(), engine_version=version), f, indent=1)
                 log = open(os.path.join(out, "logs", j.replace(":", "_").replace("/", "_") + ".log"),
                            "a" if j in resume else "w")
-                # Its own session: a signal to the runner's process group (Ctrl-C) reaches dem
-                # only as the one SIGTERM below, which lets it write its checkpoint (a second
-                # signal would end it at once).
-                proc = subprocess.Popen(launch_cmd(jobs[j], j in resume), stdout=log,
-                                        stderr=subprocess.STDOUT, start_new_session=True,
-                                        env=dict(env, OMP_NUM_THREADS=str(jobs[j]["threads"])))
+                proc = own_session(launch_cmd(jobs[j], j in resume), os.nice(0), stdout=log,
+                                   stderr=subprocess.STDOUT,
+                                   env=dict(env, OMP_NUM_THREADS=str(jobs[j]["threads"])))
                 running[j] = (proc, time.monotonic(), log)
                 say(f"start {j}" + (" (from its checkpoint)" if j in resume else ""))
             time.sleep(0.5)

@@ -108,6 +108,27 @@ json.dump({{"status": "finished" if a[0] == "run" else "prepared", "n_particles"
 """
 
 
+def check_own_session():
+    """Part 3: a job's session is scheduled at the runner's nice (autogroup, where the kernel
+    has it and lets the runner set it): the group of a sleeping child started at nice 7 reads
+    nice 7."""
+    try:   # where the kernel has autogroup and lets this process set it (rewrite its value)
+        with open("/proc/self/autogroup") as f:
+            mine = f.read().split()[-1]
+        with open("/proc/self/autogroup", "w") as f:
+            f.write(mine)
+    except (OSError, IndexError):
+        return []
+    proc = runner.own_session([sys.executable, "-c", "import time; time.sleep(30)"], 7)
+    try:
+        with open(f"/proc/{proc.pid}/autogroup") as f:
+            group = f.read().strip()
+    finally:
+        proc.kill()
+        proc.wait()
+    return [] if group.endswith(" nice 7") else [f"a job's scheduling group reads {group!r}, not nice 7"]
+
+
 def check_runner(work):
     """Part 3: sessions of the runner on V1 of the smoke tier with a fake dem."""
     dem = os.path.join(work, "fake_dem")
@@ -321,7 +342,7 @@ def main(argv):
         fails.append("partial report: T1 does not show its missing member")
     if f"Jobs done: {len(jobs) - len(gone)} of {len(jobs)}" not in text or "**the study is partial**" not in text:
         fails.append("partial report: no count of the jobs done")
-    fails += check_runner(out)
+    fails += check_own_session() + check_runner(out)
     fails += selfcases.window_cases() + selfcases.rule_cases()
     for f in fails:
         print(f"selftest: {f}")

@@ -168,6 +168,8 @@ StageOutputs::StageOutputs(const Scene& scene, const RunOptions& opt, const Engi
   last_progress_ = stage_start_;
   t_start_ = resumed ? resumed->stage.start_time : engine.time();
   step_start_ = resumed ? resumed->stage.start_step : engine.step_count();
+  piece_t_start_ = engine.time();
+  piece_step_start_ = engine.step_count();
   wall_before_ = resumed ? resumed->main_wall_s : 0.0;
   total_before_ = resumed ? resumed->total_wall_s : 0.0;
   // Snapshots at the start, at the first record after every snapshot_every steps, at the end.
@@ -196,21 +198,26 @@ StageOutputs::Marks StageOutputs::marks_now() const {
   return Marks{history_.rows(), snapshots_ ? snapshots_->count() : 0, next_snapshot_};
 }
 
+std::string progress_line(const MainStageProgress& p, double run_time, std::int64_t run_steps) {
+  const double rate = p.piece_wall_s > 0 ? p.piece_steps / p.piece_wall_s : 0.0;
+  std::string left;
+  if (run_time > 0 && p.piece_sim_s > 0)
+    left =
+        fmt::format(", about {:.0f} s left", p.piece_wall_s * (run_time - p.sim_s) / p.piece_sim_s);
+  else if (run_steps > 0 && rate > 0)
+    left = fmt::format(", about {:.0f} s left", (run_steps - p.steps) / rate);
+  return fmt::format("  main stage: t = {:.4g} s, step {}, axial strain {:.4g}, {:.0f} steps/s{}",
+                     p.sim_s, p.steps, p.strain, rate, left);
+}
+
 void StageOutputs::progress(const Engine& e, double strain) {
   const auto now = Clock::now();
   if (now - last_progress_ < std::chrono::seconds(2)) return;
   last_progress_ = now;
-  const double wall = std::chrono::duration<double>(now - stage_start_).count();
-  const double sim = e.time() - t_start_;
-  const double rate = wall > 0 ? (e.step_count() - step_start_) / wall : 0.0;
-  std::string left;
-  if (scene_.run.time > 0 && sim > 0)
-    left = fmt::format(", about {:.0f} s left", wall * (scene_.run.time - sim) / sim);
-  else if (scene_.run.steps > 0 && rate > 0)
-    left = fmt::format(", about {:.0f} s left",
-                       (scene_.run.steps - (e.step_count() - step_start_)) / rate);
-  say_(fmt::format("  main stage: t = {:.4g} s, step {}, axial strain {:.4g}, {:.0f} steps/s{}",
-                   sim, e.step_count() - step_start_, strain, rate, left));
+  say_(progress_line({e.time() - t_start_, e.step_count() - step_start_, strain,
+                      std::chrono::duration<double>(now - stage_start_).count(),
+                      e.step_count() - piece_step_start_, e.time() - piece_t_start_},
+                     scene_.run.time, scene_.run.steps));
 }
 
 void StageOutputs::record(Engine& e, const Measurements& m, double strain) {

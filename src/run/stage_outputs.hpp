@@ -22,6 +22,21 @@
 
 namespace dem {
 
+// The main stage's progress line, "main stage: t = ..., step ..., axial strain ..., N steps/s,
+// about S s left". The rate and the time left come from this piece of the run (since this
+// process started the stage or resumed it): the pieces before it took wall time this
+// process did not see.
+struct MainStageProgress {
+  double sim_s = 0;              // simulated time since the stage start
+  std::int64_t steps = 0;        // steps since the stage start
+  double strain = 0;             // axial strain
+  double piece_wall_s = 0;       // wall time of this piece
+  std::int64_t piece_steps = 0;  // steps of this piece
+  double piece_sim_s = 0;        // simulated time of this piece
+};
+// run_time / run_steps: the scene's run.time / run.steps (0: not set).
+std::string progress_line(const MainStageProgress& p, double run_time, std::int64_t run_steps);
+
 // A stop signal taken at a chunk boundary, after its checkpoint was written.
 struct RunInterrupted {
   int signal;
@@ -89,6 +104,8 @@ class StageOutputs {
   std::int64_t next_snapshot_ = 0;
   double t_start_ = 0;                         // s, simulated time at the stage start
   std::int64_t step_start_ = 0;                // engine step at the stage start
+  double piece_t_start_ = 0;                   // s, simulated time when this process began it
+  std::int64_t piece_step_start_ = 0;          // engine step when this process began it
   double wall_before_ = 0, total_before_ = 0;  // s, of the runs a resumed one goes on from
   Clock::time_point t0_, stage_start_, last_progress_, t1_, last_checkpoint_;
   bool checkpointing_ = false;

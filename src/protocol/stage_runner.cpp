@@ -160,11 +160,17 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
   };
   // Failure (runaway creep): the axial strain rate between records, against an absolute
   // limit and against a multiple of the slowest rate seen so far (the secondary creep rate).
+  // The distortional strain stop, judged at the records (where the gauges are read).
+  std::string sample_stop;
   auto measure_and_record = [&] {
     const Measurements m = engine.measure();
     guard.check_record(engine, m, created(m));
     const double strain = gauge.strain(engine);
-    record(engine, m, strain);
+    const std::optional<double> distortional = record(engine, m, strain);
+    if (run.max_distortional_strain > 0 && distortional &&
+        std::abs(*distortional) >= run.max_distortional_strain)
+      sample_stop = fmt::format("|distortional strain| >= run.max_distortional_strain = {}",
+                                run.max_distortional_strain);
     if (st.recorded_at < 0)
       st.energy_start =
           m.kinetic_energy + m.stored_energy + m.potential_energy - m.step_energy_excess;
@@ -231,6 +237,7 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
     if (run.max_axial_strain > 0 && gauge.available() &&
         std::abs(gauge.strain(engine)) >= run.max_axial_strain)
       reason = fmt::format("|axial strain| >= run.max_axial_strain = {}", run.max_axial_strain);
+    if (!sample_stop.empty()) reason = sample_stop;  // (the first record's)
     if (!st.failure.empty()) reason = st.failure;
     if (!reason.empty()) {
       report.stop_reason = reason;
@@ -255,10 +262,18 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
       guard.check_start(engine, scene);
       check_timestep_collapse(guard, engine, st);
     }
-    if (done % run.history_every == 0)
+    if (done % run.history_every == 0) {
       measure_and_record();
-    else if (done % kGuardEvery == 0)
+      // The stage ends at the record that reached the distortional strain limit, before the
+      // hook: a run interrupted there cannot resume past it (a failure found by the same
+      // record is reported by the checks above instead).
+      if (!sample_stop.empty() && st.failure.empty()) {
+        report.stop_reason = sample_stop;
+        break;
+      }
+    } else if (done % kGuardEvery == 0) {
       guard_check();
+    }
   }
   report.resume_state = st;
   if (report.last_record_off_schedule()) measure_and_record();

@@ -1,12 +1,14 @@
 // The stage runner (issue 35): runs the main stage of a scene with the protocol that
 // run.protocol names (protocol/protocol_registry.hpp). It owns the chunks of steps, the
 // guards (SPEC 4, issue 34), the history records, the checkpoint hook, the timestep updates
-// and the stop rules every test shares: run.steps, run.time, run.max_axial_strain, runaway
-// creep (run.failure_rate_ratio, run.max_strain_rate) and the platen collapse.
+// and the stop rules every test shares: run.steps, run.time, run.max_axial_strain,
+// run.max_distortional_strain, runaway creep (run.failure_rate_ratio, run.max_strain_rate) and the
+// platen collapse.
 #pragma once
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "engine/engine.hpp"
@@ -69,7 +71,10 @@ struct MainStageReport {
 // on the run's length: a run extended with --resume chooses the step of the longer run in one go).
 StepHorizon main_stage_horizon(const Scene& scene);
 
-using Recorder = std::function<void(Engine&, const Measurements&, double axial_strain)>;
+// Writes one history record; returns the sample's distortional strain E (SPEC 8, Eq. 5.18)
+// where the sample gauges measure it (run.max_distortional_strain judges it).
+using Recorder =
+    std::function<std::optional<double>(Engine&, const Measurements&, double axial_strain)>;
 
 // Called at every chunk boundary of the stage (where a checkpoint can be taken) with the
 // stage's state; it may throw to end the stage there.

@@ -53,7 +53,8 @@ std::string value(const std::string& line) {
 }  // namespace
 
 bool resume_may_extend(const std::string& key_path) {
-  return key_path == "run.steps" || key_path == "run.time" || key_path == "run.max_axial_strain";
+  return key_path == "run.steps" || key_path == "run.time" || key_path == "run.max_axial_strain" ||
+         key_path == "run.max_distortional_strain";
 }
 
 bool resume_may_change(const std::string& section, const std::string& key) {
@@ -62,18 +63,24 @@ bool resume_may_change(const std::string& section, const std::string& key) {
 
 void check_resume_scene(const std::string& recorded, const std::string& current,
                         const std::string& scene_file, const std::string& checkpoint_file) {
-  const std::vector<Entry> a = entries(recorded), b = entries(current);
   auto refuse = [&](const std::string& what) {
     throw std::invalid_argument(
         "--resume: " + scene_file + " differs from the scene the checkpoint " + checkpoint_file +
         " recorded: " + what +
-        "; only run.steps, run.time, run.max_axial_strain (and run.backend) may change when a "
-        "run goes on");
+        "; only run.steps, run.time, run.max_axial_strain, run.max_distortional_strain (and "
+        "run.backend) may change when a run goes on");
   };
+  // The keys that may change are left out of the comparison, so a scene recorded before one
+  // of them existed (a checkpoint of an earlier engine) still fits.
+  const auto fixed = [](std::vector<Entry> all) {
+    std::erase_if(all, [](const Entry& e) { return resume_may_change(e.section, e.key); });
+    return all;
+  };
+  const std::vector<Entry> a = fixed(entries(recorded)), b = fixed(entries(current));
   for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
     if (a[i].section != b[i].section || a[i].key != b[i].key)
       refuse("its keys differ from " + a[i].section + "." + a[i].key + " on");
-    if (a[i].line != b[i].line && !resume_may_change(a[i].section, a[i].key))
+    if (a[i].line != b[i].line)
       refuse(a[i].section + "." + a[i].key + " was " + value(a[i].line) + ", is " +
              value(b[i].line));
   }

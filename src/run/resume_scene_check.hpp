@@ -9,16 +9,16 @@
 namespace dem {
 
 // The keys (table.key) that give a run's length, the only ones `--set` may change when a run
-// goes on: run.steps, run.time, run.max_axial_strain.
+// goes on: run.steps, run.time, run.max_axial_strain, run.max_distortional_strain.
 bool resume_may_extend(const std::string& key_path);
 
 // The keys a resumed scene may differ in: its length (resume_may_extend) and run.backend
 // (`--backend`; results are bit-identical across backends).
 bool resume_may_change(const std::string& section, const std::string& key);
 
-// Compares two show_scene texts key by key (comments aside); throws std::invalid_argument
-// naming `scene_file`, the first differing key and both values when a key outside
-// resume_may_change differs.
+// Compares two show_scene texts key by key (comments aside) outside resume_may_change (those
+// keys may also be missing from `recorded`: an earlier engine's scene); throws
+// std::invalid_argument naming `scene_file`, the first differing key and both values.
 void check_resume_scene(const std::string& recorded, const std::string& current,
                         const std::string& scene_file, const std::string& checkpoint_file);
 

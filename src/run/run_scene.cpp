@@ -150,6 +150,12 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   // The gauges attach to the stage's first state (a resumed engine holds it until restored).
   const std::optional<SampleGauges> gauges =
       SampleGauges::attach(engine, scene.run.gauge_thickness);
+  if (!gauges && scene.run.max_distortional_strain > 0)
+    throw std::invalid_argument(fmt::format(
+        "{}: run.max_distortional_strain = {} needs the sample's distortional strain, which "
+        "this specimen's gauges cannot measure (see the warning above); set it to 0 or stop on "
+        "run.max_axial_strain",
+        scene.source, scene.run.max_distortional_strain));
   RunCheckpoint start = stage_start_record(scene, engine, built);
   // A checkpoint that does not fit the scene is refused before any output is touched.
   if (resumed) restore_engine(engine, resumed->engine, opt, checkpoint_path);
@@ -170,7 +176,9 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
   try {
     main = run_main_stage(
         engine, scene,
-        [&](Engine& e, const Measurements& m, double strain) { outputs.record(e, m, strain); },
+        [&](Engine& e, const Measurements& m, double strain) {
+          return outputs.record(e, m, strain);
+        },
         resumed ? &resumed->stage : nullptr,
         [&](const Engine& e, const MainStageState& st) { outputs.at_chunk(e, st); });
     main_steps = main.steps;

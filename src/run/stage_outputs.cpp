@@ -220,7 +220,7 @@ void StageOutputs::progress(const Engine& e, double strain) {
                      scene_.run.time, scene_.run.steps));
 }
 
-void StageOutputs::record(Engine& e, const Measurements& m, double strain) {
+std::optional<double> StageOutputs::record(Engine& e, const Measurements& m, double strain) {
   before_last_record_ = marks_now();
   std::optional<SampleReading> reading;
   if (gauges_) {
@@ -234,6 +234,7 @@ void StageOutputs::record(Engine& e, const Measurements& m, double strain) {
     next_snapshot_ += scene_.run.snapshot_every;
   }
   progress(e, strain);
+  return reading ? std::optional<double>(reading->distortional_strain) : std::nullopt;
 }
 
 // After flushing the histories, so the rows a checkpoint counts are on disk.

@@ -67,8 +67,9 @@ class StageOutputs {
                const std::optional<SampleGauges>& gauges, const RunCheckpoint* resumed,
                RunCheckpoint start, Say say, Clock::time_point t0);
 
-  // The stage runner's Recorder: a history row, the new breaks, a due snapshot, progress.
-  void record(Engine& e, const Measurements& m, double strain);
+  // The stage runner's Recorder: a history row, the new breaks, a due snapshot, progress;
+  // returns the sample's distortional strain where the gauges read it.
+  std::optional<double> record(Engine& e, const Measurements& m, double strain);
   // The stage runner's StageHook: a stop signal (checkpoint, then RunInterrupted) or a due
   // checkpoint.
   void at_chunk(const Engine& e, const MainStageState& st);

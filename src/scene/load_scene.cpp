@@ -53,11 +53,12 @@ RunSettings read_run(const std::string& file, const toml::table& root) {
   TableReader r(file, "run", section(file, root, "run"));
   read_keys(r, s, scene_schema::run_schema());
   r.finish("[run]");
-  if (s.steps == 0 && s.time == 0.0 && s.max_axial_strain == 0.0)
-    throw SceneError(
-        file, "run",
-        "run.steps, run.time or run.max_axial_strain > 0 (the main stage needs an end)",
-        "all three are 0");
+  if (s.steps == 0 && s.time == 0.0 && s.max_axial_strain == 0.0 &&
+      s.max_distortional_strain == 0.0)
+    throw SceneError(file, "run",
+                     "run.steps, run.time, run.max_axial_strain or run.max_distortional_strain "
+                     "> 0 (the main stage needs an end)",
+                     "all four are 0");
   return s;
 }
 
@@ -415,6 +416,19 @@ void check_triaxial(const std::string& file, const Scene& scene) {
         "\"remove-lateral\"");
 }
 
+// The distortional strain stop reads the sample gauges, which need both platens (SPEC 8).
+void check_distortional_stop(const std::string& file, const Scene& scene) {
+  if (!(scene.run.max_distortional_strain > 0)) return;
+  for (const char* name : {"bottom", "top"})
+    if (std::none_of(scene.walls.begin(), scene.walls.end(),
+                     [&](const WallSettings& w) { return w.name == name; }))
+      throw SceneError(file, "run.max_distortional_strain",
+                       fmt::format("0 (off) without a [[wall]] named \"{}\" (the sample's "
+                                   "distortional strain needs both platens)",
+                                   name),
+                       fmt::format("{}", scene.run.max_distortional_strain));
+}
+
 // The pack's solid fraction, ball volume / region volume, cannot exceed 1 (issue 34.10: with
 // material.radius_spread = 0.9 the porosity-derived count, which takes every ball at the mean
 // radius, gave 1.13). A uniform radius on R (1 +- s) has the mean volume (4/3) pi R^3 (1 + s^2).
@@ -526,6 +540,7 @@ Scene read_scene(const std::string& file, const toml::table& root,
   read_placed_balls(file, root, base, scene);
   apply_pack_scale(scene);
   check_triaxial(file, scene);
+  check_distortional_stop(file, scene);
   check_cycle_protocol(file, scene);
   check_contact_combination(file, scene);
   check_pack_fraction(file, scene);

@@ -48,6 +48,9 @@ struct RunSettings {
   // "double" | "float": the type of state and forces; a build runs a scene of the other one
   // in its sibling executable (run/precision.hpp). Empty: the build's own.
   std::string precision;
+  // Stop at the first history record where the sample's |E| (SPEC 8, Eq. 5.18) reaches this
+  // (0: off); needs the sample gauges (two platens, gauge balls).
+  double max_distortional_strain = 0.0;
 };
 
 struct MaterialSettings {

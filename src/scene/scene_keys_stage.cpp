@@ -55,6 +55,15 @@ const TableSchema<RunSettings>& run_schema() {
            .range = kUnitBelowOne,
            .brief = "stop when |platen strain| reaches this (0: off)",
            .meaning = "stop when the platen axial strain magnitude reaches this (0: off)"},
+          {.name = "max_distortional_strain",
+           .field = &S::max_distortional_strain,
+           .range = kUnitBelowOne,
+           .spec = "8",
+           .brief = "stop when the sample's |E| reaches this (0: off)",
+           .meaning = "stop at the first history record where the magnitude of the sample's "
+                      "distortional strain E = e33 - H/3 (Eq. 5.18, from the platens and the "
+                      "radial gauges) reaches this; needs both platens and gauge balls (a "
+                      "scene without them is refused); 0: off"},
           {.name = "history_every",
            .field = &S::history_every,
            .unit = "steps",

@@ -6,7 +6,9 @@
 
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <thread>
 
@@ -71,6 +73,46 @@ TEST(Checkpoint, RunOfNStepsResumedForNMoreIsTheRunOfTwoN) {
 // in one go takes, and the extension must not keep it (nor its end snapshot).
 TEST(Checkpoint, RunEndingOffTheHistoryScheduleExtendsToTheRunInOneGo) {
   expect_extension_is_the_run_in_one_go(test_dir(), 1525);
+}
+
+// run.max_distortional_strain (SPEC 8, Eq. 5.18) ends the run at the first history record
+// whose |E| reaches it, with the records of the run without the stop up to there; resumed
+// with the stop off (a key --resume may change), it is that run in one go.
+TEST(Checkpoint, DistortionalStrainStopEndsAtTheFirstRecordReachingItAndResumesPastIt) {
+  const fs::path dir = test_dir();
+  const std::int64_t steps = 3000;
+  ASSERT_EQ(run_dem(run_args(dir / "whole", steps)).status, 0);
+  const std::string whole_h5 = (dir / "whole" / "history.h5").string();
+  const std::vector<double> E = HistoryWriter::read_column(whole_h5, "distortional_strain");
+  ASSERT_GT(E.size(), 20u);
+  // The limit: halfway between a record's |E| and the largest before it, in the second half.
+  std::size_t k = E.size() / 2;
+  double before = 0;
+  for (std::size_t i = 0; i < k; ++i) before = std::max(before, std::abs(E[i]));
+  while (k < E.size() && std::abs(E[k]) <= before) before = std::max(before, std::abs(E[k++]));
+  ASSERT_LT(k, E.size()) << "|E| does not grow in the second half of the run";
+  const double limit = 0.5 * (before + std::abs(E[k]));
+  ASSERT_GT(limit, 1e-5);
+  std::vector<std::string> args = run_args(dir / "stopped", steps);
+  char value[64];
+  std::snprintf(value, sizeof value, "run.max_distortional_strain=%.17g", limit);
+  args.insert(args.end(), {"--set", value, "--checkpoint-every", std::to_string(steps)});
+  const DemResult r = run_dem(args);
+  ASSERT_EQ(r.status, 0) << r.describe();
+  const std::string s = read_text_file(dir / "stopped" / "summary.json");
+  EXPECT_EQ(json_string(s, "stop_reason").rfind("|distortional strain| >= ", 0), 0u)
+      << json_string(s, "stop_reason");
+  const std::string stopped_h5 = (dir / "stopped" / "history.h5").string();
+  const std::vector<double> e = HistoryWriter::read_column(stopped_h5, "distortional_strain");
+  ASSERT_EQ(e.size(), k + 1);
+  for (std::size_t i = 0; i <= k; ++i) EXPECT_EQ(e[i], E[i]) << "record " << i;
+  EXPECT_EQ(json_number(s, "n_steps"), 50.0 * static_cast<double>(k));  // history_every = 50
+  const DemResult c = run_dem({"run", "--resume", (dir / "stopped").string(), "--set",
+                               "run.max_distortional_strain=0", "--threads", "2"});
+  ASSERT_EQ(c.status, 0) << c.describe();
+  expect_same_datasets(dir / "whole" / "history.h5", dir / "stopped" / "history.h5", "history");
+  EXPECT_EQ(member(read_text_file(dir / "whole" / "summary.json"), "results"),
+            member(read_text_file(dir / "stopped" / "summary.json"), "results"));
 }
 
 // Waits until the child has printed its first main-stage progress line (after 2 s of

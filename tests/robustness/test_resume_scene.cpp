@@ -20,6 +20,24 @@ TEST(ResumeScene, RunLengthMayChangeAndTheSourceLineIsNoDifference) {
   EXPECT_NO_THROW(check_resume_scene(kRecorded, now, "x/scene.toml", "x/checkpoint.h5"));
 }
 
+// A stop key a later engine added (run.max_distortional_strain) is missing from the scene an
+// earlier engine's checkpoint recorded: the run still goes on, with the stop set or not.
+TEST(ResumeScene, StopKeyMissingFromAnEarlierEnginesSceneIsNoDifference) {
+  for (const char* stop : {"0.0", "0.085"}) {
+    const std::string now = e2e::replace_once(
+        kRecorded, "time = 0.0  # s\n",
+        std::string("time = 0.0  # s\nmax_distortional_strain = ") + stop + "  # -\n");
+    EXPECT_NO_THROW(check_resume_scene(kRecorded, now, "x/scene.toml", "x/checkpoint.h5")) << stop;
+  }
+  // Any other key missing is still refused.
+  expect_refused(
+      [] {
+        check_resume_scene(kRecorded, e2e::replace_once(kRecorded, "kn = 2e7  # N/m\n", ""), "s",
+                           "c");
+      },
+      {"keys"});
+}
+
 TEST(ResumeScene, ChangedPhysicsIsRefusedNamingTheKey) {
   expect_refused(
       [] {

@@ -55,9 +55,10 @@ inline MainStageReport run_stage(Engine& engine, const Scene& scene, StageRecord
                                  const StageHook& hook = {}) {
   return run_main_stage(
       engine, scene,
-      [&](Engine& e, const Measurements& m, double) {
+      [&](Engine& e, const Measurements& m, double) -> std::optional<double> {
         out.m.push_back(m);
         out.step.push_back(e.step_count());
+        return std::nullopt;
       },
       nullptr, hook);
 }

@@ -46,6 +46,7 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.run.steps, b.run.steps);
   EXPECT_DOUBLE_EQ(a.run.time, b.run.time);
   EXPECT_DOUBLE_EQ(a.run.max_axial_strain, b.run.max_axial_strain);
+  EXPECT_DOUBLE_EQ(a.run.max_distortional_strain, b.run.max_distortional_strain);
   EXPECT_EQ(a.run.history_every, b.run.history_every);
   EXPECT_EQ(a.run.snapshot_every, b.run.snapshot_every);
   EXPECT_DOUBLE_EQ(a.run.max_kinetic_growth, b.run.max_kinetic_growth);
@@ -577,6 +578,25 @@ TEST(SceneErrors, CrossChecks) {
   expect_scene_error(kMinimal, "pack.region", {"pack.region=box"});  // needs periodic x, y, z
   expect_scene_error(kMinimal, "domain.hi", {"domain.periodic=[true,false,false]"});
   expect_scene_error(kMinimal, "domain.strain_rate", {"domain.strain_rate=[0,0,1]"});
+}
+
+// run.max_distortional_strain reads the sample gauges (SPEC 8), which need a "bottom" and a
+// "top" platen: kMinimal has no "top" and is refused; with one the key loads, ends the stage
+// by itself (no run.steps) and shows and loads back.
+TEST(SceneErrors, DistortionalStrainStopNeedsBothPlatens) {
+  const std::string stop = "run.max_distortional_strain=0.085";
+  expect_scene_error(kMinimal, "run.max_distortional_strain", {stop});
+  const std::vector<std::string> top = {"wall[2].name=\"top\"", "wall[2].radius=0.01",
+                                        "wall[2].point=[0,0,0.02]", "wall[2].normal=[0,0,-1]",
+                                        "run.steps=0"};
+  std::vector<std::string> with_top = top;
+  with_top.push_back(stop);
+  const Scene s = load_scene_text(kMinimal, "test.toml", with_top);
+  EXPECT_DOUBLE_EQ(s.run.max_distortional_strain, 0.085);
+  expect_same_scene(s, load_scene_text(show_scene(s), "shown.toml"));
+  with_top.back() = "run.max_distortional_strain=1.5";
+  expect_scene_error(kMinimal, "run.max_distortional_strain", with_top);
+  expect_scene_error(kMinimal, "run", top);  // no end at all
 }
 
 TEST(SceneErrors, BadOverrides) {

@@ -16,8 +16,11 @@ finish. Runs write a checkpoint every CHECKPOINT_EVERY of wall time (`dem run
 with the job's command and scene fingerprint; a run that did not end (the session stopped, the
 runner or dem was killed) is continued by the next session with `dem run --resume` from its last
 checkpoint, bit for bit the run in one go (tests/e2e/test_checkpoint.cpp), as long as its command
-and scene are the study's still; a resume that dem refuses (an unreadable checkpoint) starts the
-run again. SIGINT/SIGTERM stop the running jobs: a run in its main stage writes its checkpoint
+and scene are the study's still. A scene changed only in its length and stop keys
+(scenes.LENGTH_KEYS: the marker's work fingerprint is the study's) goes on too, with the new
+values given as `--set` (a stop lowered below where the checkpoint already is ends the run at
+its next check instead of where the run in one go would have ended). A resume that dem refuses
+(an unreadable checkpoint) starts the run again. SIGINT/SIGTERM stop the running jobs: a run in its main stage writes its checkpoint
 and keeps its directory for the next session, other partial directories are removed.
 """
 import json
@@ -105,23 +108,27 @@ def read_marker(job):
         return {}
 
 
-def resumable(job, out, fp):
-    """Whether job's run directory holds a checkpoint of this very job (the marker's command
-    and scene fingerprint are the study's now) for `dem run --resume`."""
+def resumable(job, out, fp, work_fp=None):
+    """Whether job's run directory holds a checkpoint of this very job for `dem run --resume`:
+    the marker's command is the study's now, and its scene fingerprint, or (work_fp given) its
+    work fingerprint (the scene less its length and stop keys)."""
     if job["kind"] != "run" or not os.path.isfile(os.path.join(job["out"], "checkpoint.h5")):
         return False
     m = read_marker(job)
-    return store.same_work(m.get("cmd"), store.portable(job["cmd"], out)) and m.get("scene_fp") == fp
+    same_scene = m.get("scene_fp") == fp or (work_fp is not None and m.get("work_fp") == work_fp)
+    return store.same_work(m.get("cmd"), store.portable(job["cmd"], out)) and same_scene
 
 
 def launch_cmd(job, resume):
-    """The command that starts (or, resume, continues) job: a run checkpoints as it goes.
-    (The store keys jobs by job["cmd"], which has neither flag.)"""
+    """The command that starts (or, resume, continues) job: a run checkpoints as it goes, and
+    goes on with the length and stop keys of its scene now. (The store keys jobs by
+    job["cmd"], which has none of these flags.)"""
     if job["kind"] != "run":
         return job["cmd"]
     every = ["--checkpoint-every", CHECKPOINT_EVERY]
     if resume:
-        return [job["cmd"][0], "run", "--resume", job["out"], "--threads", str(job["threads"])] + every
+        return [job["cmd"][0], "run", "--resume", job["out"], "--threads", str(job["threads"])] + \
+            scenes.length_overrides(job["cmd"]) + every
     return job["cmd"] + every
 
 
@@ -188,8 +195,9 @@ def run_jobs(jobs, out, store_dir, dem, n_jobs, retry_failed, max_hours, info, s
     manifest.update(info)
     version = engine_version(dem)
     fps = scenes.job_fingerprints(jobs)   # the scenes as they are now (store.split)
+    works = scenes.job_fingerprints(jobs, length=False)
     entries = store.current(manifest, jobs, out, fps)
-    resume = {j for j, job in jobs.items() if j not in entries and resumable(job, out, fps[j])}
+    resume = {j for j, job in jobs.items() if j not in entries and resumable(job, out, fps[j], works[j])}
     st = states(jobs, entries, retry_failed, resume)
     done = {j for j, s in st.items() if s == "ok"}
     todo = sorted((j for j, s in st.items() if s is None),   # runs from a checkpoint first
@@ -229,7 +237,13 @@ def run_jobs(jobs, out, store_dir, dem, n_jobs, retry_failed, max_hours, info, s
                     if jobs[j]["kind"] == "run":
                         with open(marker_path(jobs[j]), "w") as f:
                             json.dump(dict(cmd=store.portable(jobs[j]["cmd"], out), scene_fp=fps[j],
-                                           started=now(), engine_version=version), f, indent=1)
+                                           work_fp=works[j], started=now(), engine_version=version),
+                                      f, indent=1)
+                elif read_marker(jobs[j]).get("scene_fp") != fps[j]:   # new length or stop keys
+                    marker = dict(read_marker(jobs[j]), scene_fp=fps[j], work_fp=works[j])
+                    marker.setdefault("stops_changed", []).append(now())
+                    with open(marker_path(jobs[j]), "w") as f:
+                        json.dump(marker, f, indent=1)
                 log = open(os.path.join(out, "logs", j.replace(":", "_").replace("/", "_") + ".log"),
                            "a" if j in resume else "w")
                 proc = own_session(launch_cmd(jobs[j], j in resume), os.nice(0), stdout=log,
@@ -257,7 +271,7 @@ def run_jobs(jobs, out, store_dir, dem, n_jobs, retry_failed, max_hours, info, s
                     continue
                 if rc in RC_INTERRUPTED:   # stopped from outside: not a result of the job
                     session["jobs_stopped"] = session.get("jobs_stopped", 0) + 1
-                    if resumable(jobs[j], out, fps[j]):
+                    if resumable(jobs[j], out, fps[j], works[j]):
                         resume.add(j)
                         say(f"stop  {j}: exit {rc} after {wall:.0f} s; the next session goes on "
                             "from its checkpoint")
@@ -298,7 +312,7 @@ def run_jobs(jobs, out, store_dir, dem, n_jobs, retry_failed, max_hours, info, s
             proc.wait()
             log.close()
             session["jobs_stopped"] = session.get("jobs_stopped", 0) + 1
-            if resumable(jobs[j], out, fps[j]):
+            if resumable(jobs[j], out, fps[j], works[j]):
                 kept.append(j)
             else:
                 forget_run_dir(jobs[j])

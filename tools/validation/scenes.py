@@ -6,7 +6,9 @@ scene of one job with its `--set` overrides applied as the CLI does ("Overrides"
 canonical JSON -> sha256, first 16 hex digits; a run from a specimen also covers the
 specimen's fingerprint. The store (store.py) holds a job as current only while its recorded
 fingerprint equals the one computed now, so comments and formatting do not matter, any value
-does. `read` gives a file's bytes by its path relative to the repository root (a git
+does. The work fingerprint (length=False) leaves out the [run] keys that give the run's length
+and stops (LENGTH_KEYS): a run whose scene changed in those only goes on from its checkpoint
+with them given as `--set` (length_overrides), as `dem run --resume` allows. `read` gives a file's bytes by its path relative to the repository root (a git
 revision's files for migrate_fingerprints.py).
 """
 import hashlib
@@ -97,16 +99,33 @@ def command_scene(argv, read=read_worktree):
     return scene
 
 
-def fingerprint(argv, read=read_worktree, specimen_fp=None):
-    doc = {"scene": command_scene(argv, read), "verb": argv[1]}
+# The [run] keys `dem run --resume` may change (src/run/resume_scene_check.cpp); each is off at 0.
+LENGTH_KEYS = ("steps", "time", "max_axial_strain", "max_distortional_strain")
+
+
+def length_overrides(argv, read=read_worktree):
+    """`--set run.KEY=VALUE` of every LENGTH_KEYS value of the command's scene (0: not set)."""
+    run = command_scene(argv, read).get("run", {})
+    out = []
+    for k in LENGTH_KEYS:
+        out += ["--set", f"run.{k}={json.dumps(run.get(k, 0))}"]
+    return out
+
+
+def fingerprint(argv, read=read_worktree, specimen_fp=None, length=True):
+    scene = command_scene(argv, read)
+    if not length:
+        scene["run"] = {k: v for k, v in scene.get("run", {}).items() if k not in LENGTH_KEYS}
+    doc = {"scene": scene, "verb": argv[1]}
     if specimen_fp is not None:
         doc["specimen"] = specimen_fp
     canon = json.dumps(doc, sort_keys=True, separators=(",", ":"), ensure_ascii=True)
     return hashlib.sha256(canon.encode()).hexdigest()[:16]
 
 
-def job_fingerprints(jobs, read=read_worktree):
-    """{job id: fingerprint} of runner.build_jobs' jobs (cmd, needs: its prepare job)."""
+def job_fingerprints(jobs, read=read_worktree, length=True):
+    """{job id: fingerprint} of runner.build_jobs' jobs (cmd, needs: its prepare job); with
+    length=False their work fingerprints (a specimen counts with its full fingerprint)."""
     fps = {}
 
     def fp(j):
@@ -116,4 +135,7 @@ def job_fingerprints(jobs, read=read_worktree):
         return fps[j]
     for j in jobs:
         fp(j)
-    return fps
+    if length:
+        return fps
+    return {j: fingerprint(job["cmd"], read, fps[job["needs"]] if job.get("needs") else None, False)
+            for j, job in jobs.items()}

@@ -10,7 +10,9 @@ Usage: selftest.py WORK_DIR   (the e2e test Validation.ReportFromSyntheticRuns r
    "not run yet", the top counts the jobs done.
 3. The runner with a fake `dem` (V1: a specimen and a run): jobs go into a store, a second
    session skips them, a fresh run folder prepares the specimen again for a run still to do,
-   --max-hours 0 starts nothing, --skip of a specimen drops the runs that need it.
+   --max-hours 0 starts nothing, --skip of a specimen drops the runs that need it; a run
+   stopped at its checkpoint goes on in the next session (also when its scene changed in its
+   length and stop keys only, given them with --set), not when its scene changed otherwise.
 4. The windows and rules (selfcases.py): synthetic members with a known s inside each window
    and a different one outside it, and per new or tightened rule a case where it holds, one
    where it does not hold and one where a judged member is not comparable: a window read in
@@ -219,6 +221,20 @@ def check_resume(jobs, out, st, session):
         json.dump(dict(cmd=store.portable(job["cmd"], out), scene_fp="another scene"), f)
     if runner.resumable(job, out, fp):
         fails.append("a checkpoint of another scene counts as resumable")
+    # The same work with other length or stop keys goes on, given the keys of the scene now.
+    work = scenes.job_fingerprints(jobs, length=False)[run]
+    for other_work, expected in (("another work", False), (work, True)):
+        with open(runner.marker_path(job), "w") as f:
+            json.dump(dict(cmd=store.portable(job["cmd"], out), scene_fp="other stops", work_fp=other_work), f)
+        if runner.resumable(job, out, fp, work) != expected:
+            fails.append(f"a checkpoint of {'the same' if expected else 'another'} scene less its stop "
+                         f"keys counts as resumable: {not expected}")
+    entry = session()["jobs"].get(run, {})
+    with open(os.path.join(job["out"], "argv.txt")) as f:
+        argv = f.read().splitlines()[-1]
+    if not entry.get("resumed") or entry.get("scene_fp") != fp or "--resume" not in argv or \
+            "--set run.max_distortional_strain=0" not in argv or "--set run.time=" not in argv:
+        fails.append(f"a run whose scene changed in its stop keys only did not go on with them: {entry}, {argv}")
     return fails
 
 

@@ -6,9 +6,11 @@ scene of one job with its `--set` overrides applied as the CLI does ("Overrides"
 canonical JSON -> sha256, first 16 hex digits; a run from a specimen also covers the
 specimen's fingerprint. The store (store.py) holds a job as current only while its recorded
 fingerprint equals the one computed now, so comments and formatting do not matter, any value
-does. The work fingerprint (length=False) leaves out the [run] keys that give the run's length
-and stops (LENGTH_KEYS): a run whose scene changed in those only goes on from its checkpoint
-with them given as `--set` (length_overrides), as `dem run --resume` allows. `read` gives a file's bytes by its path relative to the repository root (a git
+does. A specimen (`dem prepare`) does not depend on the [run] keys that give the main stage's
+length and stops (LENGTH_KEYS), so its fingerprint leaves them out (since 2026-12-24:
+migrate_specimen_fingerprints.py). The work fingerprint of a run (length=False) leaves them
+out too: a run whose scene changed in those only goes on from its checkpoint with them given
+as `--set` (length_overrides), as `dem run --resume` allows. `read` gives a file's bytes by its path relative to the repository root (a git
 revision's files for migrate_fingerprints.py).
 """
 import hashlib
@@ -112,15 +114,19 @@ def length_overrides(argv, read=read_worktree):
     return out
 
 
+def digest(doc):
+    canon = json.dumps(doc, sort_keys=True, separators=(",", ":"), ensure_ascii=True)
+    return hashlib.sha256(canon.encode()).hexdigest()[:16]
+
+
 def fingerprint(argv, read=read_worktree, specimen_fp=None, length=True):
     scene = command_scene(argv, read)
-    if not length:
+    if not length or argv[1] == "prepare":
         scene["run"] = {k: v for k, v in scene.get("run", {}).items() if k not in LENGTH_KEYS}
     doc = {"scene": scene, "verb": argv[1]}
     if specimen_fp is not None:
         doc["specimen"] = specimen_fp
-    canon = json.dumps(doc, sort_keys=True, separators=(",", ":"), ensure_ascii=True)
-    return hashlib.sha256(canon.encode()).hexdigest()[:16]
+    return digest(doc)
 
 
 def job_fingerprints(jobs, read=read_worktree, length=True):

@@ -271,6 +271,16 @@ def check_fingerprints(st, out, jobs, full_text):
     run = next(j for j in jobs if j.startswith("run:V9/"))
     if len({scenes.fingerprint(jobs[run]["cmd"], specimen_fp=x) for x in ("a", "b", None)}) != 3:
         fails.append("a run's fingerprint does not change with its specimen's")
+    # Another length or stop in the scene of a run and of its specimen (F2): the run's
+    # fingerprint changes, not its work fingerprint nor its specimen's.
+    f2 = f"{studies.CONFIGS}/f2_eta06.toml"
+    longer = lambda rel: scenes.read_worktree(rel).replace(  # noqa: E731
+        b"max_distortional_strain = 0.085", b"max_distortional_strain = 0.07", 1) if rel == f2 else scenes.read_worktree(rel)
+    run, prep = "run:F2/f2_eta06", "prepare:f2_eta06"
+    fp_now, fp_longer = scenes.job_fingerprints(jobs), scenes.job_fingerprints(jobs, longer)
+    if fp_longer[run] == fp_now[run] or fp_longer[prep] != fp_now[prep] or \
+            scenes.job_fingerprints(jobs, longer, length=False) != scenes.job_fingerprints(jobs, length=False):
+        fails.append("a new stop key changed the specimen's or the work fingerprint, or not the run's")
     return fails
 
 

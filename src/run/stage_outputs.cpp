@@ -198,26 +198,34 @@ StageOutputs::Marks StageOutputs::marks_now() const {
   return Marks{history_.rows(), snapshots_ ? snapshots_->count() : 0, next_snapshot_};
 }
 
-std::string progress_line(const MainStageProgress& p, double run_time, std::int64_t run_steps) {
+std::string progress_line(const MainStageProgress& p, double run_time, std::int64_t run_steps,
+                          bool strain_stop) {
   const double rate = p.piece_wall_s > 0 ? p.piece_steps / p.piece_wall_s : 0.0;
-  std::string left;
+  double left_s = -1;
   if (run_time > 0 && p.piece_sim_s > 0)
-    left =
-        fmt::format(", about {:.0f} s left", p.piece_wall_s * (run_time - p.sim_s) / p.piece_sim_s);
+    left_s = p.piece_wall_s * (run_time - p.sim_s) / p.piece_sim_s;
   else if (run_steps > 0 && rate > 0)
-    left = fmt::format(", about {:.0f} s left", (run_steps - p.steps) / rate);
-  return fmt::format("  main stage: t = {:.4g} s, step {}, axial strain {:.4g}, {:.0f} steps/s{}",
-                     p.sim_s, p.steps, p.strain, rate, left);
+    left_s = (run_steps - p.steps) / rate;
+  std::string left;
+  if (left_s >= 0)
+    left = strain_stop
+               ? fmt::format(", at most about {:.0f} s left (a strain stop may come first)", left_s)
+               : fmt::format(", about {:.0f} s left", left_s);
+  const std::string e = p.distortional ? fmt::format(", E {:.4g}", *p.distortional) : "";
+  return fmt::format("  main stage: t = {:.4g} s, step {}, axial strain {:.4g}{}, {:.0f} steps/s{}",
+                     p.sim_s, p.steps, p.strain, e, rate, left);
 }
 
-void StageOutputs::progress(const Engine& e, double strain) {
+void StageOutputs::progress(const Engine& e, double strain, std::optional<double> distortional) {
   const auto now = Clock::now();
   if (now - last_progress_ < std::chrono::seconds(2)) return;
   last_progress_ = now;
+  const RunSettings& run = scene_.run;
   say_(progress_line({e.time() - t_start_, e.step_count() - step_start_, strain,
                       std::chrono::duration<double>(now - stage_start_).count(),
-                      e.step_count() - piece_step_start_, e.time() - piece_t_start_},
-                     scene_.run.time, scene_.run.steps));
+                      e.step_count() - piece_step_start_, e.time() - piece_t_start_, distortional},
+                     run.time, run.steps,
+                     run.max_axial_strain > 0 || run.max_distortional_strain > 0));
 }
 
 std::optional<double> StageOutputs::record(Engine& e, const Measurements& m, double strain) {
@@ -233,8 +241,10 @@ std::optional<double> StageOutputs::record(Engine& e, const Measurements& m, dou
     snapshots_->write(e);
     next_snapshot_ += scene_.run.snapshot_every;
   }
-  progress(e, strain);
-  return reading ? std::optional<double>(reading->distortional_strain) : std::nullopt;
+  const std::optional<double> distortional =
+      reading ? std::optional<double>(reading->distortional_strain) : std::nullopt;
+  progress(e, strain, distortional);
+  return distortional;
 }
 
 // After flushing the histories, so the rows a checkpoint counts are on disk.

@@ -27,15 +27,19 @@ namespace dem {
 // process started the stage or resumed it): the pieces before it took wall time this
 // process did not see.
 struct MainStageProgress {
-  double sim_s = 0;              // simulated time since the stage start
-  std::int64_t steps = 0;        // steps since the stage start
-  double strain = 0;             // axial strain
-  double piece_wall_s = 0;       // wall time of this piece
-  std::int64_t piece_steps = 0;  // steps of this piece
-  double piece_sim_s = 0;        // simulated time of this piece
+  double sim_s = 0;                    // simulated time since the stage start
+  std::int64_t steps = 0;              // steps since the stage start
+  double strain = 0;                   // axial strain
+  double piece_wall_s = 0;             // wall time of this piece
+  std::int64_t piece_steps = 0;        // steps of this piece
+  double piece_sim_s = 0;              // simulated time of this piece
+  std::optional<double> distortional;  // E (SPEC 8), where the sample gauges read it
 };
-// run_time / run_steps: the scene's run.time / run.steps (0: not set).
-std::string progress_line(const MainStageProgress& p, double run_time, std::int64_t run_steps);
+// run_time / run_steps: the scene's run.time / run.steps (0: not set); strain_stop: the scene
+// also stops on a strain (run.max_axial_strain, run.max_distortional_strain), so the time
+// left to run.time / run.steps is at most what is left.
+std::string progress_line(const MainStageProgress& p, double run_time, std::int64_t run_steps,
+                          bool strain_stop = false);
 
 // A stop signal taken at a chunk boundary, after its checkpoint was written.
 struct RunInterrupted {
@@ -90,7 +94,7 @@ class StageOutputs {
   };
   Marks marks_now() const;
   void write_checkpoint_now(const Engine& e, const MainStageState& st, const Marks& marks);
-  void progress(const Engine& e, double strain);
+  void progress(const Engine& e, double strain, std::optional<double> distortional);
 
   const Scene& scene_;
   const RunOptions& opt_;

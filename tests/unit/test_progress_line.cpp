@@ -25,5 +25,18 @@ TEST(ProgressLine, RateAndTimeLeftComeFromThisPieceOfTheRun) {
   EXPECT_EQ(progress_line(resumed, 0.0, 500000), at_30 + rate_and_left) << "resumed, run.steps";
 }
 
+// A run that also stops on a strain says that the time left to run.time / run.steps is an
+// upper bound, and shows the sample's distortional strain where the gauges read it.
+TEST(ProgressLine, StrainStopMakesTheTimeLeftAnUpperBoundAndEIsShown) {
+  MainStageProgress p{10.0, 100000, -0.01, 20.0, 100000, 10.0};
+  p.distortional = -0.0125;
+  EXPECT_EQ(progress_line(p, 30.0, 0, true),
+            "  main stage: t = 10 s, step 100000, axial strain -0.01, E -0.0125, 5000 steps/s, at "
+            "most about 40 s left (a strain stop may come first)");
+  p.distortional.reset();
+  EXPECT_EQ(progress_line(p, 0.0, 0, true),
+            "  main stage: t = 10 s, step 100000, axial strain -0.01, 5000 steps/s");
+}
+
 }  // namespace
 }  // namespace dem

@@ -90,11 +90,11 @@ StepHorizon main_stage_horizon(const Scene& scene) {
   return h;
 }
 
-MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorder& record,
-                               const MainStageState* resume, const StageHook& hook) {
+void run_main_stage(Engine& engine, const Scene& scene, const Recorder& record,
+                    MainStageReport& report, const MainStageState* resume, const StageHook& hook) {
   const RunSettings& run = scene.run;
   const std::unique_ptr<Protocol> protocol = make_protocol(scene, engine);
-  MainStageReport report;
+  report = MainStageReport{};
   MainStageState& st = report.state;
   KineticEnergyGuard energy_guard(run.max_kinetic_growth);
   StabilityGuard guard(run);
@@ -120,9 +120,23 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
     st.timestep = choose_timestep(engine, scene.timestep, false, main_stage_horizon(scene));
     st.initial_dt = st.timestep.dt;
   }
+  const AxialStrainGauge gauge(st.length0);
+  // Where the stage ended, whatever ends it: its stop rules, an UnstableRun or the hook's stop
+  // signal (an unstable or interrupted run's summary reads it). Filled when this function is
+  // left, after the last record.
+  struct AtStageEnd {
+    std::function<void()> fill;
+    ~AtStageEnd() { fill(); }
+  } at_end{[&] {
+    report.timestep = st.timestep;
+    report.steps = engine.step_count() - st.start_step;
+    report.simulated_time = engine.time() - st.start_time;
+    report.axial_strain = gauge.strain(engine);
+    report.servo_error = protocol->control_error();
+    report.guard_warnings = guard.warnings();
+  }};
   guard.count_from(st.start_step, st.start_time);
   guard.check_start(engine, scene);
-  const AxialStrainGauge gauge(st.length0);
   const std::int64_t max_steps = run.steps > 0 ? run.steps : INT64_MAX;
 
   // The energy check, at every record and every kGuardEvery steps between them. The balls'
@@ -277,13 +291,6 @@ MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorde
   }
   report.resume_state = st;
   if (report.last_record_off_schedule()) measure_and_record();
-  report.timestep = st.timestep;
-  report.steps = engine.step_count() - st.start_step;
-  report.simulated_time = engine.time() - st.start_time;
-  report.axial_strain = gauge.strain(engine);
-  report.servo_error = protocol->control_error();
-  report.guard_warnings = guard.warnings();
-  return report;
 }
 
 }  // namespace dem

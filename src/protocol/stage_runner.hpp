@@ -83,8 +83,11 @@ using StageHook = std::function<void(const Engine&, const MainStageState&)>;
 // `record` is called at step 0 of the stage and every run.history_every steps, and at the
 // last step (report.last_record_off_schedule() where that is not on the schedule). Throws
 // UnstableRun when the numerics fail. With `resume` the stage goes on from that state (the engine
-// restored from the same checkpoint) instead of starting.
-MainStageReport run_main_stage(Engine& engine, const Scene& scene, const Recorder& record,
-                               const MainStageState* resume = nullptr, const StageHook& hook = {});
+// restored from the same checkpoint) instead of starting. `report` says where the stage ended
+// (steps, simulated time, axial strain, timestep, servo error, warnings) also when UnstableRun
+// or the hook's exception ended it: the summary of an unstable or interrupted run reads it.
+void run_main_stage(Engine& engine, const Scene& scene, const Recorder& record,
+                    MainStageReport& report, const MainStageState* resume = nullptr,
+                    const StageHook& hook = {});
 
 }  // namespace dem

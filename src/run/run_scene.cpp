@@ -166,7 +166,6 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
 
   RunOutcome outcome;
   MainStageReport main;
-  std::int64_t main_steps = 0;
   // From here a stop signal waits for the next hook call (a checkpoint); a signal that
   // arrived during packing or preparation has already ended the process.
   stop_deferred().store(true);
@@ -174,28 +173,25 @@ RunOutcome run_scene(const Scene& scene, const RunOptions& opt) {
     ~StopDeferral() { stop_deferred().store(false); }
   } deferral;
   try {
-    main = run_main_stage(
+    run_main_stage(
         engine, scene,
         [&](Engine& e, const Measurements& m, double strain) {
           return outputs.record(e, m, strain);
         },
-        resumed ? &resumed->stage : nullptr,
+        main, resumed ? &resumed->stage : nullptr,
         [&](const Engine& e, const MainStageState& st) { outputs.at_chunk(e, st); });
-    main_steps = main.steps;
     outcome.message = main.stop_reason;
   } catch (const UnstableRun& err) {
     outcome.exit_code = 3;
     outcome.message = err.what();
-    main_steps = engine.step_count() - outputs.step_start();
   } catch (const RunInterrupted& stop) {
     outcome.exit_code = 128 + stop.signal;
     outcome.message = fmt::format(
         "interrupted by {} at step {} of the main stage; checkpoint {} written, go on with "
         "`dem run --resume {}`",
-        signal_name(stop.signal), engine.step_count() - outputs.step_start(), checkpoint_path,
-        opt.out_dir);
-    main_steps = engine.step_count() - outputs.step_start();
+        signal_name(stop.signal), main.steps, checkpoint_path, opt.out_dir);
   }
+  const std::int64_t main_steps = main.steps;
   const bool interrupted = outcome.exit_code > 128;
   outputs.finish(engine, main, outcome.exit_code);
   const StageEnd end{outcome,

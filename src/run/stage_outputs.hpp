@@ -82,7 +82,6 @@ class StageOutputs {
   void finish(const Engine& engine, const MainStageReport& main, int exit_code);
 
   const SampleSeries& series() const { return series_; }
-  std::int64_t step_start() const { return step_start_; }
   double main_wall_s() const;   // the stage's wall time, resumed parts included
   double total_wall_s() const;  // the run's, preparation included
 

@@ -158,6 +158,26 @@ TEST(Checkpoint, SigintLeavesAReadableCheckpointAndHistoryAndResumesToTheSameRes
   EXPECT_EQ(json_string(b, "status"), "finished");
 }
 
+// The summary of an interrupted run says where it stopped: its simulated time, axial strain
+// and timestep are those of the run of as many steps in one go (they read 0 before).
+TEST(Checkpoint, InterruptedRunSummaryHoldsTheTimeAndStrainWhereItStopped) {
+  const fs::path dir = test_dir();
+  const DemResult r =
+      run_dem(run_args(dir / "interrupted", 100000000), {}, interrupt_in_main_stage);
+  ASSERT_EQ(r.status, 130) << r.describe();
+  const std::string s = read_text_file(dir / "interrupted" / "summary.json");
+  const auto steps = static_cast<std::int64_t>(json_number(s, "n_steps"));
+  ASSERT_GT(steps, 0);
+  ASSERT_EQ(run_dem(run_args(dir / "in_one_go", steps)).status, 0);
+  const std::string t = read_text_file(dir / "in_one_go" / "summary.json");
+  EXPECT_GT(json_number(s, "simulated_time_s"), 0.0);
+  EXPECT_EQ(json_number(s, "simulated_time_s"), json_number(t, "simulated_time_s"));
+  EXPECT_NE(json_number(member(s, "results"), "axial_strain"), 0.0);
+  EXPECT_EQ(json_number(member(s, "results"), "axial_strain"),
+            json_number(member(t, "results"), "axial_strain"));
+  EXPECT_EQ(json_raw(s, "timestep"), json_raw(t, "timestep"));
+}
+
 // Before the main stage there is nothing to checkpoint, and a preparation can take an hour:
 // SIGTERM during it ends the process at once (the signal's default action), with no summary.
 TEST(Checkpoint, SigtermDuringPreparationEndsTheRunAtOnce) {

@@ -53,14 +53,16 @@ struct StageRecords {
 
 inline MainStageReport run_stage(Engine& engine, const Scene& scene, StageRecords& out,
                                  const StageHook& hook = {}) {
-  return run_main_stage(
+  MainStageReport report;
+  run_main_stage(
       engine, scene,
       [&](Engine& e, const Measurements& m, double) -> std::optional<double> {
         out.m.push_back(m);
         out.step.push_back(e.step_count());
         return std::nullopt;
       },
-      nullptr, hook);
+      report, nullptr, hook);
+  return report;
 }
 
 }  // namespace dem::test

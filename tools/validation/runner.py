@@ -18,9 +18,9 @@ runner or dem was killed) is continued by the next session with `dem run --resum
 checkpoint, bit for bit the run in one go (tests/e2e/test_checkpoint.cpp), as long as its command
 and scene are the study's still. A scene changed only in its length and stop keys
 (scenes.LENGTH_KEYS: the marker's work fingerprint is the study's) goes on too, with the new
-values given as `--set` (a stop lowered below where the checkpoint already is ends the run at
-its next check instead of where the run in one go would have ended). A resume that dem refuses
-(an unreadable checkpoint) starts the run again. SIGINT/SIGTERM stop the running jobs: a run in its main stage writes its checkpoint
+values given as `--set`, unless its summary at the checkpoint is already past one of them (the
+run in one go would have ended earlier: it starts again). A resume that dem refuses (an
+unreadable checkpoint) starts the run again. SIGINT/SIGTERM stop the running jobs: a run in its main stage writes its checkpoint
 and keeps its directory for the next session, other partial directories are removed.
 """
 import json
@@ -119,6 +119,28 @@ def resumable(job, out, fp, work_fp=None):
     return store.same_work(m.get("cmd"), store.portable(job["cmd"], out)) and same_scene
 
 
+def past_stops(job, read=scenes.read_worktree):
+    """Why job's kept run is already past the length or a stop of its scene now ("" if it is
+    not), from its summary.json at the checkpoint: a resume would end it at its next check,
+    later than the run in one go. (Engines before 6889cc8 wrote 0 for the time and the axial
+    strain of an interrupted run; steps and |E| were right.)"""
+    try:
+        with open(os.path.join(job["out"], "summary.json")) as f:
+            s = json.load(f)
+    except (OSError, ValueError):
+        return ""
+    run, res = scenes.command_scene(job["cmd"], read).get("run", {}), s.get("results", {})
+    # (scene key, value at the checkpoint, past when at it: a strain is judged before the step)
+    for key, value, at in (("steps", s.get("n_steps", 0), False),
+                           ("time", s.get("simulated_time_s", 0), False),
+                           ("max_axial_strain", abs(res.get("axial_strain", 0)), True),
+                           ("max_distortional_strain", abs(res.get("distortional_strain", 0)), True)):
+        limit = run.get(key, 0)
+        if limit and (value >= limit if at else value > limit):
+            return f"run.{key} = {limit}, {value:.6g} at its checkpoint"
+    return ""
+
+
 def launch_cmd(job, resume):
     """The command that starts (or, resume, continues) job: a run checkpoints as it goes, and
     goes on with the length and stop keys of its scene now. (The store keys jobs by
@@ -198,6 +220,11 @@ def run_jobs(jobs, out, store_dir, dem, n_jobs, retry_failed, max_hours, info, s
     works = scenes.job_fingerprints(jobs, length=False)
     entries = store.current(manifest, jobs, out, fps)
     resume = {j for j, job in jobs.items() if j not in entries and resumable(job, out, fps[j], works[j])}
+    for j in sorted(resume):
+        past = past_stops(jobs[j]) if read_marker(jobs[j]).get("scene_fp") != fps[j] else ""
+        if past:
+            resume.discard(j)
+            say(f"{j}: its scene's new length or stops end before its checkpoint ({past}): starting it again")
     st = states(jobs, entries, retry_failed, resume)
     done = {j for j, s in st.items() if s == "ok"}
     todo = sorted((j for j, s in st.items() if s is None),   # runs from a checkpoint first

@@ -235,6 +235,20 @@ def check_resume(jobs, out, st, session):
     if not entry.get("resumed") or entry.get("scene_fp") != fp or "--resume" not in argv or \
             "--set run.max_distortional_strain=0" not in argv or "--set run.time=" not in argv:
         fails.append(f"a run whose scene changed in its stop keys only did not go on with them: {entry}, {argv}")
+    # ... unless its checkpoint is past the new run.time (V1 smoke: 4 s): it starts again.
+    m = store.load(st)
+    m["jobs"].pop(run)
+    store.save(st, m)
+    open(os.path.join(job["out"], "checkpoint.h5"), "w").close()
+    with open(os.path.join(job["out"], "summary.json"), "w") as f:
+        json.dump({"status": "interrupted", "n_steps": 10, "simulated_time_s": 5.0}, f)
+    with open(runner.marker_path(job), "w") as f:
+        json.dump(dict(cmd=store.portable(job["cmd"], out), scene_fp="other stops", work_fp=work), f)
+    entry = session()["jobs"].get(run, {})
+    with open(os.path.join(job["out"], "argv.txt")) as f:
+        argv = f.read().splitlines()[-1]
+    if entry.get("resumed") or "--resume" in argv or entry.get("rc") != 0:
+        fails.append(f"a run past its scene's new run.time went on from its checkpoint: {entry}, {argv}")
     return fails
 
 

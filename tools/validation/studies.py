@@ -140,16 +140,17 @@ def _experiments():
                       for u in ("0", "05", "10")],
                    smoke_run_sets=weak),
         # F2 runs on a free core (engine 174eed8, about 2,150 steps/s): eta 0.333 1,453 s
-        # measured (3.2 M steps to 10 % axial strain); eta 0.6 / 0.8 creep 6 / 8 times slower
-        # (9e-5 / 6.7e-5 axial strain per second at 140 / 80 s, slowing), about 1000 / 1400 s
-        # of creep to 8.5 %: 21 M / 29 M steps.
+        # measured (3.2 M steps to 10 % axial strain); eta 0.6 reached |E| = 8.5 % at 716 / 702 s
+        # of creep (seeds 1, 2: 14.9 / 14.5 M steps, about 7,500 s on a free core); eta 0.8
+        # creeps slower (6.7e-5 axial strain per second at 80 s against 9e-5 at 140 s for 0.6):
+        # about 1.4 x eta 0.6.
         Experiment("F2", "calibrated dilation (6000 size, 20 % bonds removed, mu 0.7)",
                    [m(f"f2_eta{e}", spec(f"f2_eta{e}", f"f2_eta{e}", 880, "T", s),
-                      {"033": 1460, "06": 10000, "08": 14000}[e], s)
+                      {"033": 1460, "06": 7500, "08": 10500}[e], s)
                     for e in ETAS for s in SEEDS],
                    smoke_run_sets=weak, seeds=SEEDS),
-        # C1 runs (engine d0e8e97): preparation and clumps about 10 min; then creep to 8.5 %
-        # axial strain, about 400 s at dt 2.8e-5 s (c1_bonds0: |E| 2 % at 50 s, 2.4e-4 1/s and
+        # C1 runs (engine d0e8e97): preparation and clumps about 10 min; then creep to |E| =
+        # 8.5 %, about 400 s at dt 2.8e-5 s (c1_bonds0: |E| 2 % at 50 s, 2.4e-4 1/s and
         # slowing), 14 M steps of 1,876 balls at 1,930 steps/s as one of three jobs on two
         # cores (about 2,900 on a free core): about 5,500 s (a member that fails stops sooner).
         Experiment("C1", "two-ball clumps, bonds removed",

@@ -141,7 +141,7 @@ def _experiments():
                    smoke_run_sets=weak),
         # F2 runs on a free core (engine 174eed8, about 2,150 steps/s): eta 0.333 1,453 s
         # measured (3.2 M steps to 10 % axial strain); eta 0.6 reached |E| = 8.5 % at 716 / 702 s
-        # of creep (seeds 1, 2: 14.9 / 14.5 M steps, about 7,500 s on a free core); eta 0.8
+        # of creep (seeds 1, 2: 14.9 / 15.2 M steps, about 7,500 s on a free core); eta 0.8
         # creeps slower (6.7e-5 axial strain per second at 80 s against 9e-5 at 140 s for 0.6):
         # about 1.4 x eta 0.6.
         Experiment("F2", "calibrated dilation (6000 size, 20 % bonds removed, mu 0.7)",

@@ -77,6 +77,8 @@ def cause(rule_id, holds, text):
     rule = RULES[rule_id]
     if holds == NC:
         return "not comparable: " + text.split("; not comparable: ", 1)[1].rsplit(f" (rule {rule_id}", 1)[0]
+    if holds is None and "; waiting for " in text:   # core.Section.verdict: judged members to run
+        return "waiting for " + text.split("; waiting for ", 1)[1].rsplit(f" (rule {rule_id}", 1)[0]
     if rule.change and rule.change.startswith("tightened"):
         return "tightened rule: " + rule.change[len("tightened: "):]
     if rule.change == "new window":

@@ -10,6 +10,7 @@ import numpy as np
 
 from .data import NAN, finite, fmt, mean_sd
 from .rules import RULES
+from .windows import Pending
 
 NC = "not comparable"
 
@@ -69,13 +70,19 @@ class Section:
         """rule_id: a rules.RULES key; numbers: the measured numbers that decide it; need: the
         numbers it judges (undecided with fewer than two of them measured: missing ones, e.g. a
         run that stopped before its fit, are left out of the rule); nc: why judged members are
-        not comparable (any -> the verdict is NC, never holds)."""
+        not comparable (any -> the verdict is NC, never holds), and the judged members still to
+        run (windows.Pending: undecided until they have run)."""
         rule = RULES[rule_id]
+        pending = [x for x in nc or () if isinstance(x, Pending)]
+        nc = [x for x in nc or () if not isinstance(x, Pending)]
         if need is not None and len([x for x in need if usable(x)]) < 2:
             holds = None
         if nc:
             holds = NC
             numbers += "; not comparable: " + "; ".join(nc)
+        if pending:
+            holds = None
+            numbers += "; waiting for " + ", ".join(pending)
         text = f"{numbers} (rule {rule_id}: {rule.sentence()})"
         self.verdicts.append((rule.behaviour, holds if holds in (None, NC) else bool(holds), text, rule_id))
 

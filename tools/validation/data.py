@@ -34,6 +34,11 @@ class Run:
     def ok(self):
         return self.summary is not None and self.summary.get("status") in ("finished", "unstable")
 
+    @property
+    def pending(self):
+        """Not run yet, or stale: its results are still to come (a failed job is not pending)."""
+        return self.summary is None and (self.stale or self.job.get("rc") is None)
+
     def get(self, *path, default=NAN):
         v = self.summary or {}
         for k in path:

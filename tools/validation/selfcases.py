@@ -199,6 +199,13 @@ def rule_cases():
         c1(100, 1.3, stop="failure: the platens are 0.0017 m apart (6 % of the initial height): the specimen "
                           "collapsed")]
     expect(fails, "R1-C1 collapse", sec_triaxial.c1(Ctx({"C1": runs})), "R1-C1", ["not comparable"])
+    # A judged member still to run (not in the store, or stale): the verdict waits, though the
+    # other three would decide it.
+    for stale in (False, True):
+        runs = [c1(b, s) for b, s in zip((0, 20, 100), (0.5, 0.8, 1.3))]
+        runs.insert(2, Run("/nonexistent", "C1", "c1_bonds50", None, stale=stale))
+        expect(fails, f"R1-C1 member to run (stale {stale})", sec_triaxial.c1(Ctx({"C1": runs})), "R1-C1",
+               ["undecided"])
     # V3: s and -de11/de33 = r rise together (s = 3 (2 r - 1) / (2 (1 + r)), SPEC 8), so both R1 rules
     # of V3 hold, and fail, together here.
     for want, ss in (("holds", (0.2, 0.3, 0.5)), ("does not hold", (0.5, 0.3, 0.2))):

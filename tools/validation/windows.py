@@ -213,11 +213,19 @@ def contraction(reading):
     return reading.flag.startswith("H never")
 
 
+class Pending(str):
+    """'member: not run yet' in not_comparable's list: the verdict waits for it (undecided),
+    as a partial study has not decided what the rule judges."""
+
+
 def not_comparable(runs, need_positive_h=False, s=True):
     """'member: why' for each judged member whose value is not the study's quantity (s=False:
-    a rule that reads no s, e.g. a coordination number: only a collapse counts)."""
+    a rule that reads no s, e.g. a coordination number: only a collapse counts), and a Pending
+    entry for each judged member still to run (not run yet, or stale)."""
     out = []
     for r in runs:
+        if r is not None and r.pending:
+            out.append(Pending(f"{r.name}: {'stale' if r.stale else 'not run yet'}"))
         if r is None or not r.ok:
             continue
         w = r.window

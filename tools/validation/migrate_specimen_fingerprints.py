@@ -29,7 +29,7 @@ def old_fingerprint(argv, read, specimen_fp=None, length=True):
     """The definition before 2026-12-24: a prepare job's scene with its length keys."""
     scene = scenes.command_scene(argv, read)
     if not length:
-        scene["run"] = {k: v for k, v in scene.get("run", {}).items() if k not in scenes.LENGTH_KEYS}
+        scenes.without_length(scene)
     doc = {"scene": scene, "verb": argv[1]}
     if specimen_fp is not None:
         doc["specimen"] = specimen_fp

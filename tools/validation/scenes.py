@@ -119,10 +119,16 @@ def digest(doc):
     return hashlib.sha256(canon.encode()).hexdigest()[:16]
 
 
+def without_length(scene):
+    """The scene with its [run] LENGTH_KEYS left out (in place; returned)."""
+    scene["run"] = {k: v for k, v in scene.get("run", {}).items() if k not in LENGTH_KEYS}
+    return scene
+
+
 def fingerprint(argv, read=read_worktree, specimen_fp=None, length=True):
     scene = command_scene(argv, read)
     if not length or argv[1] == "prepare":
-        scene["run"] = {k: v for k, v in scene.get("run", {}).items() if k not in LENGTH_KEYS}
+        without_length(scene)
     doc = {"scene": scene, "verb": argv[1]}
     if specimen_fp is not None:
         doc["specimen"] = specimen_fp
